@@ -1,0 +1,45 @@
+# Builds the bondgran styles against Debian's LAMMPS (29 Sep 2021 Update 2):
+#   build/libbondgran.so   styles + bondgran_register(), loaded by the Python package
+#   build/lmp_bondgran     launcher with the same command line as lmp
+# liblammps-dev lacks most headers (and LAMMPS's bundled {fmt}); they are taken from the matching
+# Debian source package by scripts/fetch_lammps_headers.sh into .cache/ (not in git).
+cmake_minimum_required(VERSION 3.16)
+project(bondgran LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 11)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_library(LAMMPS_LIBRARY NAMES lammps REQUIRED)
+
+set(LAMMPS_HEADERS "${CMAKE_SOURCE_DIR}/.cache/lammps-headers" CACHE PATH
+    "folder whose src/ holds the headers of the installed LAMMPS version")
+if(NOT EXISTS "${LAMMPS_HEADERS}/src/fmt/format.h")
+  message(STATUS "Fetching LAMMPS headers into ${LAMMPS_HEADERS}")
+  execute_process(COMMAND "${CMAKE_SOURCE_DIR}/scripts/fetch_lammps_headers.sh" "${LAMMPS_HEADERS}"
+                  RESULT_VARIABLE fetch_result)
+  if(NOT fetch_result EQUAL 0)
+    message(FATAL_ERROR "could not fetch the LAMMPS headers (see above); run scripts/setup.sh")
+  endif()
+endif()
+
+add_library(bondgran SHARED
+  lammps_src/bond_bondgran.cpp
+  lammps_src/bondgran_create.cpp
+  lammps_src/bondgran_util.cpp
+  lammps_src/fix_bondgran_bonds.cpp
+  lammps_src/fix_wall_bondgran.cpp
+  lammps_src/pair_bondgran_contact.cpp
+  lammps_src/register.cpp)
+# the same compile-time flags as Debian's build ("lmp -h"), so class layouts match
+target_compile_definitions(bondgran PUBLIC LAMMPS_SMALLBIG LAMMPS_GZIP LAMMPS_PNG LAMMPS_JPEG)
+target_include_directories(bondgran PUBLIC lammps_src "${LAMMPS_HEADERS}/src")
+target_compile_options(bondgran PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_link_libraries(bondgran PUBLIC ${LAMMPS_LIBRARY} MPI::MPI_CXX)
+
+add_executable(lmp_bondgran lammps_src/main.cpp)
+target_link_libraries(lmp_bondgran PRIVATE bondgran)
+set_target_properties(lmp_bondgran PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}")

@@ -1,0 +1,362 @@
+/* bondgran: breakable bond between two spheres. See doc/bond_bondgran.md.
+
+   Rest lengths: l0 of a bond is the distance of its two atoms' reference positions, which are
+   per-atom values (fix property/atom d2_bgref 3 ghost yes) set when the bonds are created. All
+   bonds are created at once from one configuration, so this equals "the initial centre distance"
+   and, unlike per-slot storage, does not depend on bond list order or the newton_bond setting.
+
+   Breaking: a broken bond is removed from the atoms' bond lists right away (as fix bond/break
+   does). Leaving it with type 0 would make this LAMMPS version's topology builder abort with
+   "Bond atoms missing" once the two spheres drift apart (see neighbor.cpp, init_topology).
+
+   Contact exclusion: pair bondgran/contact computes every overlapping pair in its size-based
+   neighbour list, bonded or not; an intact bond subtracts that contact force again (the
+   convention of bond_style quartic), so an intact pair feels only the bond and a broken pair is a
+   contact pair from the evaluation in which it broke. */
+
+#include "bond_bondgran.h"
+
+#include "bondgran_law.h"
+#include "bondgran_util.h"
+#include "fix_bondgran_bonds.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+BondBondgran::BondBondgran(LAMMPS *lmp) :
+    Bond(lmp), k(nullptr), tension(nullptr), compression(nullptr), strain_flag(nullptr),
+    ref_index(-1), validate_pending(1), bookkeeper(nullptr), contact(nullptr)
+{
+  writedata = 1;
+}
+
+BondBondgran::~BondBondgran()
+{
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(k);
+    memory->destroy(tension);
+    memory->destroy(compression);
+    memory->destroy(strain_flag);
+  }
+}
+
+double BondBondgran::rest_length(double **ref, int i, int j) const
+{
+  double d[3] = {ref[i][0] - ref[j][0], ref[i][1] - ref[j][1], ref[i][2] - ref[j][2]};
+  if (domain->nonperiodic != 1) domain->minimum_image(d);
+  return sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+}
+
+double BondBondgran::tension_limit(int type, double r0) const
+{
+  return strain_flag[type] ? tension[type] * r0 : tension[type];
+}
+
+double BondBondgran::compression_limit(int type, double r0) const
+{
+  return strain_flag[type] ? compression[type] * r0 : compression[type];
+}
+
+double BondBondgran::spring_constant(int type, int i, int j) const
+{
+  return BondgranLaw::stiffness(k[type], atom->radius[i], atom->radius[j]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondBondgran::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  // make pair->ev_tally() tally the virial of the subtracted contact forces
+  if (contact && vflag_global == VIRIAL_FDOTR)
+    contact->vflag_either = contact->vflag_global = 1;
+
+  double **x = atom->x;
+  double **f = atom->f;
+  double **ref = atom->darray[ref_index];
+  double *radius = atom->radius;
+  tagint *tag = atom->tag;
+  int *type = atom->type;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+
+  if (validate_pending) {
+    validate(ref);
+    validate_pending = 0;
+  }
+
+  for (int n = 0; n < nbondlist; n++) {
+    const int btype = bondlist[n][2];
+    if (btype <= 0) continue;    // broken earlier since the last reneighboring
+    const int i1 = bondlist[n][0];
+    const int i2 = bondlist[n][1];
+
+    const double delx = x[i1][0] - x[i2][0];
+    const double dely = x[i1][1] - x[i2][1];
+    const double delz = x[i1][2] - x[i2][2];
+    const double rsq = delx * delx + dely * dely + delz * delz;
+    const double l = sqrt(rsq);
+    const double r0 = rest_length(ref, i1, i2);
+    const double stretch = l - r0;
+    const double ka = BondgranLaw::stiffness(k[btype], radius[i1], radius[i2]);
+
+    const int kind = (stretch >= tension_limit(btype, r0))         ? TENSION
+                   : (-stretch >= compression_limit(btype, r0))    ? COMPRESSION
+                                                                   : 0;
+    if (kind) {
+      bondlist[n][2] = 0;
+      remove_bond(i1, tag[i2]);
+      if (!newton_bond && i2 < nlocal) remove_bond(i2, tag[i1]);
+      // with newton_bond off a bond to a ghost is also seen (and broken) by the ghost's owner
+      if (newton_bond || i2 < nlocal || tag[i1] < tag[i2]) {
+        const double mid[3] = {0.5 * (x[i1][0] + x[i2][0]), 0.5 * (x[i1][1] + x[i2][1]),
+                               0.5 * (x[i1][2] + x[i2][2])};
+        bookkeeper->record_break(tag[i1], tag[i2], kind, mid, stretch,
+                                 BondgranLaw::energy(ka, stretch));
+      }
+      continue;
+    }
+
+    if (l == 0.0)
+      error->one(FLERR, "bond_style bondgran: bonded atoms {} {} have coincident centres at step {}",
+                 tag[i1], tag[i2], update->ntimestep);
+
+    const double fbond = -BondgranLaw::force(ka, stretch) / l;
+    if (newton_bond || i1 < nlocal) {
+      f[i1][0] += delx * fbond;
+      f[i1][1] += dely * fbond;
+      f[i1][2] += delz * fbond;
+    }
+    if (newton_bond || i2 < nlocal) {
+      f[i2][0] -= delx * fbond;
+      f[i2][1] -= dely * fbond;
+      f[i2][2] -= delz * fbond;
+    }
+    if (evflag) {
+      const double ebond = eflag ? BondgranLaw::energy(ka, stretch) : 0.0;
+      ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
+    }
+
+    // cancel the contact force the pair style applied to this intact, overlapping pair
+    const double radsum = radius[i1] + radius[i2];
+    if (contact && rsq < radsum * radsum) {
+      double fpair;
+      const int itype = type[i1], jtype = type[i2];
+      const double evdwl = contact->single(i1, i2, itype, jtype, rsq, 1.0, 1.0, fpair);
+      if (newton_bond || i1 < nlocal) {
+        f[i1][0] -= delx * fpair;
+        f[i1][1] -= dely * fpair;
+        f[i1][2] -= delz * fpair;
+      }
+      if (newton_bond || i2 < nlocal) {
+        f[i2][0] += delx * fpair;
+        f[i2][1] += dely * fpair;
+        f[i2][2] += delz * fpair;
+      }
+      if (evflag)
+        contact->ev_tally(i1, i2, nlocal, newton_bond, -evdwl, 0.0, -fpair, delx, dely, delz);
+    }
+  }
+}
+
+/* remove the bond to atom `partner` from owned atom i's bond list, keeping the order */
+
+void BondBondgran::remove_bond(int i, tagint partner)
+{
+  int *num_bond = atom->num_bond;
+  int **bond_type = atom->bond_type;
+  tagint **bond_atom = atom->bond_atom;
+  int m = 0;
+  while (m < num_bond[i] && bond_atom[i][m] != partner) m++;
+  if (m == num_bond[i])
+    error->one(FLERR, "bond_style bondgran: atom {} has no bond to atom {} to break",
+               atom->tag[i], partner);
+  for (; m < num_bond[i] - 1; m++) {
+    bond_type[i][m] = bond_type[i][m + 1];
+    bond_atom[i][m] = bond_atom[i][m + 1];
+  }
+  num_bond[i]--;
+}
+
+/* Collective: check every bond once per run before it exerts a force. */
+
+void BondBondgran::validate(double **ref)
+{
+  double **x = atom->x;
+  tagint *tag = atom->tag;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+
+  std::string problem;
+  double longest = 0.0;    // longest length an intact bond can reach before it breaks
+  for (int n = 0; n < nbondlist; n++) {
+    const int btype = bondlist[n][2];
+    if (btype <= 0) continue;
+    const int i1 = bondlist[n][0], i2 = bondlist[n][1];
+    const double r0 = rest_length(ref, i1, i2);
+    const double dx = x[i1][0] - x[i2][0], dy = x[i1][1] - x[i2][1], dz = x[i1][2] - x[i2][2];
+    const double stretch = sqrt(dx * dx + dy * dy + dz * dz) - r0;
+    longest = MAX(longest, r0 + tension_limit(btype, r0));
+    if (!problem.empty()) continue;
+    if (!(r0 > 0.0) || !std::isfinite(r0))
+      problem = fmt::format(
+          "bond_style bondgran: bond {}-{} has rest length {}: its atoms' reference positions are "
+          "missing or equal. Read them with 'read_data FILE fix <ref-fix-ID> NULL <ref-fix-ID>' "
+          "or create the bonds with bondgran/create", tag[i1], tag[i2], r0);
+    else if (stretch >= tension_limit(btype, r0) || -stretch >= compression_limit(btype, r0))
+      problem = fmt::format(
+          "bond_style bondgran: bond {}-{} starts with l - l0 = {} at step {}, beyond its break "
+          "limits (+{} / -{}); the reference positions do not belong to this configuration or "
+          "the limits are too small", tag[i1], tag[i2], stretch, update->ntimestep,
+          tension_limit(btype, r0), compression_limit(btype, r0));
+  }
+  BondgranUtil::error_all_if(lmp, !problem.empty(), problem);
+
+  double longest_all;
+  MPI_Allreduce(&longest, &longest_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  const double cutghost = MAX(neighbor->cutneighmax, comm->cutghostuser);
+  if (longest_all > cutghost)
+    error->all(FLERR,
+               "bond_style bondgran: a bond can stretch to {} before it breaks, longer than the "
+               "ghost cut-off {}; a partner could go missing. Use 'comm_modify cutoff {}' or larger",
+               longest_all, cutghost, longest_all);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondBondgran::allocate()
+{
+  allocated = 1;
+  const int n = atom->nbondtypes;
+  memory->create(k, n + 1, "bond:k");
+  memory->create(tension, n + 1, "bond:tension");
+  memory->create(compression, n + 1, "bond:compression");
+  memory->create(strain_flag, n + 1, "bond:strain_flag");
+  memory->create(setflag, n + 1, "bond:setflag");
+  for (int i = 1; i <= n; i++) setflag[i] = 0;
+}
+
+/* bond_coeff N k dt dc   or   bond_coeff N k strain et ec */
+
+void BondBondgran::coeff(int narg, char **arg)
+{
+  const int strain = (narg == 5 && strcmp(arg[2], "strain") == 0);
+  if (narg != 4 && !strain)
+    error->all(FLERR, "bond_coeff for bondgran needs: type k tension compression, or: type k "
+                      "strain tension-strain compression-strain (got {} arguments)", narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi;
+  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
+  const double k_one = utils::numeric(FLERR, arg[1], false, lmp);
+  const double t_one = utils::numeric(FLERR, arg[2 + strain], false, lmp);
+  const double c_one = utils::numeric(FLERR, arg[3 + strain], false, lmp);
+  if (!(k_one > 0.0) || !std::isfinite(k_one))
+    error->all(FLERR, "bond_coeff bondgran: stiffness k = {} must be finite and > 0", k_one);
+  if (!(t_one > 0.0) || !(c_one > 0.0))
+    error->all(FLERR, "bond_coeff bondgran: break limits must be > 0 (got tension {}, "
+                      "compression {}); a limit of 0 would break every bond at once", t_one, c_one);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    k[i] = k_one;
+    tension[i] = t_one;
+    compression[i] = c_one;
+    strain_flag[i] = strain;
+    setflag[i] = 1;
+    count++;
+  }
+  if (count == 0) error->all(FLERR, "bond_coeff bondgran: no bond types in range {}", arg[0]);
+}
+
+void BondBondgran::init_style()
+{
+  BondgranUtil::check_spheres(lmp, 1, "bond_style bondgran");    // groupbit 1 = group all
+
+  const int ifix = modify->find_fix_by_style("^bondgran/bonds$");
+  if (ifix < 0)
+    error->all(FLERR, "bond_style bondgran requires fix bondgran/bonds (it counts and logs "
+                      "breaks, keeps the bond total and writes the reference positions)");
+  bookkeeper = (FixBondgranBonds *) modify->fix[ifix];
+  ref_index = bookkeeper->reference_index();
+
+  contact = force->pair_match("^bondgran/contact", 0);
+  if (contact && (force->special_lj[1] != 1.0 || force->special_coul[1] != 1.0))
+    error->all(FLERR, "bond_style bondgran with pair bondgran/contact requires 'special_bonds "
+                      "lj/coul 1 1 1': intact bonds cancel the contact force of their pair, so "
+                      "bonded pairs must stay in the pair's neighbour list");
+  if (force->pair && !contact && comm->me == 0)
+    error->warning(FLERR, "bond_style bondgran: pair style {} also acts on bonded pairs",
+                   force->pair_style);
+  validate_pending = 1;
+}
+
+/* rest lengths are per bond (see the file comment), not per type */
+
+double BondBondgran::equilibrium_distance(int /*type*/)
+{
+  return 0.0;
+}
+
+void BondBondgran::write_restart(FILE *fp)
+{
+  const int n = atom->nbondtypes;
+  fwrite(&k[1], sizeof(double), n, fp);
+  fwrite(&tension[1], sizeof(double), n, fp);
+  fwrite(&compression[1], sizeof(double), n, fp);
+  fwrite(&strain_flag[1], sizeof(int), n, fp);
+}
+
+void BondBondgran::read_restart(FILE *fp)
+{
+  allocate();
+  const int n = atom->nbondtypes;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &k[1], sizeof(double), n, fp, nullptr, error);
+    utils::sfread(FLERR, &tension[1], sizeof(double), n, fp, nullptr, error);
+    utils::sfread(FLERR, &compression[1], sizeof(double), n, fp, nullptr, error);
+    utils::sfread(FLERR, &strain_flag[1], sizeof(int), n, fp, nullptr, error);
+  }
+  MPI_Bcast(&k[1], n, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&tension[1], n, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&compression[1], n, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&strain_flag[1], n, MPI_INT, 0, world);
+  for (int i = 1; i <= n; i++) setflag[i] = 1;
+}
+
+void BondBondgran::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    fprintf(fp, "%d %.17g %s%.17g %.17g\n", i, k[i], strain_flag[i] ? "strain " : "", tension[i],
+            compression[i]);
+}
+
+/* energy and force (as -dU/dr / r) of the bond alone, for compute bond/local and tests */
+
+double BondBondgran::single(int btype, double rsq, int i, int j, double &fforce)
+{
+  fforce = 0.0;
+  if (btype <= 0) return 0.0;
+  const double l = sqrt(rsq);
+  const double stretch = l - rest_length(atom->darray[ref_index], i, j);
+  const double ka = BondgranLaw::stiffness(k[btype], atom->radius[i], atom->radius[j]);
+  if (l > 0.0) fforce = -BondgranLaw::force(ka, stretch) / l;
+  return BondgranLaw::energy(ka, stretch);
+}

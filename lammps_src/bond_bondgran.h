@@ -1,0 +1,57 @@
+/* bondgran: breakable bond F = k*pi*r_min^2*(l - l0) between two spheres.
+   See doc/bond_bondgran.md. */
+
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(bondgran,BondBondgran);
+// clang-format on
+#else
+
+#ifndef LMP_BOND_BONDGRAN_H
+#define LMP_BOND_BONDGRAN_H
+
+#include "bond.h"
+
+namespace LAMMPS_NS {
+
+class BondBondgran : public Bond {
+ public:
+  enum BreakKind { TENSION = 1, COMPRESSION = 2 };
+
+  BondBondgran(class LAMMPS *);
+  ~BondBondgran() override;
+  void compute(int, int) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double equilibrium_distance(int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_data(FILE *) override;
+  double single(int, double, int, int, double &) override;
+
+  // used by fix bondgran/bonds for the critical time step estimate
+  double spring_constant(int type, int i, int j) const;
+
+ protected:
+  double *k;              // stiffness per bond type (force / length^3)
+  double *tension;        // break limit on l - l0 (length, or strain of l0 if strain_flag)
+  double *compression;    // break limit on l0 - l
+  int *strain_flag;       // 1 if the limits of this type are strains
+
+  int ref_index;          // atom->darray index of the reference positions
+  int validate_pending;   // validate every bond at the first force evaluation of a run
+  class FixBondgranBonds *bookkeeper;
+  class Pair *contact;    // pair bondgran/contact whose force intact bonds cancel, or null
+
+  void allocate();
+  double rest_length(double **ref, int i, int j) const;
+  double tension_limit(int type, double r0) const;
+  double compression_limit(int type, double r0) const;
+  void validate(double **ref);
+  void remove_bond(int i, tagint partner);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,39 @@
+/* bondgran: the one force law of the model, shared by bond, contact and wall.
+
+   F = k * A * delta,   A = pi * r_min^2   (r_min = smaller radius; a wall counts as r = infinity)
+
+   bond:     delta = l - l0                (F > 0 pulls the two centres together)
+   contact:  delta = r_i + r_j - l > 0     (F > 0 pushes them apart; no force without overlap)
+   wall:     delta = r_i - distance(centre, plane) > 0
+
+   k has units of force per length cubed (N/m^3 in SI), so k*A is a spring constant (N/m).
+   Keeping the law here means the three styles cannot drift apart. */
+
+#ifndef LMP_BONDGRAN_LAW_H
+#define LMP_BONDGRAN_LAW_H
+
+#include "math_const.h"
+
+namespace LAMMPS_NS {
+namespace BondgranLaw {
+
+  // cross-section of the bond or contact between spheres of radii ri and rj
+  inline double area(double ri, double rj)
+  {
+    const double r = ri < rj ? ri : rj;
+    return MathConst::MY_PI * r * r;
+  }
+
+  // spring constant k*A of that cross-section
+  inline double stiffness(double k, double ri, double rj) { return k * area(ri, rj); }
+
+  // force magnitude for a spring of constant ka deformed by delta
+  inline double force(double ka, double delta) { return ka * delta; }
+
+  // elastic energy stored in that spring
+  inline double energy(double ka, double delta) { return 0.5 * ka * delta * delta; }
+
+}    // namespace BondgranLaw
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,59 @@
+#include "bondgran_util.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+
+#include <cmath>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+void BondgranUtil::error_all_if(LAMMPS *lmp, bool found, const std::string &message)
+{
+  MPI_Comm world = lmp->world;
+  const int me = lmp->comm->me, nprocs = lmp->comm->nprocs;
+  int mine = found ? me : nprocs, root;
+  MPI_Allreduce(&mine, &root, 1, MPI_INT, MPI_MIN, world);
+  if (root == nprocs) return;
+
+  int n = (me == root) ? (int) message.size() : 0;
+  MPI_Bcast(&n, 1, MPI_INT, root, world);
+  std::vector<char> text(n + 1, '\0');
+  if (me == root) message.copy(text.data(), n);
+  MPI_Bcast(text.data(), n, MPI_CHAR, root, world);
+  lmp->error->all(FLERR, std::string(text.data(), n));
+}
+
+void BondgranUtil::check_spheres(LAMMPS *lmp, int groupbit, const char *who)
+{
+  Atom *atom = lmp->atom;
+  if (!atom->radius_flag)
+    lmp->error->all(FLERR, std::string(who) +
+                    " requires per-atom radius (use atom_style sphere or hybrid sphere bond)");
+
+  std::string problem;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal && problem.empty(); i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double *x = atom->x[i];
+    const double r = atom->radius[i];
+    const double m = atom->rmass_flag ? atom->rmass[i] : 1.0;
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      problem = fmt::format("{}: atom {} has a non-finite position ({} {} {})", who,
+                            atom->tag[i], x[0], x[1], x[2]);
+    else if (!(r > 0.0) || !std::isfinite(r))
+      problem = fmt::format("{}: atom {} has radius {}; radii must be finite and > 0", who,
+                            atom->tag[i], r);
+    else if (!(m > 0.0) || !std::isfinite(m))
+      problem = fmt::format("{}: atom {} has mass {}; masses must be finite and > 0 "
+                            "(check the density column of the data file)", who, atom->tag[i], m);
+  }
+  error_all_if(lmp, !problem.empty(), problem);
+}
+
+double BondgranUtil::atom_mass(LAMMPS *lmp, int i)
+{
+  Atom *atom = lmp->atom;
+  return atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
+}

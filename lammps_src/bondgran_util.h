@@ -1,0 +1,27 @@
+/* bondgran: checks shared by the styles (collective error reporting, sphere validity). */
+
+#ifndef LMP_BONDGRAN_UTIL_H
+#define LMP_BONDGRAN_UTIL_H
+
+#include "pointers.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+namespace BondgranUtil {
+
+  // Collective. If any rank found a problem, every rank stops with error->all and the message of
+  // the lowest such rank, so the user reads the first offending atom or pair instead of a count.
+  void error_all_if(LAMMPS *lmp, bool found, const std::string &message);
+
+  // Collective. Owned atoms in groupbit must have finite positions, a finite radius > 0 and (when
+  // the atom style stores it) a finite per-atom mass > 0. `who` names the calling style.
+  void check_spheres(LAMMPS *lmp, int groupbit, const char *who);
+
+  // Mass of local atom i: per-atom rmass if the atom style has it, else the per-type mass.
+  double atom_mass(LAMMPS *lmp, int i);
+
+}    // namespace BondgranUtil
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,253 @@
+/* bondgran: moving planar platens. See doc/fix_wall_bondgran.md.
+
+   fix ID group wall/bondgran k_w face args [face args ...]
+     face = xlo | xhi | ylo | yhi | zlo | zhi
+     args = c0 v0 a   coordinate at the fix's time origin, inward velocity and inward
+                      acceleration: c(t) = c0 + s*(v0*t + a*t^2/2), s = +1 for lo, -1 for hi
+          | v_name    equal-style variable giving the coordinate
+
+   A sphere of radius r whose centre is at distance d on the inner side of a wall (d < 0 once the
+   centre has passed the plane) overlaps it by r - d and is pushed inward by k_w*pi*r^2*(r - d):
+   the same law as a contact with a sphere of infinite radius. */
+
+#include "fix_wall_bondgran.h"
+
+#include "bondgran_law.h"
+#include "bondgran_util.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "input.h"
+#include "modify.h"
+#include "update.h"
+#include "variable.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), nwall(0), energy_local(0.0), work_local(0.0), nbehind_local(0),
+    have_prev(0), reduced(0), energy_all(0.0), work_all(0.0), nbehind_all(0.0)
+{
+  if (narg < 6)
+    error->all(FLERR, "fix wall/bondgran needs: k_w face args [face args ...], e.g. "
+                      "'fix ID group wall/bondgran 1000 zlo 0.0 0 0.001'");
+  kw = utils::numeric(FLERR, arg[3], false, lmp);
+  if (!(kw > 0.0) || !std::isfinite(kw))
+    error->all(FLERR, "fix wall/bondgran: stiffness k_w = {} must be finite and > 0", kw);
+
+  const char *faces[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+  int iarg = 4;
+  while (iarg < narg) {
+    int face = 0;
+    while (face < 6 && strcmp(arg[iarg], faces[face]) != 0) face++;
+    if (face == 6)
+      error->all(FLERR, "fix wall/bondgran: expected a face (xlo xhi ylo yhi zlo zhi), got {}",
+                 arg[iarg]);
+    for (int w = 0; w < nwall; w++)
+      if (dim[w] == face / 2 && side[w] == (face % 2 ? -1 : 1))
+        error->all(FLERR, "fix wall/bondgran: face {} given twice", arg[iarg]);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "fix wall/bondgran: face {} needs 'c0 v0 a' or v_name", arg[iarg]);
+    if (domain->periodicity[face / 2])
+      error->all(FLERR, "fix wall/bondgran: face {} needs a non-periodic boundary in that "
+                        "direction", arg[iarg]);
+
+    const int w = nwall++;
+    dim[w] = face / 2;
+    side[w] = face % 2 ? -1 : 1;
+    varindex[w] = -1;
+    c0[w] = v0[w] = a0[w] = 0.0;
+    if (strncmp(arg[iarg + 1], "v_", 2) == 0) {
+      varname[w] = arg[iarg + 1] + 2;
+      iarg += 2;
+    } else {
+      if (iarg + 3 >= narg)
+        error->all(FLERR, "fix wall/bondgran: face {} needs three numbers c0 v0 a (or v_name)",
+                   arg[iarg]);
+      c0[w] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      v0[w] = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      a0[w] = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      iarg += 4;
+    }
+    pos[w] = pos_prev[w] = c0[w];
+    force_local[w] = force_prev[w] = force_all[w] = 0.0;
+  }
+
+  scalar_flag = 1;
+  extscalar = 1;
+  energy_global_flag = 1;
+  vector_flag = 1;
+  size_vector = 2 * nwall + 2;
+  global_freq = 1;
+  extvector = -1;
+  extlist = new int[size_vector];
+  for (int n = 0; n < size_vector; n++) extlist[n] = (n >= nwall && n < 2 * nwall) ? 0 : 1;
+  restart_global = 1;
+
+  time_origin = 0.0;
+  time_origin = elapsed();
+}
+
+FixWallBondgran::~FixWallBondgran()
+{
+  delete[] extlist;
+}
+
+int FixWallBondgran::setmask()
+{
+  return POST_FORCE;
+}
+
+void FixWallBondgran::init()
+{
+  for (int w = 0; w < nwall; w++) {
+    if (varname[w].empty()) continue;
+    varindex[w] = input->variable->find(varname[w].c_str());
+    if (varindex[w] < 0)
+      error->all(FLERR, "fix wall/bondgran: variable {} does not exist", varname[w]);
+    if (!input->variable->equalstyle(varindex[w]))
+      error->all(FLERR, "fix wall/bondgran: variable {} is not equal-style", varname[w]);
+  }
+  BondgranUtil::check_spheres(lmp, groupbit, "fix wall/bondgran");
+}
+
+void FixWallBondgran::setup(int vflag)
+{
+  have_prev = 0;
+  post_force(vflag);
+}
+
+double FixWallBondgran::elapsed() const
+{
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt - time_origin;
+}
+
+double FixWallBondgran::position(int w, double t)
+{
+  if (varindex[w] < 0) return c0[w] + side[w] * (v0[w] * t + 0.5 * a0[w] * t * t);
+  modify->clearstep_compute();
+  const double c = input->variable->compute_equal(varindex[w]);
+  modify->addstep_compute(update->ntimestep + 1);
+  return c;
+}
+
+void FixWallBondgran::post_force(int /*vflag*/)
+{
+  const double t = elapsed();
+  for (int w = 0; w < nwall; w++) {
+    pos[w] = position(w, t);
+    force_local[w] = 0.0;
+  }
+  energy_local = 0.0;
+  nbehind_local = 0;
+
+  double **x = atom->x;
+  double **f = atom->f;
+  double *radius = atom->radius;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int w = 0; w < nwall; w++) {
+      const double d = side[w] * (x[i][dim[w]] - pos[w]);
+      if (d < 0.0) nbehind_local++;
+      const double overlap = radius[i] - d;
+      if (overlap <= 0.0) continue;
+      // a wall is a sphere of infinite radius: A = pi*r_i^2
+      const double ka = BondgranLaw::stiffness(kw, radius[i], radius[i]);
+      const double F = BondgranLaw::force(ka, overlap);
+      f[i][dim[w]] += side[w] * F;
+      force_local[w] += F;
+      energy_local += BondgranLaw::energy(ka, overlap);
+    }
+  }
+
+  // work done on the spheres, trapezoidal in time; per-rank sums add up to the global work
+  if (have_prev)
+    for (int w = 0; w < nwall; w++)
+      work_local += 0.5 * (force_local[w] + force_prev[w]) * side[w] * (pos[w] - pos_prev[w]);
+  for (int w = 0; w < nwall; w++) {
+    force_prev[w] = force_local[w];
+    pos_prev[w] = pos[w];
+  }
+  have_prev = 1;
+  reduced = 0;
+}
+
+void FixWallBondgran::reduce()
+{
+  if (reduced) return;
+  double mine[MAXWALL + 3], all[MAXWALL + 3];
+  for (int w = 0; w < nwall; w++) mine[w] = force_local[w];
+  mine[nwall] = energy_local;
+  mine[nwall + 1] = work_local;
+  mine[nwall + 2] = nbehind_local;
+  MPI_Allreduce(mine, all, nwall + 3, MPI_DOUBLE, MPI_SUM, world);
+  for (int w = 0; w < nwall; w++) force_all[w] = all[w];
+  energy_all = all[nwall];
+  work_all = all[nwall + 1];
+  nbehind_all = all[nwall + 2];
+  reduced = 1;
+}
+
+/* elastic energy of the wall overlaps (added to pe with fix_modify energy yes) */
+
+double FixWallBondgran::compute_scalar()
+{
+  reduce();
+  return energy_all;
+}
+
+/* 1..n force of each wall on the spheres (>= 0, along the inward normal), n+1..2n wall
+   positions, 2n+1 work done by the walls since the fix was defined, 2n+2 sphere centres behind
+   a wall plane */
+
+double FixWallBondgran::compute_vector(int n)
+{
+  reduce();
+  if (n < nwall) return force_all[n];
+  if (n < 2 * nwall) return pos[n - nwall];
+  if (n == 2 * nwall) return work_all;
+  return nbehind_all;
+}
+
+void FixWallBondgran::add_omega2(double *omega2)
+{
+  const double t = elapsed();
+  double **x = atom->x;
+  double *radius = atom->radius;
+  for (int w = 0; w < nwall; w++) {
+    const double c = position(w, t);
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!(atom->mask[i] & groupbit)) continue;
+      if (radius[i] - side[w] * (x[i][dim[w]] - c) <= 0.0) continue;
+      omega2[i] += BondgranLaw::stiffness(kw, radius[i], radius[i]) / BondgranUtil::atom_mass(lmp, i);
+    }
+  }
+}
+
+/* collective: the work is summed over ranks before rank 0 writes it */
+
+void FixWallBondgran::write_restart(FILE *fp)
+{
+  double work;
+  MPI_Allreduce(&work_local, &work, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me != 0) return;
+  const double list[2] = {time_origin, work};
+  const int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), 2, fp);
+}
+
+void FixWallBondgran::restart(char *buf)
+{
+  const auto *list = (const double *) buf;
+  time_origin = list[0];
+  work_local = comm->me == 0 ? list[1] : 0.0;
+}

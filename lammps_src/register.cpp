@@ -1,0 +1,45 @@
+/* bondgran: the one place that inserts the styles into LAMMPS's style maps. In this LAMMPS
+   version Force::bond_map / pair_map, Modify::fix_map and Input::command_map are public maps from
+   style name to creator, consulted whenever an input line names a style. */
+
+#include "register.h"
+
+#include "bond_bondgran.h"
+#include "bondgran_create.h"
+#include "fix_bondgran_bonds.h"
+#include "fix_wall_bondgran.h"
+#include "pair_bondgran_contact.h"
+
+#include "force.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+
+using namespace LAMMPS_NS;
+
+template <typename T> static Bond *bond_creator(LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+template <typename T> static Pair *pair_creator(LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+template <typename T> static Fix *fix_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
+template <typename T> static Command *command_creator(LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+
+void bondgran_register(void *ptr)
+{
+  auto *lmp = (LAMMPS *) ptr;
+  (*lmp->force->bond_map)["bondgran"] = &bond_creator<BondBondgran>;
+  (*lmp->force->pair_map)["bondgran/contact"] = &pair_creator<PairBondgranContact>;
+  (*lmp->modify->fix_map)["bondgran/bonds"] = &fix_creator<FixBondgranBonds>;
+  (*lmp->modify->fix_map)["wall/bondgran"] = &fix_creator<FixWallBondgran>;
+  (*lmp->input->command_map)["bondgran/create"] = &command_creator<BondgranCreate>;
+}

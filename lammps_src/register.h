@@ -1,0 +1,12 @@
+/* bondgran: make the bondgran styles known to a LAMMPS instance (Debian's LAMMPS has no PLUGIN
+   package). Call before the first input line that uses them. */
+
+#ifndef LMP_BONDGRAN_REGISTER_H
+#define LMP_BONDGRAN_REGISTER_H
+
+extern "C" {
+// lmp is a LAMMPS_NS::LAMMPS *, e.g. the handle of the Python lammps object (lammps.lmp)
+void bondgran_register(void *lmp);
+}
+
+#endif
