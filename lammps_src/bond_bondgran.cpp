@@ -38,7 +38,7 @@ using namespace LAMMPS_NS;
 
 BondBondgran::BondBondgran(LAMMPS *lmp) :
     Bond(lmp), k(nullptr), tension(nullptr), compression(nullptr), strain_flag(nullptr),
-    ref_index(-1), validate_pending(1), bookkeeper(nullptr), contact(nullptr)
+    ref_index(-1), validate_pending(1), first_run(1), bookkeeper(nullptr), contact(nullptr)
 {
   writedata = 1;
 }
@@ -195,7 +195,9 @@ void BondBondgran::remove_bond(int i, tagint partner)
   num_bond[i]--;
 }
 
-/* Collective: check every bond once per run before it exerts a force. */
+/* Collective: check every bond once per run before it exerts a force. A bond beyond its limits
+   before the first run of this bond style means its reference positions belong to another
+   configuration (later runs may start from anywhere, e.g. after displace_atoms). */
 
 void BondBondgran::validate(double **ref)
 {
@@ -220,7 +222,8 @@ void BondBondgran::validate(double **ref)
           "bond_style bondgran: bond {}-{} has rest length {}: its atoms' reference positions are "
           "missing or equal. Read them with 'read_data FILE fix <ref-fix-ID> NULL <ref-fix-ID>' "
           "or create the bonds with bondgran/create", tag[i1], tag[i2], r0);
-    else if (stretch >= tension_limit(btype, r0) || -stretch >= compression_limit(btype, r0))
+    else if (first_run &&
+             (stretch >= tension_limit(btype, r0) || -stretch >= compression_limit(btype, r0)))
       problem = fmt::format(
           "bond_style bondgran: bond {}-{} starts with l - l0 = {} at step {}, beyond its break "
           "limits (+{} / -{}); the reference positions do not belong to this configuration or "
@@ -228,6 +231,7 @@ void BondBondgran::validate(double **ref)
           tension_limit(btype, r0), compression_limit(btype, r0));
   }
   BondgranUtil::error_all_if(lmp, !problem.empty(), problem);
+  first_run = 0;
 
   double longest_all;
   MPI_Allreduce(&longest, &longest_all, 1, MPI_DOUBLE, MPI_MAX, world);

@@ -40,6 +40,7 @@ class BondBondgran : public Bond {
 
   int ref_index;          // atom->darray index of the reference positions
   int validate_pending;   // validate every bond at the first force evaluation of a run
+  int first_run;          // no run of this bond style yet
   class FixBondgranBonds *bookkeeper;
   class Pair *contact;    // pair bondgran/contact whose force intact bonds cancel, or null
 

@@ -193,10 +193,10 @@ void BondgranCreate::command(int narg, char **arg)
   Special special(lmp);
   special.build();
 
+  const bigint natoms = group->count(igroup);    // collective
   if (comm->me == 0)
     utils::logmesg(lmp, "bondgran/create: {} bonds among {} atoms (gap <= {}, overlap <= {}); "
                         "bonded gaps from {:.6g} to {:.6g}, {} bonded pairs overlap; mean "
-                        "bonds per atom {:.4g}\n", atom->nbonds, group->count(igroup), d0, dp,
-                   gmin, gmax, noverlap_all,
-                   2.0 * atom->nbonds / MAX(1.0, (double) group->count(igroup)));
+                        "bonds per atom {:.4g}\n", atom->nbonds, natoms, d0, dp, gmin, gmax,
+                   noverlap_all, 2.0 * atom->nbonds / MAX(1.0, (double) natoms));
 }

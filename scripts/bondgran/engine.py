@@ -1,0 +1,92 @@
+"""LAMMPS with the bondgran styles, in-process or as the lmp_bondgran launcher.
+
+In-process: Debian's ``lammps`` Python module (only importable from /usr/bin/python3) plus
+``bondgran_register()`` from build/libbondgran.so, serially or under ``mpirun`` with mpi4py.
+Launcher: build/lmp_bondgran takes the same command line as ``lmp``.
+"""
+
+import ctypes
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+BUILD = Path(os.environ.get("BONDGRAN_BUILD", ROOT / "build"))
+LIBRARY = BUILD / "libbondgran.so"
+LAUNCHER = BUILD / "lmp_bondgran"
+INPUTS = ROOT / "inputs"
+
+
+class EngineMissing(RuntimeError):
+    """The styles are not built, or the lammps Python module is not importable."""
+
+
+def _require_build():
+    if not LIBRARY.exists() or not LAUNCHER.exists():
+        raise EngineMissing(
+            f"{LIBRARY} or {LAUNCHER} is missing: build with "
+            "'cmake -S . -B build && cmake --build build' (or run scripts/setup.sh)")
+
+
+def lammps_args(variables=None, log=None, screen=True):
+    """Command-line arguments in lmp syntax: -var name value ..., -log, -screen."""
+    args = ["-nocite", "-log", str(log) if log else "none"]
+    if not screen:
+        args += ["-screen", "none"]
+    for name, value in (variables or {}).items():
+        args += ["-var", name, str(value)]
+    return args
+
+
+def new_lammps(variables=None, log=None, screen=True, comm=None):
+    """A lammps object with the bondgran styles registered.
+
+    ``comm`` is an mpi4py communicator when running under mpirun; None runs on MPI_COMM_WORLD
+    (serially when started without mpirun).
+    """
+    _require_build()
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    try:
+        from lammps import lammps
+    except ImportError as exc:
+        raise EngineMissing(
+            f"the lammps Python module is not importable from {sys.executable}; "
+            "use /usr/bin/python3 (Debian's python3-lammps)") from exc
+    lmp = lammps(cmdargs=lammps_args(variables, log, screen), comm=comm)
+    ctypes.CDLL(str(LIBRARY)).bondgran_register(ctypes.c_void_p(lmp.lmp.value))
+    return lmp
+
+
+def mpirun_prefix(nprocs):
+    """mpirun -np N, with the root flags OpenMPI wants when running as root."""
+    mpirun = shutil.which("mpirun")
+    if mpirun is None:
+        raise EngineMissing("mpirun not found: install openmpi-bin (scripts/setup.sh)")
+    cmd = [mpirun]
+    if os.geteuid() == 0:
+        cmd.append("--allow-run-as-root")
+    return cmd + ["--oversubscribe", "-np", str(nprocs)]
+
+
+def run_input(script, variables=None, nprocs=1, log=None, cwd=None, check=True, timeout=None):
+    """Run an input script with lmp_bondgran under mpirun; returns the CompletedProcess.
+
+    With check=True a failed run raises RuntimeError carrying LAMMPS's own error message.
+    """
+    _require_build()
+    cmd = mpirun_prefix(nprocs) + [str(LAUNCHER), "-in", str(script)]
+    cmd += lammps_args(variables, log)
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
+    if check and proc.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}):\n"
+                           f"{error_message(proc.stdout + proc.stderr)}")
+    return proc
+
+
+def error_message(output):
+    """The ERROR lines LAMMPS printed, or the output's tail if there are none."""
+    lines = [line for line in output.splitlines() if "ERROR" in line]
+    return "\n".join(lines) if lines else "\n".join(output.splitlines()[-15:])
