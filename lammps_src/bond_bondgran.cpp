@@ -128,8 +128,15 @@ void BondBondgran::compute(int eflag, int vflag)
       if (newton_bond || i2 < nlocal || tag[i1] < tag[i2]) {
         const double mid[3] = {0.5 * (x[i1][0] + x[i2][0]), 0.5 * (x[i1][1] + x[i2][1]),
                                0.5 * (x[i1][2] + x[i2][2])};
-        bookkeeper->record_break(tag[i1], tag[i2], kind, mid, stretch,
-                                 BondgranLaw::energy(ka, stretch));
+        // the potential energy the break removes: the bond's, less the contact's that the
+        // pair keeps from now on (a compression break leaves the spheres overlapping)
+        double released = BondgranLaw::energy(ka, stretch);
+        const double radsum = radius[i1] + radius[i2];
+        if (contact && rsq < radsum * radsum) {
+          double fpair;
+          released -= contact->single(i1, i2, type[i1], type[i2], rsq, 1.0, 1.0, fpair);
+        }
+        bookkeeper->record_break(tag[i1], tag[i2], kind, mid, stretch, released);
       }
       continue;
     }
@@ -262,7 +269,7 @@ void BondBondgran::allocate()
 void BondBondgran::coeff(int narg, char **arg)
 {
   const int strain = (narg == 5 && strcmp(arg[2], "strain") == 0);
-  if (narg != 4 && !strain)
+  if ((narg != 4 && !strain) || (narg == 4 && strcmp(arg[2], "strain") == 0))
     error->all(FLERR, "bond_coeff for bondgran needs: type k tension compression, or: type k "
                       "strain tension-strain compression-strain (got {} arguments)", narg);
   if (!allocated) allocate();

@@ -270,7 +270,8 @@ void FixBondgranBonds::unpack_reverse_comm(int n, int *list, double *buf)
 }
 
 /* 1 = intact bonds, 2 = broken in tension, 3 = broken in compression,
-   4 = elastic energy held by the bonds when they broke, 5 = critical time step estimate */
+   4 = potential energy the breaks released (bond energy less the contact energy a compression
+   break leaves), 5 = critical time step estimate */
 
 double FixBondgranBonds::compute_vector(int n)
 {

@@ -50,7 +50,7 @@ class FixBondgranBonds : public Fix {
   char *ref_fix_id;
   int ref_index;
   double nbroken[2];        // cumulative breaks in tension, compression
-  double energy_broken;     // cumulative elastic energy the broken bonds held
+  double energy_broken;     // cumulative potential energy released by breaks
   double dt_safety;         // stop if dt > dt_safety * critical dt; <= 0 disables the check
   double dt_critical;       // last estimate, at setup
   std::vector<Break> pending;

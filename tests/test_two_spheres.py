@@ -72,14 +72,16 @@ def test_break_exactly_at_the_limit_and_not_before(kind, tmp_path, monkeypatch):
     f = forces(lmp)
     intact, tension, compression, energy = bookkeeping(lmp)
     assert (intact, tension, compression) == ((0, 1, 0) if kind == "tension" else (0, 0, 1))
-    assert energy == pytest.approx(0.5 * K * math.pi * R_EXACT**2 * LIMIT**2, rel=1e-12)
+    # released: the bond's energy, less the contact energy a compression break leaves
+    overlap = max(0.0, 2 * R_EXACT - at_limit)
+    assert energy == pytest.approx(0.5 * K * math.pi * R_EXACT**2 * (LIMIT**2 - overlap**2),
+                                   rel=1e-12)
     log = np.loadtxt("breaks.txt", ndmin=2)
     assert log.shape == (1, 9)
     assert list(log[0, 1:4]) == [1, 2, 1 if kind == "tension" else 2]
     if kind == "tension":
         assert np.all(f == 0.0)          # broken and apart: no force at all
     else:                                # overlap 3.0 - 2.93 mm: the pair is a contact now
-        overlap = 2 * R_EXACT - at_limit
         assert f[0, 0] == pytest.approx(-K * math.pi * R_EXACT**2 * overlap, rel=1e-12)
     lmp.close()
 

@@ -71,12 +71,14 @@ def mpirun_prefix(nprocs):
 
 
 def run_input(script, variables=None, nprocs=1, log=None, cwd=None, check=True, timeout=None):
-    """Run an input script with lmp_bondgran under mpirun; returns the CompletedProcess.
+    """Run an input script with lmp_bondgran (under mpirun if nprocs > 1).
 
-    With check=True a failed run raises RuntimeError carrying LAMMPS's own error message.
+    Returns the CompletedProcess; with check=True a failed run raises RuntimeError carrying
+    LAMMPS's own error message. One rank runs without mpirun (an MPI singleton): the same
+    program, but an error exit takes 0.3 s instead of mpirun's 2 s clean-up.
     """
     _require_build()
-    cmd = mpirun_prefix(nprocs) + [str(LAUNCHER), "-in", str(script)]
+    cmd = (mpirun_prefix(nprocs) if nprocs > 1 else []) + [str(LAUNCHER), "-in", str(script)]
     cmd += lammps_args(variables, log)
     env = dict(os.environ, OMP_NUM_THREADS="1")
     proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)

@@ -1,0 +1,189 @@
+"""Command line of bondgran: python3 -m bondgran COMMAND --help for each command."""
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+from . import scene as scn
+
+DESCRIPTION = """\
+bondgran: bonded-sphere DEM on Debian's LAMMPS.
+
+The reference scene is a 5 cm cube of ~3334 spheres (d = 2-10 mm, porosity 0.35) bonded where
+they touch, squeezed between two platens that accelerate toward its centre. 'run' makes the
+pack, the bonds, the literal scene (a = 0.001 m/s^2 for 100 steps of 1 ms: each platen moves
+5 um, nothing can break) and the crush scene (the same acceleration for 6 s: 18 mm each, the
+sample breaks up), then writes figures and summary.json.
+
+Run with /usr/bin/python3 (Debian's python3-lammps). In parallel: --np 2, or
+mpirun -np 2 /usr/bin/python3 -m bondgran ... (mpi4py)."""
+
+
+def _scene_args(parser):
+    parser.add_argument("--config", type=Path,
+                        help="scene parameters, TOML or JSON (a summary.json works too); "
+                             "see 'python3 -m bondgran params'")
+    parser.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE", default=[],
+                        help="override one parameter, e.g. --set crush.steps=800 (repeatable)")
+
+
+def _np_arg(parser):
+    parser.add_argument("--np", type=int, default=1, metavar="N",
+                        help="MPI ranks: re-runs this command under mpirun -np N (default 1)")
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(prog="python3 -m bondgran", description=DESCRIPTION,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    run = sub.add_parser("run", help="the reference scene end to end, with figures",
+                         description="Pack, bond, literal and crush scenes, figures, "
+                                     "summary.json, all in --out.")
+    _scene_args(run)
+    _np_arg(run)
+    run.add_argument("--out", type=Path, default=Path("results/reference"),
+                     help="output folder (default results/reference)")
+    run.add_argument("--pack", type=Path,
+                     help="use this pack instead of making one: a CSV id,x,y,z,r (m) or a data "
+                          "file in atom_style hybrid sphere bond")
+    run.add_argument("--scenes", nargs="+", choices=scn.SCENES, default=list(scn.SCENES),
+                     help="which compression scenes to run (default both)")
+
+    pack = sub.add_parser("pack", help="stage 1: a random polydisperse pack (inputs/pack.in)")
+    _scene_args(pack)
+    _np_arg(pack)
+    pack.add_argument("--out", type=Path, default=Path("results/pack"), help="output folder")
+
+    bond = sub.add_parser("bond", help="stage 2: bond a pack by the gap/overlap rule")
+    _scene_args(bond)
+    _np_arg(bond)
+    bond.add_argument("pack", type=Path, help="pack: CSV id,x,y,z,r or hybrid sphere bond data")
+    bond.add_argument("--out", type=Path, default=Path("results/bond"), help="output folder")
+
+    comp = sub.add_parser("compress", help="stage 3: squeeze a bonded pack between platens")
+    _scene_args(comp)
+    _np_arg(comp)
+    comp.add_argument("data", type=Path, help="bonded data file from the bond stage")
+    comp.add_argument("--scene", choices=scn.SCENES, default="literal")
+    comp.add_argument("--d0", type=float, required=True,
+                      help="the bond stage's d0 [m] (sets the ghost cut-off)")
+    comp.add_argument("--out", type=Path, default=Path("results/compress"), help="output folder")
+
+    imp = sub.add_parser("import", help="convert a CSV id,x,y,z,r (m) to a pack data file",
+                         description="Reads id,x,y,z,r rows (metres; header line required), "
+                                     "checks every row and writes a LAMMPS data file that "
+                                     "'bond' and 'run --pack' accept.")
+    imp.add_argument("csv", type=Path)
+    imp.add_argument("data", type=Path, help="output data file")
+    imp.add_argument("--density", type=float, default=1000.0, help="kg/m^3 (default 1000)")
+
+    sub.add_parser("params", help="list every scene parameter with its default and meaning")
+    return parser
+
+
+def _relaunch_under_mpirun(nprocs):
+    """Re-run this very command under mpirun -np N (without --np)."""
+    from .engine import mpirun_prefix
+    argv, skip = [], False
+    for arg in sys.argv[1:]:
+        if skip:
+            skip = False
+        elif arg == "--np":
+            skip = True
+        elif not arg.startswith("--np="):
+            argv.append(arg)
+    command = mpirun_prefix(nprocs) + [sys.executable, "-m", "bondgran"] + argv
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(filter(None, [
+        str(Path(__file__).resolve().parents[1]), os.environ.get("PYTHONPATH")])))
+    os.execvpe(command[0], command, env)
+
+
+def _pack_data(runner, args, out):
+    """The pack data file to bond: made by stage 1, imported from a CSV, or given."""
+    from . import packio, stages
+    source = getattr(args, "pack", None)
+    if source is None:
+        return out / "pack" / "pack.data", stages.run_pack(runner, args.params, out / "pack")
+    (out / "pack").mkdir(parents=True, exist_ok=True)
+    if source.suffix.lower() == ".csv":
+        data = out / "pack" / "pack.data"
+        if runner.root:
+            ids, x, r = packio.read_sphere_csv(source)
+            packio.write_pack_data(data, ids, x, r, args.params["pack"]["density"], source)
+        runner.barrier()
+        source = data
+    x, r = stages.pack_spheres(runner, source)
+    summary = {"spheres": len(r), "source": str(source),
+               "porosity_in_cube": None, "diameter_min": 2 * r.min(),
+               "diameter_max": 2 * r.max()}
+    if runner.root:
+        stages.write_spheres(out / "pack" / "spheres.csv", x, r)
+    return source, summary
+
+
+def cmd_run(args):
+    from . import report, stages
+    runner = stages.Runner()
+    out = args.out
+    pack_data, pack_summary = _pack_data(runner, args, out)
+    bond_summary = stages.run_bond(runner, args.params, pack_data, out / "bond")
+    data = out / "bond" / "bonded.data"
+    for scene in args.scenes:
+        stages.run_compress(runner, args.params, scene, data, bond_summary["d0"], out / scene)
+    if runner.root:
+        summary = report.make(out, args.params, pack_summary, bond_summary, args.scenes)
+        for name, s in summary["scenes"].items():
+            runner.say(f"{name}: bonds {s['bonds_initial']} -> {s['bonds_final']}, first break "
+                       f"at step {s['first_break_step']}, F1/F2 max {s['F_top_max']:.3g} / "
+                       f"{s['F_bottom_max']:.3g} N, {s['wall_time_s']:.1f} s")
+        runner.say(f"figures and summary.json in {out}")
+
+
+def cmd_pack(args):
+    from . import stages
+    stages.run_pack(stages.Runner(), args.params, args.out)
+
+
+def cmd_bond(args):
+    from . import stages
+    runner = stages.Runner()
+    data, _ = _pack_data(runner, args, args.out)
+    stages.run_bond(runner, args.params, data, args.out)
+
+
+def cmd_compress(args):
+    from . import stages
+    stages.run_compress(stages.Runner(), args.params, args.scene, args.data, args.d0, args.out)
+
+
+def cmd_import(args):
+    from . import packio
+    ids, x, r = packio.read_sphere_csv(args.csv)
+    packio.write_pack_data(args.data, ids, x, r, args.density, args.csv)
+    print(f"{len(ids)} spheres from {args.csv} -> {args.data}")
+
+
+def cmd_params(_args):
+    for section, keys in scn.PARAMETERS.items():
+        print(f"[{section}]")
+        for key, (default, _kind, meaning) in keys.items():
+            print(f"  {key:13s} = {default!s:12s} # {meaning}")
+
+
+COMMANDS = {"run": cmd_run, "pack": cmd_pack, "bond": cmd_bond, "compress": cmd_compress,
+            "import": cmd_import, "params": cmd_params}
+
+
+def main(argv=None):
+    from .packio import PackFormatError
+    args = build_parser().parse_args(argv)
+    try:
+        if hasattr(args, "config"):
+            args.params = scn.load(args.config, args.set)
+        if getattr(args, "np", 1) > 1:
+            _relaunch_under_mpirun(args.np)
+        COMMANDS[args.command](args)
+    except (scn.SceneError, PackFormatError) as exc:
+        sys.exit(f"bondgran: error: {exc}")

@@ -1,0 +1,142 @@
+"""Figures (PNG) of packs and compress runs."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt                     # noqa: E402
+from matplotlib.collections import PatchCollection  # noqa: E402
+from matplotlib.patches import Circle               # noqa: E402
+import numpy as np                                  # noqa: E402
+
+from . import analysis                              # noqa: E402
+
+MM = 1e3
+
+
+def particle_colours(natoms, seed=7):
+    """A random colour per particle, the same in every snapshot."""
+    return np.random.default_rng(seed).uniform(0.15, 0.95, size=(natoms, 3))
+
+
+def _draw_pack(ax, positions, radii, colours, z_platens=None):
+    """Orthographic side view along +y: spheres drawn back to front, farther ones darker."""
+    y = positions[:, 1]
+    order = np.argsort(-y)
+    depth = (y - y.min()) / max(np.ptp(y), 1e-300)
+    shade = (0.55 + 0.45 * (1.0 - depth))[:, None]
+    x0 = np.median(positions[:, 0])
+    patches = [Circle(((positions[i, 0] - x0) * MM, positions[i, 2] * MM), radii[i] * MM)
+               for i in order]
+    collection = PatchCollection(patches, facecolor=(colours * shade)[order], edgecolor="none")
+    ax.add_collection(collection)
+    if z_platens is not None:
+        for z in z_platens:
+            ax.axhline(z * MM, color="k", lw=2.0)
+    ax.set_aspect("equal")
+    ax.set_xlim(-45, 45)
+    ax.set_ylim(-5, 55)
+    ax.set_xlabel("x - median x [mm]")
+    ax.set_ylabel("z [mm]")
+
+
+def snapshots(run, title, path):
+    """2x2 snapshots at the four dump steps, with the platens as black lines."""
+    frames = analysis.snapshots(run)
+    radii = analysis.read_radii(run)
+    table = analysis.read_steps(run)
+    colours = particle_colours(len(radii))
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7.5), constrained_layout=True)
+    for ax, (step, positions) in zip(axes.flat, frames):
+        row = np.searchsorted(table["step"], step)
+        _draw_pack(ax, positions, radii, colours, (table["z_bottom"][row], table["z_top"][row]))
+        ax.set_title(f"step {step}: {int(table['bonds'][row])} bonds")
+    fig.suptitle(title)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def bonds_vs_step(runs, path):
+    """Intact bonds and breaks by kind against step, one panel per run."""
+    fig, axes = plt.subplots(1, len(runs), figsize=(5.5 * len(runs), 4), constrained_layout=True,
+                             squeeze=False)
+    for ax, (label, run) in zip(axes[0], runs):
+        table = analysis.read_steps(run)
+        ax.plot(table["step"], table["bonds"], "k-", label="intact bonds")
+        ax.plot(table["step"], table["broken_tension"], "C3-", label="broken in tension")
+        ax.plot(table["step"], table["broken_compression"], "C0-", label="broken in compression")
+        ax.set_xlabel("step")
+        ax.set_ylabel("bonds")
+        ax.set_ylim(bottom=0)
+        ax.set_title(label)
+        ax.legend()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def forces_vs_step(runs, path):
+    """Force of the pack on the top (F1) and bottom (F2) platen against step."""
+    fig, axes = plt.subplots(1, len(runs), figsize=(5.5 * len(runs), 4), constrained_layout=True,
+                             squeeze=False)
+    for ax, (label, run) in zip(axes[0], runs):
+        table = analysis.read_steps(run)
+        ax.plot(table["step"], table["F_top"], "C1-", label="F1, top platen")
+        ax.plot(table["step"], table["F_bottom"], "C2--", label="F2, bottom platen")
+        ax.set_xlabel("step")
+        ax.set_ylabel("force [N]")
+        ax.set_title(label)
+        ax.legend()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def diameter_histogram(diameters, pack, path):
+    """Number histogram of the diameters with the power law n(d) ~ d^-q it samples."""
+    a, b, q = pack["dmin"], pack["dmax"], pack["q"]
+    edges = np.linspace(a, b, 33)
+    fig, ax = plt.subplots(figsize=(6, 4), constrained_layout=True)
+    counts, _, _ = ax.hist(diameters * MM, bins=edges * MM, color="0.7", label="pack")
+    d = np.linspace(a, b, 200)
+    norm = (a ** (1 - q) - b ** (1 - q)) / (q - 1)
+    density = d ** -q / norm * len(diameters) * (edges[1] - edges[0])
+    ax.plot(d * MM, density, "C3-", label=f"n(d) ~ d^-{q}")
+    ax.set_yscale("log")
+    ax.set_xlabel("diameter [mm]")
+    ax.set_ylabel("spheres per bin")
+    ax.set_title(f"{len(diameters)} spheres, mean d^3 = {np.mean((diameters * MM) ** 3):.1f} mm^3")
+    ax.legend()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def bonds_vs_d0(curve, d0, nbonds, target, path):
+    """Bond count of the pack against the gap tolerance d0."""
+    fig, ax = plt.subplots(figsize=(6, 4), constrained_layout=True)
+    ax.plot(np.array(curve["d0"]) * MM, curve["bonds"], "k.-")
+    ax.axhline(target, color="C0", ls=":", label=f"target {target}")
+    ax.plot([d0 * MM], [nbonds], "C3o", label=f"d0 = {d0 * MM:.3g} mm: {nbonds} bonds")
+    ax.set_xlabel("d0, largest bonded gap [mm]")
+    ax.set_ylabel("bonds")
+    ax.legend()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def energy_ledger(runs, path):
+    """Energy terms and the balance against step."""
+    fig, axes = plt.subplots(1, len(runs), figsize=(5.5 * len(runs), 4), constrained_layout=True,
+                             squeeze=False)
+    for ax, (label, run) in zip(axes[0], runs):
+        table = analysis.read_steps(run)
+        total, drift = analysis.energy_ledger(table)
+        for name, colour in (("kinetic", "C0"), ("potential", "C1"), ("platen_work", "C2"),
+                             ("broken_energy", "C3")):
+            ax.plot(table["step"], table[name], color=colour, label=name.replace("_", " "))
+        ax.plot(table["step"], total - total[0], "k--",
+                label=f"balance - initial (max {drift:.1e} of the work)")
+        ax.set_xlabel("step")
+        ax.set_ylabel("energy [J]")
+        ax.set_title(label)
+        ax.legend(fontsize=8)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+

@@ -1,0 +1,185 @@
+"""Scene parameters: defaults of the reference scene, loading from TOML/JSON, validation.
+
+Every value is SI. A scene file holds any of the sections below; unknown sections or keys,
+non-numbers, wrong signs and break limits that would break bonds at t = 0 are refused with a
+message naming the key. The validated parameters are written into every result's JSON, so a
+result can be re-run with ``--config that.json``.
+"""
+
+import json
+import math
+import tomllib
+from copy import deepcopy
+from pathlib import Path
+
+# name: (default, kind, meaning). kind: "int+" > 0, "int" any integer, "+" > 0, "0+" >= 0,
+# "auto/0+" the string "auto" or >= 0, "bool"
+PARAMETERS = {
+    "pack": {
+        "N": (3334, "int+", "number of spheres"),
+        "seed": (20261213, "int+", "random seed of the insertion points"),
+        "side": (0.05, "+", "cube side [m]"),
+        "dmin": (0.002, "+", "smallest diameter [m]"),
+        "dmax": (0.01, "+", "largest diameter [m]"),
+        "q": (3.65, "+", "exponent of the number distribution n(d) ~ d^-q"),
+        "density": (1000.0, "+", "sphere density [kg/m^3]"),
+        "gamma": (1e-4, "0+", "viscous damping while packing [N s/m]"),
+        "dt": (0.005, "+", "time step while packing [s]"),
+        "t_squeeze": (15.0, "+", "time the walls take to reach the cube [s]"),
+        "t_relax": (120.0, "0+", "time the pack relaxes between held walls [s]"),
+    },
+    "bond": {
+        "d0": ("auto", "auto/0+", "largest bonded surface gap [m]; auto: from target_bonds"),
+        "target_bonds": (10350, "int+", "bond count that d0 = auto aims at"),
+        "dp": (1e-4, "0+", "largest allowed overlap [m]; deeper stops the set-up"),
+    },
+    "material": {
+        "k": (1000.0, "+", "bond stiffness [N/m^3]"),
+        "kc": (1000.0, "+", "contact stiffness [N/m^3]"),
+        "kw": (1000.0, "+", "platen stiffness [N/m^3]"),
+        "tension": (1e-3, "+", "bond break limit on l - l0 [m]"),
+        "compression": (1e-3, "+", "bond break limit on l0 - l [m]"),
+    },
+    "literal": {
+        "accel": (0.001, "0+", "platen acceleration toward the centre [m/s^2]"),
+        "dt": (1e-3, "+", "time step [s]"),
+        "steps": (100, "int+", "number of steps"),
+    },
+    "crush": {
+        "accel": (0.001, "0+", "platen acceleration toward the centre [m/s^2]"),
+        "dt": (5e-3, "+", "time step [s]"),
+        "steps": (1200, "int+", "number of steps"),
+    },
+    "run": {
+        "skin": (5e-4, "+", "neighbour skin [m]"),
+        "dt_safety": (0.5, "+", "largest allowed dt as a fraction of the critical time step"),
+    },
+}
+
+SCENES = ("literal", "crush")
+
+
+class SceneError(ValueError):
+    """A scene parameter is unknown, malformed or unphysical."""
+
+
+def defaults():
+    return {sec: {key: spec[0] for key, spec in keys.items()} for sec, keys in PARAMETERS.items()}
+
+
+def _coerce(section, key, value):
+    kind = PARAMETERS[section][key][1]
+    where = f"{section}.{key}"
+    if kind == "auto/0+" and value == "auto":
+        return value
+    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+        raise SceneError(f"{where} = {value!r}: expected a number")
+    try:
+        number = float(value)
+    except ValueError:
+        raise SceneError(f"{where} = {value!r}: expected a number"
+                         + (" or 'auto'" if kind == "auto/0+" else "")) from None
+    if not math.isfinite(number):
+        raise SceneError(f"{where} = {value!r}: must be finite")
+    if kind.startswith("int"):
+        if number != int(number):
+            raise SceneError(f"{where} = {value!r}: expected an integer")
+        number = int(number)
+    if kind.endswith("+") and not kind.endswith("0+") and number <= 0:
+        raise SceneError(f"{where} = {value!r}: must be > 0")
+    if kind.endswith("0+") and number < 0:
+        raise SceneError(f"{where} = {value!r}: must be >= 0")
+    return number
+
+
+def merge(params, overrides):
+    """overrides: {section: {key: value}}; returns a new, validated parameter set."""
+    out = deepcopy(params)
+    for section, keys in overrides.items():
+        if section not in PARAMETERS:
+            raise SceneError(f"unknown section [{section}]; known: {', '.join(PARAMETERS)}")
+        if not isinstance(keys, dict):
+            raise SceneError(f"[{section}] must be a table of key = value")
+        for key, value in keys.items():
+            if key not in PARAMETERS[section]:
+                raise SceneError(f"unknown key {section}.{key}; known in [{section}]: "
+                                 f"{', '.join(PARAMETERS[section])}")
+            out[section][key] = _coerce(section, key, value)
+    validate(out)
+    return out
+
+
+def parse_set(items):
+    """--set section.key=value items -> overrides dict (values are validated by merge)."""
+    overrides = {}
+    for item in items or []:
+        name, sep, value = item.partition("=")
+        section, dot, key = name.strip().partition(".")
+        if not sep or not dot:
+            raise SceneError(f"--set {item!r}: expected section.key=value, e.g. crush.steps=800")
+        overrides.setdefault(section, {})[key] = value.strip()
+    return overrides
+
+
+def load(path=None, sets=None):
+    """Defaults, then the scene file (TOML or JSON; a result JSON's "parameters" also works),
+    then --set overrides."""
+    params = defaults()
+    if path is not None:
+        path = Path(path)
+        text = path.read_text()
+        try:
+            data = tomllib.loads(text) if path.suffix == ".toml" else json.loads(text)
+        except (tomllib.TOMLDecodeError, json.JSONDecodeError) as exc:
+            raise SceneError(f"{path}: not valid {path.suffix[1:].upper()}: {exc}") from None
+        data = data.get("parameters", data)
+        params = merge(params, data)
+    return merge(params, parse_set(sets))
+
+
+def validate(p):
+    """Cross-parameter checks (single values are checked when they are read)."""
+    pk = p["pack"]
+    if pk["dmin"] >= pk["dmax"]:
+        raise SceneError(f"pack.dmin = {pk['dmin']} must be below pack.dmax = {pk['dmax']}")
+    if pk["dmax"] >= pk["side"] / 2:
+        raise SceneError(f"pack.dmax = {pk['dmax']} must be well below half the cube side "
+                         f"{pk['side']}")
+    if pk["q"] == 1.0:
+        raise SceneError("pack.q = 1 is not supported (the quantile function needs q != 1)")
+    # Limits that break bonds at t = 0: rest lengths are the initial centre distances, so every
+    # bond starts at l - l0 = 0 and any positive limit holds at t = 0 (limits are checked > 0
+    # above; the C++ style refuses bonds that start beyond their limits, e.g. with a rest length
+    # from another configuration).
+    for scene in SCENES:
+        sc = p[scene]
+        travel = 0.5 * sc["accel"] * (sc["steps"] * sc["dt"]) ** 2
+        if 2 * travel >= pk["side"]:
+            raise SceneError(f"{scene}: the platens would meet: each travels {travel:.4g} m "
+                             f"in {sc['steps'] * sc['dt']:.4g} s, the cube is {pk['side']} m")
+
+
+def mean_d3(pack):
+    """Mean d^3 of the power-law number distribution n(d) ~ d^-q on [dmin, dmax]."""
+    a, b, q = pack["dmin"], pack["dmax"], pack["q"]
+
+    def moment(n):
+        e = n + 1 - q
+        return (b**e - a**e) / e if e != 0 else math.log(b / a)
+
+    return moment(3) / moment(0)
+
+
+def expected_porosity(pack):
+    return 1.0 - pack["N"] * math.pi / 6.0 * mean_d3(pack) / pack["side"] ** 3
+
+
+def platen_travel(scene):
+    """Distance each platen moves, and its final speed, for a scene dict (accel, dt, steps)."""
+    t = scene["steps"] * scene["dt"]
+    return 0.5 * scene["accel"] * t * t, scene["accel"] * t
+
+
+def dump_steps(steps):
+    """Snapshot steps: 10 %, 50 %, 75 % and 100 % of the run (10/50/75/100 for 100 steps)."""
+    return [max(1, round(steps * f)) for f in (0.1, 0.5, 0.75, 1.0)]

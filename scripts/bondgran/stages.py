@@ -1,0 +1,228 @@
+"""The three stages of a scene run through the lammps Python module: pack, bond, compress.
+
+Serially, or under ``mpirun -np N /usr/bin/python3 -m bondgran ...``: then every rank runs
+LAMMPS on the shared communicator and rank 0 alone writes JSON, CSV and figures.
+"""
+
+import json
+import math
+import time
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from . import scene as scn
+from .engine import INPUTS, new_lammps
+
+
+class Runner:
+    """LAMMPS runs on all ranks of one communicator, reporting on rank 0."""
+
+    def __init__(self, screen=True):
+        try:
+            from mpi4py import MPI
+            self.comm = MPI.COMM_WORLD
+        except ImportError:          # serial use without mpi4py
+            self.comm = None
+        self.rank = self.comm.Get_rank() if self.comm else 0
+        self.size = self.comm.Get_size() if self.comm else 1
+        self.screen = screen
+        self.t0 = time.perf_counter()
+
+    @property
+    def root(self):
+        return self.rank == 0
+
+    def say(self, message):
+        if self.root:
+            print(f"[bondgran {time.perf_counter() - self.t0:7.1f} s] {message}", flush=True)
+
+    def barrier(self):
+        if self.comm:
+            self.comm.Barrier()
+
+    def bcast(self, value):
+        return self.comm.bcast(value, root=0) if self.comm else value
+
+    def lammps(self, variables, log=None):
+        return new_lammps(variables, log=log, screen=self.screen, comm=self.comm)
+
+    def script(self, name, variables, log):
+        """Run inputs/<name> with -var values; returns (lammps object still open, wall time)."""
+        start = time.perf_counter()
+        lmp = self.lammps(variables, log)
+        lmp.file(str(INPUTS / name))
+        return lmp, time.perf_counter() - start
+
+
+def gather_spheres(lmp):
+    """Positions (N,3) and radii (N,) of all atoms, ordered by atom ID, on every rank."""
+    n = int(lmp.get_natoms())
+    x = np.ctypeslib.as_array(lmp.gather_atoms("x", 1, 3), shape=(n * 3,)).reshape(n, 3).copy()
+    r = np.ctypeslib.as_array(lmp.gather_atoms("radius", 1, 1), shape=(n,)).copy()
+    return x, r
+
+
+def porosity_in_cube(x, r, side):
+    """1 - (sphere volume inside [0, side]^3) / side^3; caps cut by one face are subtracted."""
+    volume = 4.0 / 3.0 * math.pi * r**3
+    for axis in range(3):
+        for depth in (r - x[:, axis], x[:, axis] + r - side):   # cap height outside each face
+            h = np.clip(depth, 0.0, 2 * r)
+            volume -= math.pi * h**2 * (3 * r - h) / 3.0
+    return 1.0 - volume.sum() / side**3
+
+
+def write_spheres(path, x, r):
+    """id,x,y,z,r of every sphere (the CSV format 'bondgran import' reads)."""
+    np.savetxt(path, np.column_stack([np.arange(1, len(r) + 1), x, r]), delimiter=",",
+               header="id,x,y,z,r", comments="", fmt=["%d"] + ["%.17g"] * 4)
+
+
+def write_json(path, data):
+    Path(path).write_text(json.dumps(data, indent=2, sort_keys=False) + "\n")
+
+
+def run_pack(runner, params, out):
+    """Stage 1: pack.in -> out/pack.data; returns its summary (also out/pack.json)."""
+    pk = params["pack"]
+    out.mkdir(parents=True, exist_ok=True)
+    runner.say(f"pack: {pk['N']} spheres, d in [{pk['dmin']}, {pk['dmax']}] m, "
+               f"n(d) ~ d^-{pk['q']}, squeeze {pk['t_squeeze']} s + relax {pk['t_relax']} s")
+    variables = {"N": pk["N"], "seed": pk["seed"], "side": pk["side"], "dmin": pk["dmin"],
+                 "dmax": pk["dmax"], "q": pk["q"], "rho": pk["density"],
+                 "k": params["material"]["kc"], "gamma": pk["gamma"], "dt": pk["dt"],
+                 "t_squeeze": pk["t_squeeze"], "t_relax": pk["t_relax"],
+                 "out": out / "pack.data"}
+    lmp, wall = runner.script("pack.in", variables, out / "pack.log")
+    x, r = gather_spheres(lmp)
+    lmp.close()
+    summary = {
+        "spheres": len(r),
+        "porosity_in_cube": porosity_in_cube(x, r, pk["side"]),
+        "porosity_expected": scn.expected_porosity(pk),
+        "diameter_min": 2 * r.min(), "diameter_max": 2 * r.max(),
+        "diameter_mean": 2 * r.mean(), "mean_d3": float(np.mean((2 * r) ** 3)),
+        "mean_d3_expected": scn.mean_d3(pk),
+        "wall_time_s": wall, "ranks": runner.size,
+    }
+    if runner.root:
+        write_json(out / "pack.json", summary)
+        write_spheres(out / "spheres.csv", x, r)
+    runner.say(f"pack: {summary['spheres']} spheres, porosity in the cube "
+               f"{summary['porosity_in_cube']:.4f} (expected {summary['porosity_expected']:.4f})"
+               f" in {wall:.1f} s")
+    return summary
+
+
+def pack_spheres(runner, data):
+    """Positions and radii of a pack data file, read by LAMMPS itself."""
+    lmp = runner.lammps({})
+    lmp.commands_string(f"""
+        units si
+        atom_style hybrid sphere bond
+        atom_modify map array
+        read_data {data}
+        """)
+    x, r = gather_spheres(lmp)
+    lmp.close()
+    return x, r
+
+
+def gap_curve(x, r, gap_max):
+    """Sorted surface gaps r_ij - r_i - r_j of all pairs with gap <= gap_max
+    (neighbour search by MDAnalysis, O(N))."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        from MDAnalysis.lib.distances import self_capped_distance
+    pairs, dist = self_capped_distance(np.asarray(x, dtype=np.float64),
+                                       max_cutoff=2 * r.max() + gap_max, box=None)
+    gap = dist - r[pairs[:, 0]] - r[pairs[:, 1]]
+    return np.sort(gap[gap <= gap_max])
+
+
+def choose_d0(gaps, target, dp):
+    """d0, to 2 significant digits, whose bond count (gap in [-dp, d0]) is nearest the target."""
+    if gaps.size and gaps[0] < -dp:
+        return None                 # the bond stage will stop with the offending pair
+    if target > gaps.size:
+        return float(gaps[-1]) if gaps.size else 0.0
+    exact = 0.5 * (gaps[target - 1] + gaps[min(target, gaps.size - 1)])
+    if exact <= 0:
+        return 0.0
+    scale = 10.0 ** (math.floor(math.log10(exact)) - 1)
+    candidates = [scale * math.floor(exact / scale), scale * math.ceil(exact / scale)]
+    counts = [int(np.searchsorted(gaps, c, side="right")) for c in candidates]
+    return min(zip(candidates, counts), key=lambda cc: abs(cc[1] - target))[0]
+
+
+def run_bond(runner, params, pack_data, out):
+    """Stage 2: bond.in -> out/bonded.data; returns its summary (also out/bond.json)."""
+    bd = params["bond"]
+    out.mkdir(parents=True, exist_ok=True)
+    x, r = pack_spheres(runner, pack_data)
+    gaps = gap_curve(x, r, gap_max=max(1e-3, 0 if bd["d0"] == "auto" else bd["d0"]))
+    d0 = bd["d0"]
+    if d0 == "auto":
+        d0 = choose_d0(gaps, bd["target_bonds"], bd["dp"])
+        d0 = d0 if d0 is not None else 0.0
+        runner.say(f"bond: d0 = {d0:.3g} m gives the bond count nearest {bd['target_bonds']}")
+    runner.say(f"bond: every pair with gap <= {d0:.3g} m or overlap <= {bd['dp']:.3g} m")
+    variables = {"pack": pack_data, "d0": d0, "dp": bd["dp"], "out": out / "bonded.data"}
+    lmp, wall = runner.script("bond.in", variables, out / "bond.log")
+    nbonds = int(lmp.get_thermo("bonds"))
+    lmp.close()
+    grid = np.array(sorted({*np.round(np.linspace(0, 1e-3, 41), 12), d0}))
+    summary = {
+        "d0": d0, "dp": bd["dp"], "bonds": nbonds,
+        "mean_bonds_per_sphere": 2.0 * nbonds / len(r),
+        "max_overlap": float(max(0.0, -gaps[0])) if gaps.size else 0.0,
+        "contacts_overlapping": int(np.sum(gaps < 0)),
+        "bonds_vs_d0": {"d0": grid.tolist(),
+                        "bonds": [int(np.sum((gaps <= g) & (gaps >= -bd["dp"]))) for g in grid]},
+        "wall_time_s": wall, "ranks": runner.size,
+    }
+    if runner.root:
+        write_json(out / "bond.json", summary)
+    runner.say(f"bond: {nbonds} bonds ({summary['mean_bonds_per_sphere']:.2f} per sphere) "
+               f"in {wall:.1f} s")
+    return summary
+
+
+def compress_variables(params, scene, data, out, d0, newton="on"):
+    """The -var values of compress.in for one scene; d0 is the bond stage's gap."""
+    sc, mat = params[scene], params["material"]
+    d1, d2, d3, d4 = scn.dump_steps(sc["steps"])
+    # the ghost shell must hold the partner of any bond not broken yet: the longest rest
+    # length is at most dmax + d0 (the C++ style checks it as well)
+    ghost = params["pack"]["dmax"] + d0 + mat["tension"] + 2 * params["run"]["skin"]
+    return {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"], "kw": mat["kw"],
+            "tension": mat["tension"], "compression": mat["compression"],
+            "accel": sc["accel"], "dt": sc["dt"], "steps": sc["steps"],
+            "dump1": d1, "dump2": d2, "dump3": d3, "dump4": d4,
+            "thermo": max(1, sc["steps"] // 20), "skin": params["run"]["skin"],
+            "ghost": f"{ghost:.6g}", "dt_safety": params["run"]["dt_safety"], "newton": newton}
+
+
+def run_compress(runner, params, scene, data, d0, out):
+    """Stage 3: compress.in for one scene -> out/ (steps.dat, breaks.txt, dumps, run.json)."""
+    sc = params[scene]
+    out.mkdir(parents=True, exist_ok=True)
+    travel, speed = scn.platen_travel(sc)
+    runner.say(f"{scene}: {sc['steps']} steps of {sc['dt']} s, platens accelerate at "
+               f"{sc['accel']} m/s^2 -> {travel * 1e3:.4g} mm each, final speed {speed:.3g} m/s")
+    lmp, wall = runner.script("compress.in", compress_variables(params, scene, data, out, d0),
+                              out / "compress.log")
+    box = lmp.extract_box()
+    x, r = gather_spheres(lmp)
+    lmp.close()
+    if runner.root:
+        write_spheres(out / "spheres.csv", x, r)
+    info = {"scene": scene, "wall_time_s": wall, "ranks": runner.size,
+            "box_lo": list(box[0]), "box_hi": list(box[1]),
+            "platen_travel_m": travel, "platen_final_speed": speed}
+    if runner.root:
+        write_json(out / "run.json", info)
+    runner.say(f"{scene}: done in {wall:.1f} s on {runner.size} rank(s)")
+    return info
