@@ -143,12 +143,12 @@ def gap_curve(x, r, gap_max):
 
 
 def choose_d0(gaps, target, dp):
-    """d0, to 2 significant digits, whose bond count (gap in [-dp, d0]) is nearest the target."""
-    if gaps.size and gaps[0] < -dp:
-        return None                 # the bond stage will stop with the offending pair
-    if target > gaps.size:
-        return float(gaps[-1]) if gaps.size else 0.0
-    exact = 0.5 * (gaps[target - 1] + gaps[min(target, gaps.size - 1)])
+    """d0, to 2 significant digits, whose bond count (gap in [-dp, d0]) is nearest the target.
+    Deeper overlaps are left to the bond stage, which stops with the offending pair."""
+    gaps = gaps[gaps >= -dp]
+    if target >= gaps.size:
+        return float(max(gaps[-1], 0.0)) if gaps.size else 0.0
+    exact = 0.5 * (gaps[target - 1] + gaps[target])
     if exact <= 0:
         return 0.0
     scale = 10.0 ** (math.floor(math.log10(exact)) - 1)
@@ -166,7 +166,6 @@ def run_bond(runner, params, pack_data, out):
     d0 = bd["d0"]
     if d0 == "auto":
         d0 = choose_d0(gaps, bd["target_bonds"], bd["dp"])
-        d0 = d0 if d0 is not None else 0.0
         runner.say(f"bond: d0 = {d0:.3g} m gives the bond count nearest {bd['target_bonds']}")
     runner.say(f"bond: every pair with gap <= {d0:.3g} m or overlap <= {bd['dp']:.3g} m")
     variables = {"pack": pack_data, "d0": d0, "dp": bd["dp"], "out": out / "bonded.data"}

@@ -1,0 +1,149 @@
+"""A small version of the reference scene (417 spheres, tests/small_scene.toml) end to end,
+run as a user would: ./bondgran run."""
+
+import json
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from bondgran import analysis, packio, scene
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = Path(__file__).parent / "small_scene.toml"
+PARAMS = scene.load(CONFIG)
+
+
+def bondgran(*args, check=True):
+    proc = subprocess.run([str(ROOT / "bondgran"), *map(str, args)], capture_output=True,
+                          text=True, timeout=600)
+    if check and proc.returncode != 0:
+        raise AssertionError(proc.stdout[-3000:] + proc.stderr[-3000:])
+    return proc
+
+
+@pytest.fixture(scope="module")
+def one_rank(tmp_path_factory):
+    out = tmp_path_factory.mktemp("small") / "np1"
+    bondgran("run", "--config", CONFIG, "--out", out)
+    return out
+
+
+@pytest.fixture(scope="module")
+def two_ranks(one_rank):
+    """The same pack, bonded and compressed on 2 ranks (packing itself is chaotic, so its
+    result depends on the decomposition; every later stage must not)."""
+    out = one_rank.parent / "np2"
+    bondgran("run", "--np", 2, "--config", CONFIG, "--pack", one_rank / "pack" / "pack.data",
+             "--out", out)
+    return out
+
+
+def summary(out):
+    return json.loads((out / "summary.json").read_text())
+
+
+def test_pack_count_porosity_and_sizes(one_rank):
+    pack = summary(one_rank)["pack"]
+    assert pack["spheres"] == 417
+    assert pack["porosity_in_cube"] == pytest.approx(0.35, abs=0.01)
+    assert 2e-3 <= pack["diameter_min"] and pack["diameter_max"] <= 1e-2
+    assert pack["mean_d3"] == pytest.approx(pack["mean_d3_expected"], rel=0.02)
+
+
+def test_bond_rule_exactly(one_rank):
+    """Every bond satisfies -dp <= gap <= d0 and no such pair is missing (brute force check)."""
+    s = summary(one_rank)["bond"]
+    spheres = np.loadtxt(one_rank / "pack" / "spheres.csv", delimiter=",", skiprows=1)
+    x, r = spheres[:, 1:4], spheres[:, 4]
+    gap = np.linalg.norm(x[:, None, :] - x[None, :, :], axis=-1) - r[:, None] - r[None, :]
+    i, j = np.triu_indices(len(r), k=1)
+    gap = gap[i, j]
+    rule = (gap <= s["d0"]) & (gap >= -s["dp"])
+    # no pair sits so close to a limit that the brute-force round-off could decide it
+    assert np.min(np.abs(gap - s["d0"])) > 1e-12
+    expected = {(a + 1, b + 1) for a, b in zip(i[rule], j[rule])}
+    first = min(analysis.read_bond_frames(one_rank / "literal").items())[1]
+    created = {tuple(sorted(pair)) for pair in first.tolist()}
+    assert created == expected
+    assert s["bonds"] == len(expected)
+
+
+def test_overlap_deeper_than_dp_stops_the_bond_stage(one_rank, tmp_path):
+    s = summary(one_rank)["bond"]
+    proc = bondgran("bond", one_rank / "pack" / "pack.data", "--config", CONFIG,
+                    "--set", f"bond.dp={s['max_overlap'] / 2}", "--out", tmp_path, check=False)
+    assert proc.returncode != 0
+    assert "overlap by" in proc.stdout and "more than dp" in proc.stdout
+
+
+@pytest.mark.parametrize("scene_name", ["literal", "crush"])
+def test_platen_forces_and_bond_counts(one_rank, scene_name):
+    table = analysis.read_steps(one_rank / scene_name)
+    assert np.all(table["F_top"] >= 0) and np.all(table["F_bottom"] >= 0)
+    assert table["F_top"][-1] > 0 and table["F_bottom"][-1] > 0
+    assert np.all(np.diff(table["bonds"]) <= 0)
+    assert np.all(table["bonds"] + table["broken_tension"] + table["broken_compression"]
+                  == table["bonds"][0])
+
+
+def test_crush_platen_forces_are_symmetric(one_rank):
+    """Once the load has crossed the sample (quasi-static), top and bottom carry the same."""
+    table = analysis.read_steps(one_rank / "crush")
+    late = table[len(table) // 2:]
+    assert late["F_top"].mean() == pytest.approx(late["F_bottom"].mean(), rel=0.05)
+
+
+def test_literal_breaks_nothing_crush_breaks_partway(one_rank):
+    scenes = summary(one_rank)["scenes"]
+    literal, crush = scenes["literal"], scenes["crush"]
+    assert literal["bonds_final"] == literal["bonds_initial"]
+    assert literal["first_break_step"] is None
+    assert literal["platen_travel_m"] == pytest.approx(5e-6, rel=1e-12)
+    assert 0.2 * crush["steps"] < crush["first_break_step"] < 0.9 * crush["steps"]
+    assert crush["bonds_final"] < 0.5 * crush["bonds_initial"]
+    assert crush["broken_tension"] > 0 and crush["broken_compression"] > 0
+
+
+def test_figures_and_results_exist(one_rank):
+    for name in summary(one_rank)["figures"] + ["literal_steps.csv", "crush_steps.csv"]:
+        assert (one_rank / name).stat().st_size > 1000, name
+
+
+def test_one_and_two_ranks_agree(one_rank, two_ranks):
+    assert summary(two_ranks)["scenes"]["crush"]["ranks"] == 2
+    assert summary(two_ranks)["bond"]["bonds"] == summary(one_rank)["bond"]["bonds"]
+    lit1, lit2 = (analysis.read_steps(o / "literal") for o in (one_rank, two_ranks))
+    # potential energy is a sum with cancelling terms (bonded pairs' contact energy, which the
+    # bonds subtract again), so compare it on the scale of its largest value
+    for name in ("F_top", "F_bottom", "kinetic", "potential"):
+        scale = np.max(np.abs(lit1[name]))
+        np.testing.assert_allclose(lit2[name], lit1[name], rtol=1e-9, atol=1e-9 * scale)
+    c1, c2 = (analysis.read_steps(o / "crush") for o in (one_rank, two_ranks))
+    first, _ = analysis.first_break(c1)
+    assert analysis.first_break(c2)[0] == first
+    before = c1["step"] < first
+    np.testing.assert_allclose(c2["F_top"][before], c1["F_top"][before], rtol=1e-7, atol=1e-30)
+
+
+def test_pack_from_a_csv(one_rank, tmp_path):
+    """A pack made elsewhere (CSV id,x,y,z,r) goes through bond and compression."""
+    bondgran("run", "--config", CONFIG, "--pack", one_rank / "pack" / "spheres.csv",
+             "--scenes", "literal", "--out", tmp_path)
+    assert summary(tmp_path)["bond"]["bonds"] == summary(one_rank)["bond"]["bonds"]
+
+
+@pytest.mark.parametrize("row, message", [
+    ("1,0,0,0", "expected 5 values"),
+    ("1,0,0,zero,0.001", "not numbers"),
+    ("1,0,0,0,-0.001", "radius -0.001 must be > 0"),
+    ("1,0,0,nan,0.001", "non-finite"),
+    ("0,0,0,0,0.001", "must be a positive integer"),
+])
+def test_malformed_csv_rows_are_refused_with_their_line(tmp_path, row, message):
+    path = tmp_path / "bad.csv"
+    path.write_text("id,x,y,z,r\n2,0.01,0,0,0.001\n" + row + "\n")
+    with pytest.raises(packio.PackFormatError, match=message) as info:
+        packio.read_sphere_csv(path)
+    assert "bad.csv:3:" in str(info.value)
