@@ -165,6 +165,12 @@ void PairBondgranContact::init_style()
 
   const int irequest = neighbor->request(this, instance_me);
   neighbor->requests[irequest]->size = 1;
+  // a list that is not rebuilt when needed misses contacts, and for a bonded pair the bond
+  // would then cancel a contact force that was never applied
+  if ((neighbor->every > 1 || neighbor->delay > 0 || !neighbor->dist_check) && comm->me == 0)
+    error->warning(FLERR, "pair bondgran/contact: neigh_modify every {} delay {} check {} can "
+                          "miss contacts; use 'neigh_modify every 1 delay 0 check yes'",
+                   neighbor->every, neighbor->delay, neighbor->dist_check ? "yes" : "no");
 
   // the cut-off of type pair I,J is the largest possible radius sum
   const int n = atom->ntypes;

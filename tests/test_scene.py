@@ -106,6 +106,14 @@ def test_literal_breaks_nothing_crush_breaks_partway(one_rank):
     assert crush["broken_tension"] > 0 and crush["broken_compression"] > 0
 
 
+def test_energy_ledger_balances_without_breaks(one_rank):
+    """kinetic + potential + released by breaks - platen work stays constant: to O(dt^2) in
+    the literal scene (no break); breaks make the crush scene's error first order in dt."""
+    scenes = summary(one_rank)["scenes"]
+    assert scenes["literal"]["energy_drift_relative"] < 1e-4
+    assert scenes["crush"]["energy_drift_relative"] < 0.05
+
+
 def test_figures_and_results_exist(one_rank):
     for name in summary(one_rank)["figures"] + ["literal_steps.csv", "crush_steps.csv"]:
         assert (one_rank / name).stat().st_size > 1000, name

@@ -79,6 +79,26 @@ def build_parser():
     imp.add_argument("data", type=Path, help="output data file")
     imp.add_argument("--density", type=float, default=1000.0, help="kg/m^3 (default 1000)")
 
+    acc = sub.add_parser("accuracy", help="error against run time for ladders of time steps",
+                         description="Runs the bonded dimer (analytic solution) and the literal "
+                                     "and crush scenes (against a 32x finer reference) at "
+                                     "dt, dt/2, dt/4, dt/8; writes CSV, JSON and accuracy.png.")
+    _scene_args(acc)
+    _np_arg(acc)
+    acc.add_argument("--from", dest="source", type=Path, default=Path("results/reference"),
+                     help="a 'run' folder whose bonded pack is used (default results/reference)")
+    acc.add_argument("--out", type=Path, default=Path("results/accuracy"), help="output folder")
+    acc.add_argument("--scenes", nargs="*", choices=scn.SCENES, default=list(scn.SCENES))
+
+    stab = sub.add_parser("stability", help="runs on both sides of the critical time step",
+                          description="The dimer at 0.9-1.1x its exact limit 2/omega and the "
+                                      "reference pack at 0.5-4x the Gershgorin estimate, with "
+                                      "the dt check off; writes CSV, JSON and stability.png.")
+    _scene_args(stab)
+    stab.add_argument("--from", dest="source", type=Path, default=Path("results/reference"),
+                      help="a 'run' folder whose bonded pack is used (default results/reference)")
+    stab.add_argument("--out", type=Path, default=Path("results/stability"), help="output folder")
+
     sub.add_parser("params", help="list every scene parameter with its default and meaning")
     return parser
 
@@ -165,6 +185,81 @@ def cmd_import(args):
     print(f"{len(ids)} spheres from {args.csv} -> {args.data}")
 
 
+def _bonded_pack(source):
+    """bonded.data and its d0 from a 'run' folder."""
+    import json
+    data = source / "bond" / "bonded.data"
+    if not data.exists():
+        sys.exit(f"bondgran: error: {data} not found; run 'bondgran run --out {source}' first")
+    return data, json.loads((source / "bond" / "bond.json").read_text())["d0"]
+
+
+def _write_rows(path, rows):
+    import csv
+    keys = list(dict.fromkeys(k for row in rows for k in row))
+    with open(path, "w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=keys)
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+def cmd_accuracy(args):
+    from . import accuracy, plots, stages
+    runner = stages.Runner()
+    out = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    data, d0 = _bonded_pack(args.source)
+    report = {"parameters": args.params}
+    cases = []
+    if runner.root:
+        runner.say("accuracy: bonded dimer against s0 cos(omega t)")
+        rows = accuracy.dimer_ladder(out)
+        report["dimer"] = {"rows": rows, "order_position":
+                           accuracy.orders(rows, "error_position_max")}
+        _write_rows(out / "dimer.csv", rows)
+        cases.append(("bonded dimer (analytic)", rows, "dt",
+                      [("error_position_max", "max |stretch error| [m]", "ko-"),
+                       ("error_energy", "max energy error / E0", "C0s--")]))
+    for scene in args.scenes:
+        runner.say(f"accuracy: {scene} scene ladder")
+        rows = accuracy.scene_ladder(runner, args.params, scene, data, d0, out)
+        if runner.root:
+            report[scene] = {"rows": rows,
+                             "order_position": accuracy.orders(rows, "error_position_rms"),
+                             "order_F_top": accuracy.orders(rows, "error_F_top"),
+                             "order_F_top_smooth": accuracy.orders(rows, "error_F_top_smooth")}
+            _write_rows(out / f"{scene}.csv", rows)
+            cases.append((f"{scene} scene (32x finer reference)", rows, "wall_s",
+                          [("error_position_rms", "rms position error at the end [m]", "ko-"),
+                           ("error_F_top", "F1 relative error at the end", "C1s--"),
+                           ("error_F_bottom", "F2 relative error at the end", "C2^:"),
+                           ("error_F_top_smooth", "F1 relative error at t_smooth (no break yet)",
+                            "C3v-.")]))
+    if runner.root:
+        stages.write_json(out / "accuracy.json", report)
+        plots.accuracy(cases, out / "accuracy.png")
+        runner.say(f"accuracy: tables, accuracy.json and accuracy.png in {out}")
+
+
+def cmd_stability(args):
+    from . import plots, stability, stages
+    runner = stages.Runner()
+    out = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    data, d0 = _bonded_pack(args.source)
+    dimer_rows, dimer_crit = stability.dimer_runs(out)
+    estimate = stability.pack_estimate(runner, args.params, data, d0, out)
+    pack_rows = stability.pack_runs(args.params, data, d0, estimate, out)
+    _write_rows(out / "stability.csv", dimer_rows + pack_rows)
+    stages.write_json(out / "stability.json", {
+        "dimer_dt_critical_exact": dimer_crit, "pack_dt_critical_estimate": estimate,
+        "dimer": dimer_rows, "pack": pack_rows, "parameters": args.params})
+    plots.stability(dimer_rows, pack_rows, out / "stability.png")
+    for row in dimer_rows + pack_rows:
+        runner.say(f"stability: {row['case']} at {row['dt_over_estimate']:g} x the estimate "
+                   f"(dt = {row['dt']:.4g} s): {row['outcome']}")
+
+
 def cmd_params(_args):
     for section, keys in scn.PARAMETERS.items():
         print(f"[{section}]")
@@ -173,7 +268,8 @@ def cmd_params(_args):
 
 
 COMMANDS = {"run": cmd_run, "pack": cmd_pack, "bond": cmd_bond, "compress": cmd_compress,
-            "import": cmd_import, "params": cmd_params}
+            "import": cmd_import, "accuracy": cmd_accuracy, "stability": cmd_stability,
+            "params": cmd_params}
 
 
 def main(argv=None):

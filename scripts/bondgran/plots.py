@@ -140,3 +140,53 @@ def energy_ledger(runs, path):
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
+
+
+def accuracy(cases, path):
+    """Error against wall time (or dt), log-log, one panel per case; dt labels at the points.
+    cases: [(title, rows, x_key, [(error_key, label, style), ...])]."""
+    fig, axes = plt.subplots(1, len(cases), figsize=(5.2 * len(cases), 4.2),
+                             constrained_layout=True, squeeze=False)
+    for ax, (title, rows, xkey, series) in zip(axes[0], cases):
+        x = np.array([r[xkey] for r in rows])
+        for key, label, style in series:
+            err = np.array([r[key] for r in rows], dtype=float)
+            ax.loglog(x, err, style, label=label)
+        if xkey == "dt":
+            first = rows[0][series[0][0]]
+            ax.loglog(x, first * (x / x[0]) ** 2, "k:", lw=0.8, label="slope 2")
+        else:
+            for r in rows:
+                ax.annotate(f"dt={r['dt']:.3g}", (r[xkey], r[series[0][0]]), fontsize=7,
+                            xytext=(3, 3), textcoords="offset points")
+        ax.set_xlabel("time step [s]" if xkey == "dt" else "wall time [s]")
+        ax.set_ylabel("error")
+        ax.set_title(title)
+        ax.legend(fontsize=7)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def stability(dimer_rows, pack_rows, path):
+    """Largest dimer stretch and the pack's kinetic energy against dt / estimate."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4), constrained_layout=True)
+    f = [r["dt_over_estimate"] for r in dimer_rows]
+    a.semilogy(f, [min(r["max_stretch_over_s0"], 1e12) for r in dimer_rows], "ko-")
+    a.axvline(1.0, color="C3", ls=":", label="estimate 2/omega (exact here)")
+    a.set_xlabel("dt / estimate")
+    a.set_ylabel("max |stretch| / s0")
+    a.set_title("bonded dimer, 400 steps")
+    a.legend()
+    f = [r["dt_over_estimate"] for r in pack_rows]
+    ke = [r.get("kinetic_over_work", np.nan) for r in pack_rows]
+    b.semilogy(f, ke, "ko-")
+    for r, v in zip(pack_rows, ke):
+        if not np.isfinite(v):
+            b.annotate("stopped", (r["dt_over_estimate"], 1.0), color="C3")
+    b.axvline(1.0, color="C3", ls=":", label="Gershgorin estimate")
+    b.set_xlabel("dt / estimate")
+    b.set_ylabel("kinetic energy / platen work")
+    b.set_title("reference pack, platens as in the crush scene")
+    b.legend()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -1,0 +1,115 @@
+"""Error against run time: ladders of time steps against an analytic solution (bonded dimer)
+or a fine reference run at the same physical end time (literal and crush scenes)."""
+
+import math
+import time
+from copy import deepcopy
+from pathlib import Path
+
+import numpy as np
+
+from . import analysis, stages
+from .engine import INPUTS, run_input
+
+DIMER = {"r1": 1.0e-3, "r2": 1.6e-3, "gap": 1e-4, "k": 1000.0, "s0": 2e-4}
+
+
+def dimer_omega(r1, r2, k, density=1000.0, **_):
+    """Angular frequency sqrt(k*pi*r_min^2/mu) of the bonded dimer."""
+    m1, m2 = (density * 4.0 / 3.0 * math.pi * r**3 for r in (r1, r2))
+    return math.sqrt(k * math.pi * min(r1, r2) ** 2 * (m1 + m2) / (m1 * m2))
+
+
+def run_dimer(out, dt, steps, safety="0.5", dimer=DIMER):
+    """inputs/dimer.in on one rank; returns (table step/stretch/energy, wall time, process)."""
+    path = Path(out) / f"dimer_dt{dt:.6g}.dat"
+    variables = dict(dimer, dt=repr(dt), steps=steps, safety=safety, out=path)
+    start = time.perf_counter()
+    proc = run_input(INPUTS / "dimer.in", variables, check=False)
+    wall = time.perf_counter() - start
+    table = np.genfromtxt(path, names=True) if path.exists() else None
+    return table, wall, proc
+
+
+def dimer_ladder(out, periods=5, per_period=(25, 50, 100, 200, 400)):
+    """Stretch error at the end time against s0*cos(omega t); energy error."""
+    omega = dimer_omega(**DIMER)
+    period = 2 * math.pi / omega
+    rows = []
+    for n in per_period:
+        dt = period / n
+        steps = n * periods
+        table, wall, proc = run_dimer(out, dt, steps)
+        if proc.returncode != 0:
+            raise RuntimeError(proc.stdout[-2000:])
+        exact = DIMER["s0"] * np.cos(omega * table["step"] * dt)
+        e0 = table["energy"][0]
+        rows.append({"dt": dt, "steps": steps, "wall_s": wall,
+                     "error_position": float(abs(table["stretch"][-1] - exact[-1])),
+                     "error_position_max": float(np.max(np.abs(table["stretch"] - exact))),
+                     "error_energy": float(np.max(np.abs(table["energy"] - e0)) / e0)})
+    return rows
+
+
+def scene_ladder(runner, params, scene, data, d0, out, factors=(1, 2, 4, 8), reference=32):
+    """The scene at dt/f for each f, and at dt/reference as the reference; same end time."""
+    results = {}
+    for f in list(factors) + [reference]:
+        p = deepcopy(params)
+        p[scene]["dt"] = params[scene]["dt"] / f
+        p[scene]["steps"] = params[scene]["steps"] * f
+        run = Path(out) / f"{scene}_x{f}"
+        run.mkdir(parents=True, exist_ok=True)
+        lmp, wall = runner.script("compress.in",
+                                  stages.compress_variables(p, scene, data, run, d0),
+                                  run / "compress.log")
+        x, _ = stages.gather_spheres(lmp)
+        lmp.close()
+        results[f] = (x, analysis.read_steps(run) if runner.root else None, wall,
+                      p[scene]["dt"])
+    if not runner.root:
+        return None
+    x_ref, t_ref, _, dt_ref = results[reference]
+    ref_break, _ = analysis.first_break(t_ref)
+    # a time before the first break, on the coarsest time grid, to show the smooth-phase order
+    dt0 = params[scene]["dt"]
+    t_smooth = dt0 * math.floor(0.9 * (ref_break * dt_ref if ref_break else t_ref["step"][-1]
+                                       * dt_ref) / dt0)
+
+    def force_at(table, dt, t):
+        return table["F_top"][int(round(t / dt))]
+
+    f_smooth_ref = force_at(t_ref, dt_ref, t_smooth)
+    rows = []
+    for f in factors:
+        x, table, wall, dt = results[f]
+        dist = np.linalg.norm(x - x_ref, axis=1)
+        step, _ = analysis.first_break(table)
+        rows.append({
+            "dt": dt, "steps": int(table["step"][-1]), "wall_s": wall,
+            "error_position_rms": float(np.sqrt(np.mean(dist**2))),
+            "error_position_max": float(dist.max()),
+            "error_F_top": float(abs(table["F_top"][-1] - t_ref["F_top"][-1])
+                                 / max(t_ref["F_top"][-1], 1e-300)),
+            "error_F_bottom": float(abs(table["F_bottom"][-1] - t_ref["F_bottom"][-1])
+                                    / max(t_ref["F_bottom"][-1], 1e-300)),
+            "t_smooth": t_smooth,
+            "error_F_top_smooth": float(abs(force_at(table, dt, t_smooth) - f_smooth_ref)
+                                        / max(f_smooth_ref, 1e-300)),
+            "bonds_final": int(table["bonds"][-1]),
+            "bonds_final_reference": int(t_ref["bonds"][-1]),
+            "first_break_time": None if step is None else step * dt,
+            "first_break_time_reference": None if ref_break is None else ref_break * dt_ref,
+        })
+    return rows
+
+
+def orders(rows, key):
+    """Observed convergence order between successive dt: log(e1/e2)/log(dt1/dt2)."""
+    out = []
+    for a, b in zip(rows, rows[1:]):
+        if a[key] > 0 and b[key] > 0:
+            out.append(math.log(a[key] / b[key]) / math.log(a["dt"] / b["dt"]))
+        else:
+            out.append(None)
+    return out
