@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from bondgran import analysis, packio, scene
+from bondgran.engine import subprocess_env
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = Path(__file__).parent / "small_scene.toml"
@@ -17,9 +18,10 @@ PARAMS = scene.load(CONFIG)
 
 def bondgran(*args, check=True):
     proc = subprocess.run([str(ROOT / "bondgran"), *map(str, args)], capture_output=True,
-                          text=True, timeout=600)
+                          text=True, timeout=600, env=subprocess_env())
     if check and proc.returncode != 0:
-        raise AssertionError(proc.stdout[-3000:] + proc.stderr[-3000:])
+        raise AssertionError(f"exit {proc.returncode}: {args}\n" + proc.stdout[-3000:]
+                             + proc.stderr[-3000:])
     return proc
 
 

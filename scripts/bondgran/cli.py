@@ -105,7 +105,7 @@ def build_parser():
 
 def _relaunch_under_mpirun(nprocs):
     """Re-run this very command under mpirun -np N (without --np)."""
-    from .engine import mpirun_prefix
+    from .engine import mpirun_prefix, subprocess_env
     argv, skip = [], False
     for arg in sys.argv[1:]:
         if skip:
@@ -115,7 +115,7 @@ def _relaunch_under_mpirun(nprocs):
         elif not arg.startswith("--np="):
             argv.append(arg)
     command = mpirun_prefix(nprocs) + [sys.executable, "-m", "bondgran"] + argv
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(filter(None, [
+    env = dict(subprocess_env(), PYTHONPATH=os.pathsep.join(filter(None, [
         str(Path(__file__).resolve().parents[1]), os.environ.get("PYTHONPATH")])))
     os.execvpe(command[0], command, env)
 

@@ -59,6 +59,17 @@ def new_lammps(variables=None, log=None, screen=True, comm=None):
     return lmp
 
 
+def subprocess_env():
+    """The environment for a child mpirun or launcher: without the variables OpenMPI puts into a
+    process that has initialised MPI (e.g. as a singleton through the lammps module), with
+    which a child mpirun exits silently with status 1."""
+    keep = ("OMPI_ALLOW_RUN_AS_ROOT", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM")
+    env = {k: v for k, v in os.environ.items()
+           if k in keep or not k.startswith(("OMPI_", "PMIX_", "OPAL_", "ORTE_"))}
+    env["OMP_NUM_THREADS"] = "1"
+    return env
+
+
 def mpirun_prefix(nprocs):
     """mpirun -np N, with the root flags OpenMPI wants when running as root."""
     mpirun = shutil.which("mpirun")
@@ -80,8 +91,8 @@ def run_input(script, variables=None, nprocs=1, log=None, cwd=None, check=True, 
     _require_build()
     cmd = (mpirun_prefix(nprocs) if nprocs > 1 else []) + [str(LAUNCHER), "-in", str(script)]
     cmd += lammps_args(variables, log)
-    env = dict(os.environ, OMP_NUM_THREADS="1")
-    proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
+    proc = subprocess.run(cmd, cwd=cwd, env=subprocess_env(), capture_output=True, text=True,
+                          timeout=timeout)
     if check and proc.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}):\n"
                            f"{error_message(proc.stdout + proc.stderr)}")
