@@ -37,7 +37,8 @@ add_library(bondgran SHARED
 # the same compile-time flags as Debian's build ("lmp -h"), so class layouts match
 target_compile_definitions(bondgran PUBLIC LAMMPS_SMALLBIG LAMMPS_GZIP LAMMPS_PNG LAMMPS_JPEG)
 target_include_directories(bondgran PUBLIC lammps_src "${LAMMPS_HEADERS}/src")
-target_compile_options(bondgran PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# -fno-math-errno: sqrt() compiles to one instruction (nothing here reads errno)
+target_compile_options(bondgran PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno)
 target_link_libraries(bondgran PUBLIC ${LAMMPS_LIBRARY} MPI::MPI_CXX)
 
 add_executable(lmp_bondgran lammps_src/main.cpp)

@@ -9,10 +9,9 @@
    does). Leaving it with type 0 would make this LAMMPS version's topology builder abort with
    "Bond atoms missing" once the two spheres drift apart (see neighbor.cpp, init_topology).
 
-   Contact exclusion: pair bondgran/contact computes every overlapping pair in its size-based
-   neighbour list, bonded or not; an intact bond subtracts that contact force again (the
-   convention of bond_style quartic), so an intact pair feels only the bond and a broken pair is a
-   contact pair from the evaluation in which it broke. */
+   Contact exclusion: pair bondgran/contact skips the pairs of intact bonds (fix bondgran/bonds
+   marks them in its neighbour list); a pair whose bond broke is a contact pair from the next
+   force evaluation on. */
 
 #include "bond_bondgran.h"
 
@@ -57,8 +56,26 @@ BondBondgran::~BondBondgran()
 double BondBondgran::rest_length(double **ref, int i, int j) const
 {
   double d[3] = {ref[i][0] - ref[j][0], ref[i][1] - ref[j][1], ref[i][2] - ref[j][2]};
-  if (domain->nonperiodic != 1) domain->minimum_image(d);
+  if (domain->xperiodic || domain->yperiodic || domain->zperiodic) domain->minimum_image(d);
   return sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+}
+
+/* The bondlist changes only when the neighbour lists are rebuilt (neighbor->ago == 0), so the
+   per-bond constants are computed then, not every step. */
+
+void BondBondgran::refresh_springs(double **ref)
+{
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  double *radius = atom->radius;
+  springs.resize(nbondlist);
+  for (int n = 0; n < nbondlist; n++) {
+    const int btype = bondlist[n][2];
+    if (btype <= 0) continue;
+    const int i1 = bondlist[n][0], i2 = bondlist[n][1];
+    springs[n].r0 = rest_length(ref, i1, i2);
+    springs[n].ka = BondgranLaw::stiffness(k[btype], radius[i1], radius[i2]);
+  }
 }
 
 double BondBondgran::tension_limit(int type, double r0) const
@@ -81,106 +98,115 @@ double BondBondgran::spring_constant(int type, int i, int j) const
 void BondBondgran::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-
-  // make pair->ev_tally() tally the virial of the subtracted contact forces
-  if (contact && vflag_global == VIRIAL_FDOTR)
-    contact->vflag_either = contact->vflag_global = 1;
-
-  double **x = atom->x;
-  double **f = atom->f;
   double **ref = atom->darray[ref_index];
-  double *radius = atom->radius;
-  tagint *tag = atom->tag;
-  int *type = atom->type;
-  int **bondlist = neighbor->bondlist;
-  const int nbondlist = neighbor->nbondlist;
-  const int nlocal = atom->nlocal;
-  const int newton_bond = force->newton_bond;
-
   if (validate_pending) {
     validate(ref);
     validate_pending = 0;
   }
+  if (neighbor->ago == 0 || (int) springs.size() != neighbor->nbondlist) refresh_springs(ref);
+
+  int strain = 0;
+  for (int t = 1; t <= atom->nbondtypes; t++) strain |= strain_flag[t];
+  const int variant = 4 * evflag + 2 * force->newton_bond + strain;
+  switch (variant) {
+    case 0: eval<0, 0, 0>(); break;
+    case 1: eval<0, 0, 1>(); break;
+    case 2: eval<0, 1, 0>(); break;
+    case 3: eval<0, 1, 1>(); break;
+    case 4: eval<1, 0, 0>(); break;
+    case 5: eval<1, 0, 1>(); break;
+    case 6: eval<1, 1, 0>(); break;
+    default: eval<1, 1, 1>(); break;
+  }
+}
+
+/* the force loop, specialised for energy/virial tallying, newton_bond and strain-type limits;
+   positions and forces are read as contiguous rows (BondgranUtil::Vec3) */
+
+template <int EVFLAG, int NEWTON_BOND, int STRAIN> void BondBondgran::eval()
+{
+  using BondgranUtil::Vec3;
+  const auto *const x = (const Vec3 *) atom->x[0];
+  auto *const f = (Vec3 *) atom->f[0];
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  const Spring *const spring = springs.data();
+  const double *const tension_limits = tension;
+  const double *const compression_limits = compression;
+  const int *const strain_types = strain_flag;
 
   for (int n = 0; n < nbondlist; n++) {
     const int btype = bondlist[n][2];
-    if (btype <= 0) continue;    // broken earlier since the last reneighboring
-    const int i1 = bondlist[n][0];
-    const int i2 = bondlist[n][1];
-
-    const double delx = x[i1][0] - x[i2][0];
-    const double dely = x[i1][1] - x[i2][1];
-    const double delz = x[i1][2] - x[i2][2];
+    if (btype <= 0) continue;    // broken since the last reneighboring
+    const int i1 = bondlist[n][0], i2 = bondlist[n][1];
+    const double delx = x[i1].x - x[i2].x;
+    const double dely = x[i1].y - x[i2].y;
+    const double delz = x[i1].z - x[i2].z;
     const double rsq = delx * delx + dely * dely + delz * delz;
     const double l = sqrt(rsq);
-    const double r0 = rest_length(ref, i1, i2);
+    const double r0 = spring[n].r0;
     const double stretch = l - r0;
-    const double ka = BondgranLaw::stiffness(k[btype], radius[i1], radius[i2]);
+    const double scale = (STRAIN && strain_types[btype]) ? r0 : 1.0;
 
-    const int kind = (stretch >= tension_limit(btype, r0))         ? TENSION
-                   : (-stretch >= compression_limit(btype, r0))    ? COMPRESSION
-                                                                   : 0;
-    if (kind) {
-      bondlist[n][2] = 0;
-      remove_bond(i1, tag[i2]);
-      if (!newton_bond && i2 < nlocal) remove_bond(i2, tag[i1]);
-      // with newton_bond off a bond to a ghost is also seen (and broken) by the ghost's owner
-      if (newton_bond || i2 < nlocal || tag[i1] < tag[i2]) {
-        const double mid[3] = {0.5 * (x[i1][0] + x[i2][0]), 0.5 * (x[i1][1] + x[i2][1]),
-                               0.5 * (x[i1][2] + x[i2][2])};
-        // the potential energy the break removes: the bond's, less the contact's that the
-        // pair keeps from now on (a compression break leaves the spheres overlapping)
-        double released = BondgranLaw::energy(ka, stretch);
-        const double radsum = radius[i1] + radius[i2];
-        if (contact && rsq < radsum * radsum) {
-          double fpair;
-          released -= contact->single(i1, i2, type[i1], type[i2], rsq, 1.0, 1.0, fpair);
-        }
-        bookkeeper->record_break(tag[i1], tag[i2], kind, mid, stretch, released);
-      }
+    if (stretch >= tension_limits[btype] * scale || -stretch >= compression_limits[btype] * scale ||
+        l == 0.0) {
+      break_or_fail(n, btype, rsq, stretch);
       continue;
     }
 
-    if (l == 0.0)
-      error->one(FLERR, "bond_style bondgran: bonded atoms {} {} have coincident centres at step {}",
-                 tag[i1], tag[i2], update->ntimestep);
-
+    const double ka = spring[n].ka;
     const double fbond = -BondgranLaw::force(ka, stretch) / l;
-    if (newton_bond || i1 < nlocal) {
-      f[i1][0] += delx * fbond;
-      f[i1][1] += dely * fbond;
-      f[i1][2] += delz * fbond;
+    if (NEWTON_BOND || i1 < nlocal) {
+      f[i1].x += delx * fbond;
+      f[i1].y += dely * fbond;
+      f[i1].z += delz * fbond;
     }
-    if (newton_bond || i2 < nlocal) {
-      f[i2][0] -= delx * fbond;
-      f[i2][1] -= dely * fbond;
-      f[i2][2] -= delz * fbond;
+    if (NEWTON_BOND || i2 < nlocal) {
+      f[i2].x -= delx * fbond;
+      f[i2].y -= dely * fbond;
+      f[i2].z -= delz * fbond;
     }
-    if (evflag) {
-      const double ebond = eflag ? BondgranLaw::energy(ka, stretch) : 0.0;
-      ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
-    }
-
-    // cancel the contact force the pair style applied to this intact, overlapping pair
-    const double radsum = radius[i1] + radius[i2];
-    if (contact && rsq < radsum * radsum) {
-      double fpair;
-      const int itype = type[i1], jtype = type[i2];
-      const double evdwl = contact->single(i1, i2, itype, jtype, rsq, 1.0, 1.0, fpair);
-      if (newton_bond || i1 < nlocal) {
-        f[i1][0] -= delx * fpair;
-        f[i1][1] -= dely * fpair;
-        f[i1][2] -= delz * fpair;
-      }
-      if (newton_bond || i2 < nlocal) {
-        f[i2][0] += delx * fpair;
-        f[i2][1] += dely * fpair;
-        f[i2][2] += delz * fpair;
-      }
-      if (evflag)
-        contact->ev_tally(i1, i2, nlocal, newton_bond, -evdwl, 0.0, -fpair, delx, dely, delz);
-    }
+    if (EVFLAG)
+      ev_tally(i1, i2, nlocal, NEWTON_BOND, eflag_either ? BondgranLaw::energy(ka, stretch) : 0.0,
+               fbond, delx, dely, delz);
   }
+}
+
+/* Bond n reached a limit (or its atoms coincide): it breaks for good, or the run stops. */
+
+void BondBondgran::break_or_fail(int n, int btype, double rsq, double stretch)
+{
+  const int i1 = neighbor->bondlist[n][0], i2 = neighbor->bondlist[n][1];
+  const double r0 = springs[n].r0, ka = springs[n].ka;
+  double **x = atom->x;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  const int kind = stretch >= tension_limit(btype, r0)       ? TENSION
+                 : -stretch >= compression_limit(btype, r0)  ? COMPRESSION
+                                                              : 0;
+  if (!kind)
+    error->one(FLERR, "bond_style bondgran: bonded atoms {} {} have coincident centres at step {}",
+               tag[i1], tag[i2], update->ntimestep);
+
+  neighbor->bondlist[n][2] = 0;
+  remove_bond(i1, tag[i2]);
+  if (!newton_bond && i2 < nlocal) remove_bond(i2, tag[i1]);
+  // with newton_bond off a bond to a ghost is also seen (and broken) by the ghost's owner
+  if (!(newton_bond || i2 < nlocal || tag[i1] < tag[i2])) return;
+
+  const double mid[3] = {0.5 * (x[i1][0] + x[i2][0]), 0.5 * (x[i1][1] + x[i2][1]),
+                         0.5 * (x[i1][2] + x[i2][2])};
+  // the potential energy the break removes: the bond's, less the contact's that the pair
+  // keeps from the next evaluation on (a compression break leaves the spheres overlapping)
+  double released = BondgranLaw::energy(ka, stretch);
+  const double radsum = atom->radius[i1] + atom->radius[i2];
+  if (contact && rsq < radsum * radsum) {
+    double fpair;
+    released -= contact->single(i1, i2, atom->type[i1], atom->type[i2], rsq, 1.0, 1.0, fpair);
+  }
+  bookkeeper->record_break(tag[i1], tag[i2], kind, mid, stretch, released);
 }
 
 /* remove the bond to atom `partner` from owned atom i's bond list, keeping the order */
@@ -309,10 +335,11 @@ void BondBondgran::init_style()
   ref_index = bookkeeper->reference_index();
 
   contact = force->pair_match("^bondgran/contact", 0);
-  if (contact && (force->special_lj[1] != 1.0 || force->special_coul[1] != 1.0))
-    error->all(FLERR, "bond_style bondgran with pair bondgran/contact requires 'special_bonds "
-                      "lj/coul 1 1 1': intact bonds cancel the contact force of their pair, so "
-                      "bonded pairs must stay in the pair's neighbour list");
+  for (int n = 1; n <= 3; n++)
+    if (contact && (force->special_lj[n] != 1.0 || force->special_coul[n] != 1.0))
+      error->all(FLERR, "bond_style bondgran with pair bondgran/contact requires 'special_bonds "
+                        "lj/coul 1 1 1': then the special lists are just the 1-2 lists of the "
+                        "intact bonds, which the contact style skips");
   if (force->pair && !contact && comm->me == 0)
     error->warning(FLERR, "bond_style bondgran: pair style {} also acts on bonded pairs",
                    force->pair_style);

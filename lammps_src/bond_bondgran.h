@@ -12,6 +12,8 @@ BondStyle(bondgran,BondBondgran);
 
 #include "bond.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class BondBondgran : public Bond {
@@ -42,9 +44,19 @@ class BondBondgran : public Bond {
   int validate_pending;   // validate every bond at the first force evaluation of a run
   int first_run;          // no run of this bond style yet
   class FixBondgranBonds *bookkeeper;
-  class Pair *contact;    // pair bondgran/contact whose force intact bonds cancel, or null
+  class Pair *contact;    // pair bondgran/contact (for the energy a break leaves), or null
+
+  // per bondlist entry, refreshed whenever the bondlist is rebuilt: rest length and k*A
+  // (16 bytes a bond: at 10^5 spheres and more the force loop is bound by memory traffic)
+  struct Spring {
+    double r0, ka;
+  };
+  std::vector<Spring> springs;
 
   void allocate();
+  void refresh_springs(double **ref);
+  template <int EVFLAG, int NEWTON_BOND, int STRAIN> void eval();
+  void break_or_fail(int n, int type, double rsq, double stretch);
   double rest_length(double **ref, int i, int j) const;
   double tension_limit(int type, double r0) const;
   double compression_limit(int type, double r0) const;

@@ -10,6 +10,12 @@
 namespace LAMMPS_NS {
 namespace BondgranUtil {
 
+  // one row of atom->x or atom->f: LAMMPS allocates them as contiguous N x 3 blocks, so
+  // (Vec3 *) atom->x[0] indexes positions without the row pointers (as the OPT package does)
+  struct Vec3 {
+    double x, y, z;
+  };
+
   // Collective. If any rank found a problem, every rank stops with error->all and the message of
   // the lowest such rank, so the user reads the first offending atom or pair instead of a count.
   void error_all_if(LAMMPS *lmp, bool found, const std::string &message);

@@ -4,6 +4,9 @@
 
    - counts breaks by kind, keeps atom->nbonds (thermo keyword "bonds") equal to the intact bonds,
      optionally logs every break (step, atoms, kind, position, stretch, energy) to FILE;
+   - keeps pair bondgran/contact off intact bonds: marks their pairs in its neighbour list after
+     every build, and at the end of a step with breaks removes the broken bonds from both atoms'
+     special 1-2 lists and unmarks their pairs on every rank;
    - writes the reference positions (rest lengths) into data files at full precision: the
      property/atom fix that stores them writes "%g" (6 digits) in this LAMMPS version, which would
      pre-stress every bond after a write_data/read_data round trip, so this fix writes that
@@ -39,7 +42,8 @@ static constexpr double DEFAULT_DT_SAFETY = 0.5;
 
 FixBondgranBonds::FixBondgranBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), ref_fix_id(nullptr), ref_index(-1), energy_broken(0.0),
-    dt_safety(DEFAULT_DT_SAFETY), dt_critical(INFINITY), logfp(nullptr), log_requested(0)
+    dt_safety(DEFAULT_DT_SAFETY), dt_critical(INFINITY), logfp(nullptr), log_requested(0),
+    contact(nullptr)
 {
   nbroken[0] = nbroken[1] = 0.0;
   nevery = 1;
@@ -101,7 +105,7 @@ FixBondgranBonds::~FixBondgranBonds()
 
 int FixBondgranBonds::setmask()
 {
-  return END_OF_STEP;
+  return POST_NEIGHBOR | END_OF_STEP;
 }
 
 FixPropertyAtom *FixBondgranBonds::find_reference_fix()
@@ -126,6 +130,7 @@ FixPropertyAtom *FixBondgranBonds::find_reference_fix()
 void FixBondgranBonds::init()
 {
   find_reference_fix();
+  contact = (PairBondgranContact *) force->pair_match("^bondgran/contact", 0);
   if (strcmp(group->names[igroup], "all") != 0)
     error->all(FLERR, "fix bondgran/bonds must be defined for group all");
 }
@@ -134,6 +139,16 @@ void FixBondgranBonds::setup(int /*vflag*/)
 {
   flush_breaks();
   if (force->bond_match("bondgran")) estimate_dt();
+}
+
+void FixBondgranBonds::setup_post_neighbor()
+{
+  post_neighbor();
+}
+
+void FixBondgranBonds::post_neighbor()
+{
+  if (contact) contact->mark_bonded();
 }
 
 void FixBondgranBonds::end_of_step()
@@ -164,6 +179,28 @@ void FixBondgranBonds::flush_breaks()
   const bigint nbreak = (bigint) (all[0] + all[1]);
   atom->nbonds -= nbreak;
 
+  if (nbreak > 0) {
+    // every rank learns every broken pair: either atom may be owned anywhere
+    std::vector<tagint> mine_pairs, all_pairs;
+    for (const Break &b : pending) {
+      mine_pairs.push_back((tagint) b.tag1);
+      mine_pairs.push_back((tagint) b.tag2);
+    }
+    const int nprocs = comm->nprocs;
+    int nmine = (int) mine_pairs.size();
+    std::vector<int> counts(nprocs), displs(nprocs);
+    MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+    int ntotal = 0;
+    for (int p = 0; p < nprocs; p++) {
+      displs[p] = ntotal;
+      ntotal += counts[p];
+    }
+    all_pairs.resize(ntotal);
+    MPI_Allgatherv(mine_pairs.data(), nmine, MPI_LMP_TAGINT, all_pairs.data(), counts.data(),
+                   displs.data(), MPI_LMP_TAGINT, world);
+    forget_bonds(all_pairs);
+  }
+
   if (nbreak > 0 && log_requested) {
     const int nprocs = comm->nprocs;
     int nsend = (int) pending.size() * BREAK_VALUES;
@@ -191,6 +228,28 @@ void FixBondgranBonds::flush_breaks()
   pending.clear();
 }
 
+/* Broken bonds (pairs of IDs) leave the special 1-2 lists of their owned atoms, and their
+   pairs become contacts of pair bondgran/contact from the next force evaluation on. */
+
+void FixBondgranBonds::forget_bonds(const std::vector<tagint> &pairs)
+{
+  int **nspecial = atom->nspecial;
+  tagint **special = atom->special;
+  for (size_t n = 0; n + 1 < pairs.size(); n += 2)
+    for (int side = 0; side < 2; side++) {
+      const int i = atom->map(pairs[n + side]);
+      if (i < 0 || i >= atom->nlocal) continue;
+      const tagint partner = pairs[n + 1 - side];
+      int m = 0;
+      while (m < nspecial[i][0] && special[i][m] != partner) m++;
+      if (m == nspecial[i][0]) continue;
+      for (int q = m; q < nspecial[i][2] - 1; q++) special[i][q] = special[i][q + 1];
+      for (int c = 0; c < 3; c++) nspecial[i][c]--;
+    }
+  if (contact)
+    for (size_t n = 0; n + 1 < pairs.size(); n += 2) contact->unmark(pairs[n], pairs[n + 1]);
+}
+
 /* Critical time step of velocity Verlet, dt_c = 2 / omega_max. omega_max^2 is bounded from above
    by Gershgorin's theorem on the mass-weighted stiffness matrix M^-1/2 K M^-1/2 of the current
    springs (intact bonds, overlapping contacts, wall contacts): row i sums
@@ -215,7 +274,7 @@ void FixBondgranBonds::estimate_dt()
     if (force->newton_bond || j < nlocal) omega2[j] += ka * (1.0 / mj + cross);
   }
 
-  auto *pair = (PairBondgranContact *) force->pair_match("^bondgran/contact", 0);
+  PairBondgranContact *pair = contact;
   if (pair && pair->list) {
     NeighList *list = pair->list;
     double **x = atom->x;
@@ -223,7 +282,8 @@ void FixBondgranBonds::estimate_dt()
     for (int ii = 0; ii < list->inum; ii++) {
       const int i = list->ilist[ii];
       for (int jj = 0; jj < list->numneigh[i]; jj++) {
-        const int j = list->firstneigh[i][jj] & NEIGHMASK;
+        const int j = list->firstneigh[i][jj];
+        if (j & PairBondgranContact::BONDED) continue;    // counted with the bonds
         const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
         const double radsum = radius[i] + radius[j];
         if (dx * dx + dy * dy + dz * dz >= radsum * radsum) continue;

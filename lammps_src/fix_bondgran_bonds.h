@@ -23,6 +23,8 @@ class FixBondgranBonds : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void setup_post_neighbor() override;
+  void post_neighbor() override;
   void end_of_step() override;
   double compute_vector(int) override;
 
@@ -57,9 +59,11 @@ class FixBondgranBonds : public Fix {
   FILE *logfp;             // break log, rank 0 only
   int log_requested;        // 1 on every rank if breaks are logged
   std::vector<double> omega2;    // per-atom Gershgorin row sums, for the dt estimate
+  class PairBondgranContact *contact;    // its neighbour list marks bonded pairs, or null
 
   class FixPropertyAtom *find_reference_fix();
   void flush_breaks();
+  void forget_bonds(const std::vector<tagint> &pairs);
   void estimate_dt();
 };
 

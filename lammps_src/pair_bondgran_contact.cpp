@@ -1,9 +1,12 @@
 /* bondgran: repulsion-only contact between spheres. See doc/pair_bondgran_contact.md.
 
-   Every overlapping pair in the size-based neighbour list gets F = k_c*A*overlap. Pairs with an
-   intact bond are in that list too (size lists ignore special bonds in this LAMMPS version, and
-   bond_style bondgran requires special_bonds 1 1 1 to keep it so); the bond cancels their contact
-   force through single(), which uses the same expression as compute(). */
+   Every overlapping pair in the size-based neighbour list gets F = k_c*A*overlap, except pairs
+   with an intact bond. Size lists ignore special bonds in this LAMMPS version, so fix
+   bondgran/bonds marks the entries of bonded pairs after every list build (LAMMPS calls
+   post_neighbor after each build, as fix neigh/history relies on too), with the special 1-2 bit
+   of the entry (from the atoms' special 1-2 lists, which bondgran keeps equal to the intact
+   bonds), and moves them to the end of their row, so the force loop does not even visit them;
+   at the end of the step in which a bond broke its entry is unmarked and moved back. */
 
 #include "pair_bondgran_contact.h"
 
@@ -33,11 +36,13 @@ static inline double contact_law(double ka, double radsum, double r, double &fpa
   return BondgranLaw::energy(ka, overlap);
 }
 
-PairBondgranContact::PairBondgranContact(LAMMPS *lmp) : Pair(lmp), kc(nullptr), maxrad(nullptr)
+PairBondgranContact::PairBondgranContact(LAMMPS *lmp) :
+    Pair(lmp), kc(nullptr), maxrad(nullptr), partitioned(0)
 {
   single_enable = 1;
   restartinfo = 1;
   writedata = 1;
+  finitecutflag = 1;    // size-aware 'neighbor multi' collections use atom2cut/radii2cut
 }
 
 PairBondgranContact::~PairBondgranContact()
@@ -87,10 +92,11 @@ void PairBondgranContact::compute(int eflag, int vflag)
     const double radi = radius[i];
     const int itype = type[i];
     const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
+    const int jnum = partitioned ? nactive[i] : numneigh[i];
 
     for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
+      const int j = jlist[jj];
+      if (j & BONDED) continue;    // an intact bond acts instead (rows not partitioned)
       const double delx = xtmp - x[j][0];
       const double dely = ytmp - x[j][1];
       const double delz = ztmp - x[j][2];
@@ -165,6 +171,7 @@ void PairBondgranContact::init_style()
 
   const int irequest = neighbor->request(this, instance_me);
   neighbor->requests[irequest]->size = 1;
+  partitioned = 0;    // until fix bondgran/bonds marks the rows after the next build
   // a list that is not rebuilt when needed misses contacts, and for a bonded pair the bond
   // would then cancel a contact force that was never applied
   if ((neighbor->every > 1 || neighbor->delay > 0 || !neighbor->dist_check) && comm->me == 0)
@@ -187,6 +194,61 @@ double PairBondgranContact::init_one(int i, int j)
   if (setflag[i][j] == 0) kc[i][j] = sqrt(kc[i][i] * kc[j][j]);
   kc[j][i] = kc[i][j];
   return maxrad[i] + maxrad[j];
+}
+
+/* mark the entries of bonded pairs and move them behind the unbonded ones of their row (rows of
+   owned atoms; a half list with newton off lists a pair with a ghost on both owners, each
+   marks its own row) */
+
+void PairBondgranContact::mark_bonded()
+{
+  if (!atom->molecular || !list) return;
+  tagint *tag = atom->tag;
+  int **nspecial = atom->nspecial;
+  tagint **special = atom->special;
+  nactive.resize(atom->nlocal);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    int active = list->numneigh[i];
+    const int nbonded = nspecial[i][0];
+    for (int jj = 0; jj < active && nbonded > 0;) {
+      const tagint partner = tag[jlist[jj] & NEIGHMASK];
+      int m = 0;
+      while (m < nbonded && special[i][m] != partner) m++;
+      if (m < nbonded) {    // bonded: swap with the last active entry
+        const int bonded = jlist[jj] | BONDED;
+        jlist[jj] = jlist[--active];
+        jlist[active] = bonded;
+      } else {
+        jj++;
+      }
+    }
+    nactive[i] = active;
+  }
+  partitioned = 1;
+}
+
+void PairBondgranContact::unmark(tagint t1, tagint t2)
+{
+  tagint *tag = atom->tag;
+  const tagint pair[2][2] = {{t1, t2}, {t2, t1}};
+  for (const auto &p : pair) {
+    const int i = atom->map(p[0]);
+    if (i < 0 || i >= atom->nlocal) continue;
+    int *jlist = list->firstneigh[i];
+    for (int jj = partitioned ? nactive[i] : 0; jj < list->numneigh[i]; jj++)
+      if ((jlist[jj] & BONDED) && tag[jlist[jj] & NEIGHMASK] == p[1]) {
+        const int entry = jlist[jj] & NEIGHMASK;
+        if (partitioned) {    // move it to the front part, the one the force loop visits
+          jlist[jj] = jlist[nactive[i]];
+          jlist[nactive[i]++] = entry;
+        } else {
+          jlist[jj] = entry;
+        }
+        break;
+      }
+  }
 }
 
 double PairBondgranContact::spring_constant(int i, int j) const
@@ -242,4 +304,16 @@ double PairBondgranContact::single(int i, int j, int itype, int jtype, double rs
   if (r == 0.0) return 0.0;
   const double ka = BondgranLaw::stiffness(kc[itype][jtype], atom->radius[i], atom->radius[j]);
   return contact_law(ka, radsum, r, fforce);
+}
+
+/* interaction range of one sphere with an equal one, and of two spheres: for neighbor multi */
+
+double PairBondgranContact::atom2cut(int i)
+{
+  return 2.0 * atom->radius[i];
+}
+
+double PairBondgranContact::radii2cut(double r1, double r2)
+{
+  return r1 + r2;
 }

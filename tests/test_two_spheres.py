@@ -79,9 +79,12 @@ def test_break_exactly_at_the_limit_and_not_before(kind, tmp_path, monkeypatch):
     log = np.loadtxt("breaks.txt", ndmin=2)
     assert log.shape == (1, 9)
     assert list(log[0, 1:4]) == [1, 2, 1 if kind == "tension" else 2]
+    # the evaluation in which a bond breaks applies no force between its spheres
+    assert np.all(f == 0.0)
+    f = forces(lmp)
     if kind == "tension":
         assert np.all(f == 0.0)          # broken and apart: no force at all
-    else:                                # overlap 3.0 - 2.93 mm: the pair is a contact now
+    else:                                # overlap 3.0 - 2.93 mm: a contact from now on
         assert f[0, 0] == pytest.approx(-K * math.pi * R_EXACT**2 * overlap, rel=1e-12)
     lmp.close()
 
@@ -106,8 +109,9 @@ def test_compression_break_turns_the_pair_into_a_contact_for_good():
     lmp = dimer()
     forces(lmp)
     move(lmp, 2, x=L0 - 1.2e-3)               # beyond the 1 mm compression limit
-    f = forces(lmp)
+    assert np.all(forces(lmp) == 0.0)          # breaks in this evaluation
     assert bookkeeping(lmp)[:3] == (0, 0, 1)
+    f = forces(lmp)                            # a contact from the next evaluation on
     overlap = R1 + R2 - (L0 - 1.2e-3)
     assert f[0, 0] == pytest.approx(-K * A * overlap, rel=1e-12)
     move(lmp, 2, x=L0 + 0.5e-3)               # pulled apart: a contact never attracts

@@ -99,6 +99,24 @@ def build_parser():
                       help="a 'run' folder whose bonded pack is used (default results/reference)")
     stab.add_argument("--out", type=Path, default=Path("results/stability"), help="output folder")
 
+    bench = sub.add_parser("bench", help="benchmarks: styles vs built-ins, sizes x ranks, set-up "
+                                         "time, cost of each output",
+                           description="Every number is measured in this run; configurations "
+                                       "are interleaved and repeated, medians are reported. "
+                                       "Writes bench.json and bench.md in --out.")
+    _scene_args(bench)
+    bench.add_argument("--from", dest="source", type=Path, default=Path("results/reference"),
+                       help="a 'run' folder whose bonded pack is used (default results/reference)")
+    bench.add_argument("--out", type=Path, default=Path("results/bench"), help="output folder")
+    bench.add_argument("--repeats", type=int, default=3, help="runs per configuration (3)")
+    bench.add_argument("--parts", nargs="+", default=["styles", "sizes", "setup", "outputs"],
+                       choices=["styles", "sizes", "setup", "outputs"])
+    bench.add_argument("--copies", nargs="+", default=["5x3x2", "10x10x3"], metavar="NXxNYxNZ",
+                       help="replications of the reference pack for the large sizes "
+                            "(default 5x3x2 = 100k and 10x10x3 = 1M spheres)")
+    bench.add_argument("--setup-sizes", nargs="+", type=int, default=[3334, 10002, 33340],
+                       help="pack sizes for the set-up time scaling")
+
     sub.add_parser("params", help="list every scene parameter with its default and meaning")
     return parser
 
@@ -260,6 +278,55 @@ def cmd_stability(args):
                    f"(dt = {row['dt']:.4g} s): {row['outcome']}")
 
 
+def cmd_bench(args):
+    from . import bench, stages
+    runner = stages.Runner()
+    out = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    data, d0 = _bonded_pack(args.source)
+    say = runner.say
+    import json
+    previous = out / "bench.json"
+    # parts not run now keep their last results
+    result = json.loads(previous.read_text()) if previous.exists() else {}
+    result.update({"parameters": args.params, "repeats": args.repeats})
+    datas = {"3.3k": data}
+    for spec in args.copies:
+        nx, ny, nz = (int(v) for v in spec.lower().split("x"))
+        path = out / f"pack_{spec}.data"
+        if not path.exists():
+            say(f"bench: writing {nx}x{ny}x{nz} copies of the reference pack")
+            bench.replicate_pack(runner, data, (nx, ny, nz), path)
+        datas[spec] = path
+    natoms = {label: _count_atoms(path) for label, path in datas.items()}
+    if "styles" in args.parts:
+        for label in list(datas)[:2]:
+            table, ratios = bench.style_comparison(datas[label], args.repeats, say,
+                                                   steps=bench.steps_for(natoms[label]))
+            result[f"styles_{label}"] = {"runs": table, "ratio": ratios}
+    if "sizes" in args.parts:
+        steps = {label: bench.steps_for(n) for label, n in natoms.items()}
+        table, speedup = bench.size_scaling(datas, args.repeats, say, steps)
+        result["sizes"] = {"runs": table, "speedup_2_ranks": speedup, "atoms": natoms}
+    if "setup" in args.parts:
+        rows, exponents = bench.setup_scaling(runner, args.params, args.setup_sizes, out, say)
+        result["setup"] = {"rows": rows, "exponent": exponents}
+    if "outputs" in args.parts:
+        result["outputs"] = bench.output_costs(args.params, data, d0, out, args.repeats, say)
+    stages.write_json(out / "bench.json", result)
+    (out / "bench.md").write_text(bench.markdown(result))
+    say(f"bench: bench.json and bench.md in {out}")
+    print((out / "bench.md").read_text())
+
+
+def _count_atoms(data):
+    with open(data) as handle:
+        for line in handle:
+            if line.strip().endswith(" atoms"):
+                return int(line.split()[0])
+    raise ValueError(f"{data}: no 'N atoms' header line")
+
+
 def cmd_params(_args):
     for section, keys in scn.PARAMETERS.items():
         print(f"[{section}]")
@@ -269,6 +336,7 @@ def cmd_params(_args):
 
 COMMANDS = {"run": cmd_run, "pack": cmd_pack, "bond": cmd_bond, "compress": cmd_compress,
             "import": cmd_import, "accuracy": cmd_accuracy, "stability": cmd_stability,
+            "bench": cmd_bench,
             "params": cmd_params}
 
 

@@ -44,14 +44,16 @@ PARAMETERS = {
         "accel": (0.001, "0+", "platen acceleration toward the centre [m/s^2]"),
         "dt": (1e-3, "+", "time step [s]"),
         "steps": (100, "int+", "number of steps"),
+        "skin": (5e-4, "+", "neighbour skin [m]"),
     },
     "crush": {
         "accel": (0.001, "0+", "platen acceleration toward the centre [m/s^2]"),
         "dt": (5e-3, "+", "time step [s]"),
         "steps": (1200, "int+", "number of steps"),
+        "skin": (2e-3, "+", "neighbour skin [m]; debris moves fast, a larger skin rebuilds "
+                 "the lists less often"),
     },
     "run": {
-        "skin": (5e-4, "+", "neighbour skin [m]"),
         "dt_safety": (0.5, "+", "largest allowed dt as a fraction of the critical time step"),
     },
 }

@@ -195,12 +195,12 @@ def compress_variables(params, scene, data, out, d0, newton="on"):
     d1, d2, d3, d4 = scn.dump_steps(sc["steps"])
     # the ghost shell must hold the partner of any bond not broken yet: the longest rest
     # length is at most dmax + d0 (the C++ style checks it as well)
-    ghost = params["pack"]["dmax"] + d0 + mat["tension"] + 2 * params["run"]["skin"]
+    ghost = params["pack"]["dmax"] + d0 + mat["tension"] + 2 * sc["skin"]
     return {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"], "kw": mat["kw"],
             "tension": mat["tension"], "compression": mat["compression"],
             "accel": sc["accel"], "dt": sc["dt"], "steps": sc["steps"],
             "dump1": d1, "dump2": d2, "dump3": d3, "dump4": d4,
-            "thermo": max(1, sc["steps"] // 20), "skin": params["run"]["skin"],
+            "thermo": max(1, sc["steps"] // 20), "skin": sc["skin"],
             "ghost": f"{ghost:.6g}", "dt_safety": params["run"]["dt_safety"], "newton": newton}
 
 
