@@ -1,6 +1,6 @@
 /* bondgran: bookkeeping fix of bond_style bondgran. See doc/fix_bondgran_bonds.md.
 
-   fix ID all bondgran/bonds [reference REFID] [log FILE] [dt/safety S|none]
+   fix ID all bondgran/bonds [reference REFID] [log FILE | log/append FILE] [dt/safety S|none]
 
    - counts breaks by kind, keeps atom->nbonds (thermo keyword "bonds") equal to the intact bonds,
      optionally logs every break (step, atoms, kind, position, stretch, energy) to FILE;
@@ -56,14 +56,16 @@ FixBondgranBonds::FixBondgranBonds(LAMMPS *lmp, int narg, char **arg) :
 
   std::string ref_id = "bgref";
   std::string logname;
+  bool append = false;
   int iarg = 3;
   while (iarg < narg) {
     if (iarg + 1 >= narg)
       error->all(FLERR, "fix bondgran/bonds: keyword {} needs a value", arg[iarg]);
     if (strcmp(arg[iarg], "reference") == 0) {
       ref_id = arg[iarg + 1];
-    } else if (strcmp(arg[iarg], "log") == 0) {
+    } else if (strcmp(arg[iarg], "log") == 0 || strcmp(arg[iarg], "log/append") == 0) {
       logname = arg[iarg + 1];
+      append = strcmp(arg[iarg], "log/append") == 0;
     } else if (strcmp(arg[iarg], "dt/safety") == 0) {
       if (strcmp(arg[iarg + 1], "none") == 0) dt_safety = 0.0;
       else {
@@ -73,8 +75,8 @@ FixBondgranBonds::FixBondgranBonds(LAMMPS *lmp, int narg, char **arg) :
                      arg[iarg + 1]);
       }
     } else {
-      error->all(FLERR, "fix bondgran/bonds: unknown keyword {} (expected reference, log or "
-                        "dt/safety)", arg[iarg]);
+      error->all(FLERR, "fix bondgran/bonds: unknown keyword {} (expected reference, log, "
+                        "log/append or dt/safety)", arg[iarg]);
     }
     iarg += 2;
   }
@@ -82,10 +84,11 @@ FixBondgranBonds::FixBondgranBonds(LAMMPS *lmp, int narg, char **arg) :
   find_reference_fix();
 
   if (!logname.empty() && comm->me == 0) {
-    logfp = fopen(logname.c_str(), "w");
+    logfp = fopen(logname.c_str(), append ? "a" : "w");
     if (!logfp) error->one(FLERR, "fix bondgran/bonds: cannot open log file {}", logname);
-    fprintf(logfp, "# bond breaks: step atom1 atom2 kind(1=tension,2=compression) x y z "
-                   "stretch(l-l0) energy\n");
+    if (!append)
+      fprintf(logfp, "# bond breaks: step atom1 atom2 kind(1=tension,2=compression) x y z "
+                     "stretch(l-l0) energy\n");
   }
   // every rank must know whether breaks are gathered for the log
   int logging = logname.empty() ? 0 : 1;

@@ -89,9 +89,8 @@ FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
   extlist = new int[size_vector];
   for (int n = 0; n < size_vector; n++) extlist[n] = (n >= nwall && n < 2 * nwall) ? 0 : 1;
   restart_global = 1;
-
-  time_origin = 0.0;
-  time_origin = elapsed();
+  time_depend = 1;    // elapsed() counts steps from step_origin, so reset_timestep is refused
+  step_origin = update->ntimestep;
 }
 
 FixWallBondgran::~FixWallBondgran()
@@ -123,9 +122,12 @@ void FixWallBondgran::setup(int vflag)
   post_force(vflag);
 }
 
+/* time since the fix was defined, as fix move counts it (restart files of this LAMMPS
+   version keep the step, not the elapsed time) */
+
 double FixWallBondgran::elapsed() const
 {
-  return update->atime + (update->ntimestep - update->atimestep) * update->dt - time_origin;
+  return (update->ntimestep - step_origin) * update->dt;
 }
 
 double FixWallBondgran::position(int w, double t)
@@ -239,7 +241,7 @@ void FixWallBondgran::write_restart(FILE *fp)
   double work;
   MPI_Allreduce(&work_local, &work, 1, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me != 0) return;
-  const double list[2] = {time_origin, work};
+  const double list[2] = {(double) step_origin, work};
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list, sizeof(double), 2, fp);
@@ -248,6 +250,6 @@ void FixWallBondgran::write_restart(FILE *fp)
 void FixWallBondgran::restart(char *buf)
 {
   const auto *list = (const double *) buf;
-  time_origin = list[0];
+  step_origin = (bigint) list[0];
   work_local = comm->me == 0 ? list[1] : 0.0;
 }

@@ -41,7 +41,7 @@ class FixWallBondgran : public Fix {
   int varindex[MAXWALL];      // equal-style variable for the position, or -1
   double c0[MAXWALL], v0[MAXWALL], a0[MAXWALL];    // motion: c0 + side*(v0 t + a0 t^2 / 2)
   double kw;                  // wall stiffness (force / length^3)
-  double time_origin;         // simulation time at which the motion starts (fix creation)
+  bigint step_origin;         // step at which the motion starts (fix creation)
 
   double pos[MAXWALL], pos_prev[MAXWALL];
   double force_local[MAXWALL], force_prev[MAXWALL];    // force on the spheres, this rank

@@ -2,34 +2,17 @@
 run as a user would: ./bondgran run."""
 
 import json
-import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from bondgran import analysis, packio, scene
-from bondgran.engine import subprocess_env
-
-ROOT = Path(__file__).resolve().parents[1]
-CONFIG = Path(__file__).parent / "small_scene.toml"
-PARAMS = scene.load(CONFIG)
-
-
-def bondgran(*args, check=True):
-    proc = subprocess.run([str(ROOT / "bondgran"), *map(str, args)], capture_output=True,
-                          text=True, timeout=600, env=subprocess_env())
-    if check and proc.returncode != 0:
-        raise AssertionError(f"exit {proc.returncode}: {args}\n" + proc.stdout[-3000:]
-                             + proc.stderr[-3000:])
-    return proc
+from bondgran import analysis, packio
+from conftest import SMALL_SCENE as CONFIG, bondgran
 
 
 @pytest.fixture(scope="module")
-def one_rank(tmp_path_factory):
-    out = tmp_path_factory.mktemp("small") / "np1"
-    bondgran("run", "--config", CONFIG, "--out", out)
-    return out
+def one_rank(small_run):
+    return small_run
 
 
 @pytest.fixture(scope="module")

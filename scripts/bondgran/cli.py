@@ -50,6 +50,8 @@ def build_parser():
                           "file in atom_style hybrid sphere bond")
     run.add_argument("--scenes", nargs="+", choices=scn.SCENES, default=list(scn.SCENES),
                      help="which compression scenes to run (default both)")
+    run.add_argument("--restart-every", type=int, metavar="N",
+                     help="write restart files every N steps (same as --set run.restart_every=N)")
 
     pack = sub.add_parser("pack", help="stage 1: a random polydisperse pack (inputs/pack.in)")
     _scene_args(pack)
@@ -70,6 +72,8 @@ def build_parser():
     comp.add_argument("--d0", type=float, required=True,
                       help="the bond stage's d0 [m] (sets the ghost cut-off)")
     comp.add_argument("--out", type=Path, default=Path("results/compress"), help="output folder")
+    comp.add_argument("--restart-every", type=int, metavar="N",
+                      help="write restart files every N steps (same as --set run.restart_every=N)")
 
     imp = sub.add_parser("import", help="convert a CSV id,x,y,z,r (m) to a pack data file",
                          description="Reads id,x,y,z,r rows (metres; header line required), "
@@ -116,6 +120,33 @@ def build_parser():
                             "(default 5x3x2 = 100k and 10x10x3 = 1M spheres)")
     bench.add_argument("--setup-sizes", nargs="+", type=int, default=[3334, 10002, 33340],
                        help="pack sizes for the set-up time scaling")
+
+    res = sub.add_parser("resume", help="continue an interrupted compress run from its last "
+                                        "restart file",
+                         description="Cuts the run's outputs back to the newest restart.<step> "
+                                     "and continues with the run's own settings (run.json), to "
+                                     "the same result as an uninterrupted run.")
+    _np_arg(res)
+    res.add_argument("run", type=Path, help="a compress run folder, e.g. results/reference/crush")
+
+    for name, helptext, description in (
+            ("stress-strain", "nominal stress-strain curve, Young's modulus, peak strength",
+             "Stress = mean platen force / initial cross-section of the pack, strain = platen "
+             "gap change / initial gap. The modulus is a least-squares line over --fit, by "
+             "default the part where the stress is 10-40 % of its peak, before the peak."),
+            ("fragments", "fragments of the intact-bond graph against step",
+             "Connected components of the intact bonds: from the dumped bond lists at the "
+             "snapshot steps, and at 101 steps from the first dump and the break log."),
+            ("breakmap", "where and when bonds broke, by kind",
+             "Midpoints of the broken bonds (breaks.txt) coloured by step, tension and "
+             "compression apart, with their cumulative counts.")):
+        cmd = sub.add_parser(name, help=helptext, description=description)
+        cmd.add_argument("run", type=Path, help="a compress run folder, e.g. "
+                                                "results/reference/crush")
+        cmd.add_argument("--out", type=Path, help="output folder (default: the run folder)")
+        if name == "stress-strain":
+            cmd.add_argument("--fit", type=float, nargs=2, metavar=("LO", "HI"),
+                             help="strain range of the modulus fit")
 
     sub.add_parser("params", help="list every scene parameter with its default and meaning")
     return parser
@@ -327,16 +358,52 @@ def _count_atoms(data):
     raise ValueError(f"{data}: no 'N atoms' header line")
 
 
+def cmd_resume(args):
+    from . import stages
+    stages.resume_compress(stages.Runner(), args.run)
+
+
+def _analysis_out(args):
+    out = args.out or args.run
+    out.mkdir(parents=True, exist_ok=True)
+    return out
+
+
+def cmd_stress_strain(args):
+    from . import report
+    r = report.stress_strain(args.run, _analysis_out(args), fit=args.fit)
+    print(f"E = {r['youngs_modulus_pa']:.4g} Pa (strain {r['fit_strain_range'][0]:.3g} to "
+          f"{r['fit_strain_range'][1]:.3g}), peak {r['peak_stress_pa']:.4g} Pa at strain "
+          f"{r['strain_at_peak']:.3g}"
+          + (" (the last step: the debris is still being compacted)"
+             if r["peak_is_last_step"] else ""))
+
+
+def cmd_fragments(args):
+    from . import report
+    r = report.fragments(args.run, _analysis_out(args))
+    for step, d in r["dumped"].items():
+        print(f"step {step}: {d['fragments_2_or_more']} fragments of >= 2 spheres, largest "
+              f"{d['largest']} of {r['spheres']} spheres")
+
+
+def cmd_breakmap(args):
+    from . import report
+    r = report.breakmap(args.run, _analysis_out(args))
+    print(f"{r['breaks']} breaks: {r['tension']} tension, {r['compression']} compression")
+
+
 def cmd_params(_args):
     for section, keys in scn.PARAMETERS.items():
         print(f"[{section}]")
-        for key, (default, _kind, meaning) in keys.items():
+        for key, (default, _kind, _dim, meaning) in keys.items():
             print(f"  {key:13s} = {default!s:12s} # {meaning}")
 
 
 COMMANDS = {"run": cmd_run, "pack": cmd_pack, "bond": cmd_bond, "compress": cmd_compress,
             "import": cmd_import, "accuracy": cmd_accuracy, "stability": cmd_stability,
-            "bench": cmd_bench,
+            "bench": cmd_bench, "resume": cmd_resume, "stress-strain": cmd_stress_strain,
+            "fragments": cmd_fragments, "breakmap": cmd_breakmap,
             "params": cmd_params}
 
 
@@ -345,9 +412,15 @@ def main(argv=None):
     args = build_parser().parse_args(argv)
     try:
         if hasattr(args, "config"):
-            args.params = scn.load(args.config, args.set)
+            sets = list(args.set)
+            if getattr(args, "restart_every", None) is not None:
+                sets.append(f"run.restart_every={args.restart_every}")
+            args.params = scn.load(args.config, sets)
         if getattr(args, "np", 1) > 1:
             _relaunch_under_mpirun(args.np)
         COMMANDS[args.command](args)
     except (scn.SceneError, PackFormatError) as exc:
         sys.exit(f"bondgran: error: {exc}")
+    except FileNotFoundError as exc:
+        sys.exit(f"bondgran: error: {exc.filename} not found" if exc.filename else
+                 f"bondgran: error: {exc}")

@@ -190,3 +190,88 @@ def stability(dimer_rows, pack_rows, path):
     b.legend()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def stress_strain(result, title, path):
+    """Nominal stress against nominal strain, the modulus fit, the peak and the first break."""
+    fig, ax = plt.subplots(figsize=(6.5, 4.5), constrained_layout=True)
+    strain, stress = result["strain"], result["stress"]
+    ax.plot(strain, stress, "k-", lw=1.2, label="nominal stress")
+    lo, hi = result["fit_strain_range"]
+    e = result["youngs_modulus_pa"]
+    if np.isfinite(e):
+        s = np.linspace(lo, hi, 20)
+        ax.plot(s, e * s + result["fit_intercept_pa"], "C3-", lw=3, alpha=0.6,
+                label=f"fit on strain [{lo:.3g}, {hi:.3g}]: E = {e:.3g} Pa")
+    ax.plot([result["strain_at_peak"]], [result["peak_stress_pa"]], "C0o",
+            label=f"peak {result['peak_stress_pa']:.3g} Pa at strain "
+                  f"{result['strain_at_peak']:.3g}")
+    if result["strain_at_first_break"] is not None:
+        ax.axvline(result["strain_at_first_break"], color="C2", ls=":",
+                   label=f"first break, strain {result['strain_at_first_break']:.3g}")
+    ax2 = ax.twinx()
+    ax2.plot(strain, result["bonds_fraction"], "C7--", lw=1)
+    ax2.set_ylabel("intact bonds / initial", color="C7")
+    ax2.set_ylim(0, 1.05)
+    ax.set_xlabel("nominal strain (platen gap change / initial gap)")
+    ax.set_ylabel("nominal stress [Pa]")
+    ax.set_title(title)
+    ax.legend(fontsize=8, loc="upper left")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def fragments(curve, dumped, natoms, title, path):
+    """Largest fragment and fragment count against step; size distributions at the dumps."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4), constrained_layout=True)
+    steps = np.array(sorted(curve))
+    largest = np.array([curve[s][0] / natoms for s in steps])
+    count = np.array([np.sum(curve[s] > 1) for s in steps])
+    a.plot(steps, largest, "k-", label="largest fragment / spheres")
+    a.set_ylim(0, 1.05)
+    a.set_xlabel("step")
+    a.set_ylabel("largest fragment fraction")
+    a2 = a.twinx()
+    a2.plot(steps, count, "C1--", label="fragments of >= 2 spheres")
+    a2.set_ylabel("fragments of >= 2 spheres", color="C1")
+    for step in dumped:
+        a.plot([step], [dumped[step][0] / natoms], "C3o")
+    a.set_title(title + " (dots: from the dumped bond lists)")
+    for step, sizes in dumped.items():
+        values, counts = np.unique(sizes, return_counts=True)
+        b.loglog(values, counts, "o-", ms=3, label=f"step {step}")
+    b.set_xlabel("fragment size (spheres)")
+    b.set_ylabel("number of fragments")
+    b.set_title("fragment size distribution")
+    b.legend(fontsize=8)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def break_map(breaks, table, title, path):
+    """Where and when bonds broke: side and top views coloured by step, marker by kind; the
+    cumulative counts of each kind against step."""
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.6), constrained_layout=True)
+    step, kind, pos = breaks[:, 0], breaks[:, 3], breaks[:, 4:7] * MM
+    last = max(table["step"][-1], 1)
+    for ax, (i, j, xl, yl) in zip(axes[:2], ((0, 2, "x [mm]", "z [mm]"),
+                                           (0, 1, "x [mm]", "y [mm]"))):
+        for k, marker, label in ((1, "^", "tension"), (2, "o", "compression")):
+            sel = kind == k
+            points = ax.scatter(pos[sel, i], pos[sel, j], c=step[sel], s=4, marker=marker,
+                                cmap="viridis", vmin=0, vmax=last, label=label)
+        ax.set_aspect("equal")
+        ax.set_xlabel(xl)
+        ax.set_ylabel(yl)
+        ax.legend(fontsize=8, markerscale=3)
+    axes[0].set_title(title + ": side view")
+    axes[1].set_title("top view")
+    fig.colorbar(points, ax=axes[1], label="step of the break")
+    c = axes[2]
+    c.plot(table["step"], table["broken_tension"], "C3-", label="tension")
+    c.plot(table["step"], table["broken_compression"], "C0-", label="compression")
+    c.set_xlabel("step")
+    c.set_ylabel("broken bonds (cumulative)")
+    c.legend()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

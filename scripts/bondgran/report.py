@@ -1,5 +1,7 @@
-"""Figures and summary.json of a results folder made by 'bondgran run'."""
+"""Figures and summary.json of a results folder made by 'bondgran run', and the analyses of a
+compress run (stress-strain, fragments, break map), each as CSV + JSON + PNG."""
 
+import csv
 import json
 from pathlib import Path
 
@@ -31,13 +33,23 @@ def make(out, params, pack_summary, bond_summary, scenes):
         figures.append(f"snapshots_{scene}.png")
         runs.append((title, run))
         summaries[scene] = analysis.scene_summary(run, params, scene)
+    analyses = {}
+    if "crush" in scenes:
+        run = out / "crush"
+        analyses = {"stress_strain": stress_strain(run, out),
+                    "fragments": fragments(run, out), "breakmap": breakmap(run, out)}
+        for part in analyses.values():
+            part.pop("parameters")
+        for d in analyses["fragments"]["dumped"].values():
+            d.pop("sizes")
+        figures += ["stress_strain.png", "fragments.png", "breakmap.png"]
     plots.bonds_vs_step(runs, out / "bonds_vs_step.png")
     plots.forces_vs_step(runs, out / "forces_vs_step.png")
     plots.energy_ledger(runs, out / "energy.png")
     figures += ["bonds_vs_step.png", "forces_vs_step.png", "energy.png"]
     summary = {"parameters": params, "pack": pack_summary,
                "bond": {k: v for k, v in bond_summary.items() if k != "bonds_vs_d0"},
-               "scenes": summaries, "figures": figures}
+               "scenes": summaries, "crush_analysis": analyses, "figures": figures}
     write_json(out / "summary.json", summary)
     for scene, s in summaries.items():
         csv = out / f"{scene}_steps.csv"
@@ -47,5 +59,58 @@ def make(out, params, pack_summary, bond_summary, scenes):
     return summary
 
 
-def load(out):
-    return json.loads((Path(out) / "summary.json").read_text())
+def _run_parameters(run):
+    return json.loads((Path(run) / "run.json").read_text()).get("parameters")
+
+
+def stress_strain(run, out, fit=None):
+    """stress_strain.csv/.json/.png of a compress run; returns the JSON summary."""
+    result = analysis.stress_strain(run, fit=fit)
+    np.savetxt(Path(out) / "stress_strain.csv",
+               np.column_stack([result["strain"], result["stress"], result["bonds_fraction"]]),
+               delimiter=",", header="strain,stress_pa,bonds_fraction", comments="", fmt="%.10g")
+    summary = {k: v for k, v in result.items()
+               if k not in ("strain", "stress", "bonds_fraction")}
+    summary["parameters"] = _run_parameters(run)
+    write_json(Path(out) / "stress_strain.json", summary)
+    plots.stress_strain(result, Path(run).name, Path(out) / "stress_strain.png")
+    return summary
+
+
+def fragments(run, out):
+    """fragments.csv/.json/.png of a compress run; returns the JSON summary."""
+    natoms = len(analysis.read_radii(run))
+    dumped = {step: analysis.fragments(pairs, natoms)
+              for step, pairs in sorted(analysis.read_bond_frames(run).items())}
+    curve = analysis.fragments_over_time(run)
+    with open(Path(out) / "fragments.csv", "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["step", "fragments", "fragments_2_or_more", "largest",
+                         "largest_fraction"])
+        for step, sizes in sorted(curve.items()):
+            writer.writerow([step, len(sizes), int((sizes > 1).sum()), int(sizes[0]),
+                             f"{sizes[0] / natoms:.6g}"])
+    summary = {"spheres": natoms, "parameters": _run_parameters(run),
+               "dumped": {str(step): {"fragments": len(s),
+                                      "fragments_2_or_more": int((s > 1).sum()),
+                                      "largest": int(s[0]), "sizes": s.tolist()}
+                          for step, s in dumped.items()}}
+    write_json(Path(out) / "fragments.json", summary)
+    plots.fragments(curve, dumped, natoms, Path(run).name, Path(out) / "fragments.png")
+    return summary
+
+
+def breakmap(run, out):
+    """breaks.csv, breakmap.json/.png of a compress run; returns the JSON summary."""
+    breaks = analysis.read_breaks(run)
+    table = analysis.read_steps(run)
+    np.savetxt(Path(out) / "breaks.csv", breaks, delimiter=",", comments="", fmt="%.10g",
+               header="step,atom1,atom2,kind,x,y,z,stretch,energy")
+    summary = {"breaks": int(len(breaks)), "tension": int((breaks[:, 3] == 1).sum()),
+               "compression": int((breaks[:, 3] == 2).sum()),
+               "first_step": int(breaks[0, 0]) if len(breaks) else None,
+               "last_step": int(breaks[-1, 0]) if len(breaks) else None,
+               "parameters": _run_parameters(run)}
+    write_json(Path(out) / "breakmap.json", summary)
+    plots.break_map(breaks, table, Path(run).name, Path(out) / "breakmap.png")
+    return summary

@@ -1,60 +1,75 @@
 """Scene parameters: defaults of the reference scene, loading from TOML/JSON, validation.
 
-Every value is SI. A scene file holds any of the sections below; unknown sections or keys,
-non-numbers, wrong signs and break limits that would break bonds at t = 0 are refused with a
-message naming the key. The validated parameters are written into every result's JSON, so a
-result can be re-run with ``--config that.json``.
+Values are SI numbers, or strings with a unit of the right kind ("2 mm", "5 ms",
+"1e-3 m/s^2"). A scene file holds any of the sections below; unknown sections or keys,
+non-numbers, wrong units and wrong signs are refused with a message naming the key. The validated
+parameters are written into every result's JSON, so a result can be re-run with
+``--config that.json``.
 """
 
 import json
 import math
+import re
 import tomllib
 from copy import deepcopy
 from pathlib import Path
 
-# name: (default, kind, meaning). kind: "int+" > 0, "int" any integer, "+" > 0, "0+" >= 0,
-# "auto/0+" the string "auto" or >= 0, "bool"
+# units accepted in strings, by dimension, as factors to SI
+UNITS = {
+    "length": {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "um": 1e-6},
+    "time": {"s": 1.0, "ms": 1e-3, "us": 1e-6},
+    "acceleration": {"m/s^2": 1.0, "mm/s^2": 1e-3},
+    "stiffness": {"N/m^3": 1.0},
+    "density": {"kg/m^3": 1.0, "g/cm^3": 1000.0},
+    "damping": {"N*s/m": 1.0, "kg/s": 1.0},
+    None: {},
+}
+
+# name: (default, kind, dimension, meaning). kind: "int+" > 0, "int0+" >= 0, "+" > 0,
+# "0+" >= 0, "auto/0+" the string "auto" or >= 0
 PARAMETERS = {
     "pack": {
-        "N": (3334, "int+", "number of spheres"),
-        "seed": (20261213, "int+", "random seed of the insertion points"),
-        "side": (0.05, "+", "cube side [m]"),
-        "dmin": (0.002, "+", "smallest diameter [m]"),
-        "dmax": (0.01, "+", "largest diameter [m]"),
-        "q": (3.65, "+", "exponent of the number distribution n(d) ~ d^-q"),
-        "density": (1000.0, "+", "sphere density [kg/m^3]"),
-        "gamma": (1e-4, "0+", "viscous damping while packing [N s/m]"),
-        "dt": (0.005, "+", "time step while packing [s]"),
-        "t_squeeze": (15.0, "+", "time the walls take to reach the cube [s]"),
-        "t_relax": (120.0, "0+", "time the pack relaxes between held walls [s]"),
+        "N": (3334, "int+", None, "number of spheres"),
+        "seed": (20261213, "int+", None, "random seed of the insertion points"),
+        "side": (0.05, "+", "length", "cube side [m]"),
+        "dmin": (0.002, "+", "length", "smallest diameter [m]"),
+        "dmax": (0.01, "+", "length", "largest diameter [m]"),
+        "q": (3.65, "+", None, "exponent of the number distribution n(d) ~ d^-q"),
+        "density": (1000.0, "+", "density", "sphere density [kg/m^3]"),
+        "gamma": (1e-4, "0+", "damping", "viscous damping while packing [N s/m]"),
+        "dt": (0.005, "+", "time", "time step while packing [s]"),
+        "t_squeeze": (15.0, "+", "time", "time the walls take to reach the cube [s]"),
+        "t_relax": (120.0, "0+", "time", "time the pack relaxes between held walls [s]"),
     },
     "bond": {
-        "d0": ("auto", "auto/0+", "largest bonded surface gap [m]; auto: from target_bonds"),
-        "target_bonds": (10350, "int+", "bond count that d0 = auto aims at"),
-        "dp": (1e-4, "0+", "largest allowed overlap [m]; deeper stops the set-up"),
+        "d0": ("auto", "auto/0+", "length",
+               "largest bonded surface gap [m]; auto: from target_bonds"),
+        "target_bonds": (10350, "int+", None, "bond count that d0 = auto aims at"),
+        "dp": (1e-4, "0+", "length", "largest allowed overlap [m]; deeper stops the set-up"),
     },
     "material": {
-        "k": (1000.0, "+", "bond stiffness [N/m^3]"),
-        "kc": (1000.0, "+", "contact stiffness [N/m^3]"),
-        "kw": (1000.0, "+", "platen stiffness [N/m^3]"),
-        "tension": (1e-3, "+", "bond break limit on l - l0 [m]"),
-        "compression": (1e-3, "+", "bond break limit on l0 - l [m]"),
+        "k": (1000.0, "+", "stiffness", "bond stiffness [N/m^3]"),
+        "kc": (1000.0, "+", "stiffness", "contact stiffness [N/m^3]"),
+        "kw": (1000.0, "+", "stiffness", "platen stiffness [N/m^3]"),
+        "tension": (1e-3, "+", "length", "bond break limit on l - l0 [m]"),
+        "compression": (1e-3, "+", "length", "bond break limit on l0 - l [m]"),
     },
     "literal": {
-        "accel": (0.001, "0+", "platen acceleration toward the centre [m/s^2]"),
-        "dt": (1e-3, "+", "time step [s]"),
-        "steps": (100, "int+", "number of steps"),
-        "skin": (5e-4, "+", "neighbour skin [m]"),
+        "accel": (0.001, "0+", "acceleration", "platen acceleration toward the centre [m/s^2]"),
+        "dt": (1e-3, "+", "time", "time step [s]"),
+        "steps": (100, "int+", None, "number of steps"),
+        "skin": (5e-4, "+", "length", "neighbour skin [m]"),
     },
     "crush": {
-        "accel": (0.001, "0+", "platen acceleration toward the centre [m/s^2]"),
-        "dt": (5e-3, "+", "time step [s]"),
-        "steps": (1200, "int+", "number of steps"),
-        "skin": (2e-3, "+", "neighbour skin [m]; debris moves fast, a larger skin rebuilds "
-                 "the lists less often"),
+        "accel": (0.001, "0+", "acceleration", "platen acceleration toward the centre [m/s^2]"),
+        "dt": (5e-3, "+", "time", "time step [s]"),
+        "steps": (1200, "int+", None, "number of steps"),
+        "skin": (2e-3, "+", "length", "neighbour skin [m]; debris moves fast, a larger skin "
+                 "rebuilds the lists less often"),
     },
     "run": {
-        "dt_safety": (0.5, "+", "largest allowed dt as a fraction of the critical time step"),
+        "restart_every": (0, "int0+", None, "write a restart file every this many steps (0: none)"),
+        "dt_safety": (0.5, "+", None, "largest allowed dt as a fraction of the critical time step"),
     },
 }
 
@@ -69,27 +84,42 @@ def defaults():
     return {sec: {key: spec[0] for key, spec in keys.items()} for sec, keys in PARAMETERS.items()}
 
 
+def _number(where, value, dimension):
+    """A number, or a string "<number> [unit]" with a unit of `dimension`, in SI."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+        raise SceneError(f"{where} = {value!r}: expected a number")
+    if not isinstance(value, str):
+        return float(value)
+    match = re.fullmatch(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(\S*)\s*", value)
+    if not match:
+        raise SceneError(f"{where} = {value!r}: expected a number")
+    number = float(match.group(1))
+    unit = match.group(2)
+    if not unit:
+        return number
+    known = UNITS[dimension]
+    if unit not in known:
+        kind = f"a unit of {dimension}" if dimension else "a unit (it is a pure number)"
+        raise SceneError(f"{where} = {value!r}: '{unit}' is not {kind}"
+                         + (f"; use {', '.join(known)}" if known else ""))
+    return number * known[unit]
+
+
 def _coerce(section, key, value):
-    kind = PARAMETERS[section][key][1]
+    _, kind, dimension, _ = PARAMETERS[section][key]
     where = f"{section}.{key}"
     if kind == "auto/0+" and value == "auto":
         return value
-    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
-        raise SceneError(f"{where} = {value!r}: expected a number")
-    try:
-        number = float(value)
-    except ValueError:
-        raise SceneError(f"{where} = {value!r}: expected a number"
-                         + (" or 'auto'" if kind == "auto/0+" else "")) from None
+    number = _number(where, value, dimension)
     if not math.isfinite(number):
         raise SceneError(f"{where} = {value!r}: must be finite")
     if kind.startswith("int"):
         if number != int(number):
             raise SceneError(f"{where} = {value!r}: expected an integer")
         number = int(number)
-    if kind.endswith("+") and not kind.endswith("0+") and number <= 0:
+    if kind in ("+", "int+") and number <= 0:
         raise SceneError(f"{where} = {value!r}: must be > 0")
-    if kind.endswith("0+") and number < 0:
+    if kind in ("0+", "int0+", "auto/0+") and number < 0:
         raise SceneError(f"{where} = {value!r}: must be >= 0")
     return number
 

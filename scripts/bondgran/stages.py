@@ -117,13 +117,14 @@ def run_pack(runner, params, out):
 
 
 def pack_spheres(runner, data):
-    """Positions and radii of a pack data file, read by LAMMPS itself."""
+    """Positions and radii of a pack or bonded data file, read by LAMMPS itself."""
     lmp = runner.lammps({})
     lmp.commands_string(f"""
         units si
         atom_style hybrid sphere bond
         atom_modify map array
-        read_data {data}
+        fix bgref all property/atom d2_bgref 3 ghost yes
+        read_data {data} nocoeff fix bgref NULL bgref
         """)
     x, r = gather_spheres(lmp)
     lmp.close()
@@ -189,39 +190,104 @@ def run_bond(runner, params, pack_data, out):
     return summary
 
 
-def compress_variables(params, scene, data, out, d0, newton="on"):
-    """The -var values of compress.in for one scene; d0 is the bond stage's gap."""
+def compress_variables(params, scene, data, out, d0, newton="on", platens=None):
+    """The -var values of compress.in for one scene; d0 is the bond stage's gap, platens the
+    start positions (z0, z1) of the platens, or None to let the script put them at the pack."""
     sc, mat = params[scene], params["material"]
     d1, d2, d3, d4 = scn.dump_steps(sc["steps"])
     # the ghost shell must hold the partner of any bond not broken yet: the longest rest
     # length is at most dmax + d0 (the C++ style checks it as well)
     ghost = params["pack"]["dmax"] + d0 + mat["tension"] + 2 * sc["skin"]
-    return {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"], "kw": mat["kw"],
-            "tension": mat["tension"], "compression": mat["compression"],
-            "accel": sc["accel"], "dt": sc["dt"], "steps": sc["steps"],
-            "dump1": d1, "dump2": d2, "dump3": d3, "dump4": d4,
-            "thermo": max(1, sc["steps"] // 20), "skin": sc["skin"],
-            "ghost": f"{ghost:.6g}", "dt_safety": params["run"]["dt_safety"], "newton": newton}
+    variables = {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"], "kw": mat["kw"],
+                 "tension": mat["tension"], "compression": mat["compression"],
+                 "accel": sc["accel"], "dt": sc["dt"], "steps": sc["steps"],
+                 "dump1": d1, "dump2": d2, "dump3": d3, "dump4": d4,
+                 "thermo": max(1, sc["steps"] // 20), "skin": sc["skin"],
+                 "ghost": f"{ghost:.6g}", "dt_safety": params["run"]["dt_safety"],
+                 "newton": newton, "restart": params["run"]["restart_every"]}
+    if platens is not None:
+        variables["z0"], variables["z1"] = (repr(float(z)) for z in platens)
+        variables["touch"] = "no"
+    return variables
+
+
+def pack_bounds(runner, data):
+    """Lower and upper corner of the box around the spheres' surfaces in a data file."""
+    x, r = pack_spheres(runner, data)
+    return (x - r[:, None]).min(axis=0).tolist(), (x + r[:, None]).max(axis=0).tolist()
 
 
 def run_compress(runner, params, scene, data, d0, out):
-    """Stage 3: compress.in for one scene -> out/ (steps.dat, breaks.txt, dumps, run.json)."""
+    """Stage 3: compress.in for one scene -> out/ (steps.dat, breaks.txt, dumps, run.json).
+    run.json is written first with every -var value, so that 'resume' can continue the run."""
     sc = params[scene]
     out.mkdir(parents=True, exist_ok=True)
     travel, speed = scn.platen_travel(sc)
     runner.say(f"{scene}: {sc['steps']} steps of {sc['dt']} s, platens accelerate at "
                f"{sc['accel']} m/s^2 -> {travel * 1e3:.4g} mm each, final speed {speed:.3g} m/s")
-    lmp, wall = runner.script("compress.in", compress_variables(params, scene, data, out, d0),
-                              out / "compress.log")
-    box = lmp.extract_box()
-    x, r = gather_spheres(lmp)
-    lmp.close()
-    if runner.root:
-        write_spheres(out / "spheres.csv", x, r)
-    info = {"scene": scene, "wall_time_s": wall, "ranks": runner.size,
-            "box_lo": list(box[0]), "box_hi": list(box[1]),
+    lo, hi = pack_bounds(runner, data)
+    variables = compress_variables(params, scene, data, out, d0, platens=(lo[2], hi[2]))
+    info = {"scene": scene, "parameters": params, "variables":
+            {k: str(v) for k, v in variables.items()},
+            "pack_lo": lo, "pack_hi": hi,
             "platen_travel_m": travel, "platen_final_speed": speed}
     if runner.root:
         write_json(out / "run.json", info)
-    runner.say(f"{scene}: done in {wall:.1f} s on {runner.size} rank(s)")
+    runner.barrier()
+    return finish_compress(runner, out, info, variables, "compress.log")
+
+
+def finish_compress(runner, out, info, variables, log):
+    """Runs compress.in with `variables`, then completes run.json and spheres.csv."""
+    lmp, wall = runner.script("compress.in", variables, out / log)
+    box = lmp.extract_box()
+    x, r = gather_spheres(lmp)
+    lmp.close()
+    info.update({"wall_time_s": info.get("wall_time_s", 0.0) + wall, "ranks": runner.size,
+                 "box_lo": list(box[0]), "box_hi": list(box[1])})
+    if runner.root:
+        write_spheres(out / "spheres.csv", x, r)
+        write_json(out / "run.json", info)
+    runner.say(f"{info['scene']}: done in {wall:.1f} s on {runner.size} rank(s)")
     return info
+
+
+def _cut_table(path, last_step, keep=lambda step, last: step < last):
+    """Keeps the comment/header lines and the rows whose first number passes keep()."""
+    if not path.exists():
+        return
+    lines = path.read_text().splitlines(keepends=True)
+    kept = [line for line in lines
+            if not line.strip() or not line.lstrip()[0].isdigit()
+            or keep(int(float(line.split()[0])), last_step)]
+    path.write_text("".join(kept))
+
+
+def _cut_dump(path, last_step):
+    """Keeps the frames of a LAMMPS dump up to last_step (frames start with ITEM: TIMESTEP)."""
+    if not path.exists():
+        return
+    text = path.read_text()
+    frames = ["ITEM: TIMESTEP" + f for f in text.split("ITEM: TIMESTEP")[1:]]
+    path.write_text("".join(f for f in frames if int(f.split()[2]) <= last_step))
+
+
+def resume_compress(runner, out):
+    """Continues an interrupted compress run in `out` from its newest restart file: the outputs
+    are cut back to the restart step (a resumed run re-prints that step's row at its set-up),
+    then compress.in continues with the run's own -var values."""
+    info = json.loads((out / "run.json").read_text())
+    restarts = sorted(out.glob("restart.*"), key=lambda p: int(p.suffix[1:]))
+    if not restarts:
+        raise FileNotFoundError(f"{out}: no restart.<step> files (run with --restart-every N)")
+    restart = restarts[-1]
+    step = int(restart.suffix[1:])
+    runner.say(f"{info['scene']}: resuming from {restart.name}")
+    if runner.root:
+        _cut_table(out / "steps.dat", step)
+        _cut_table(out / "breaks.txt", step, keep=lambda s, last: s <= last)
+        _cut_dump(out / "snap.lammpstrj", step)
+        _cut_dump(out / "bonds.dump", step)
+    runner.barrier()
+    variables = dict(info["variables"], out=out, resume="yes", restart_file=restart)
+    return finish_compress(runner, out, info, variables, f"resume_{step}.log")

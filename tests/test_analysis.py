@@ -1,0 +1,162 @@
+"""Analyses a DEM user expects: fragments, stress-strain and modulus, break map, checkpoints,
+scene parameters."""
+
+import json
+import math
+import os
+import signal
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+from bondgran import analysis, scene
+from bondgran.engine import subprocess_env
+from conftest import ROOT, SMALL_SCENE, bondgran
+
+
+def test_fragments_of_a_hand_made_graph():
+    # 1-2-3 chain, 4-5 pair, 6 alone, 7-8-9-7 triangle
+    pairs = np.array([[1, 2], [2, 3], [4, 5], [7, 8], [8, 9], [9, 7]])
+    np.testing.assert_array_equal(analysis.fragments(pairs, 9), [3, 3, 2, 1])
+    np.testing.assert_array_equal(analysis.fragments(np.zeros((0, 2), int), 3), [1, 1, 1])
+
+
+def test_fragments_from_the_break_log_match_the_dumped_bond_lists(small_run):
+    run = small_run / "crush"
+    natoms = len(analysis.read_radii(run))
+    frames = analysis.read_bond_frames(run)
+    curve = analysis.fragments_over_time(run, steps=sorted(frames))
+    assert len(frames) == 4
+    for step, pairs in frames.items():
+        np.testing.assert_array_equal(curve[step], analysis.fragments(pairs, natoms))
+    last = curve[max(frames)]
+    assert (last > 1).sum() > 1                  # the crushed sample fell apart
+
+
+def test_analysis_commands_write_csv_json_png(small_run, tmp_path):
+    for command, files in (("stress-strain", ("stress_strain.csv", "stress_strain.json",
+                                              "stress_strain.png")),
+                           ("fragments", ("fragments.csv", "fragments.json", "fragments.png")),
+                           ("breakmap", ("breaks.csv", "breakmap.json", "breakmap.png"))):
+        bondgran(command, small_run / "crush", "--out", tmp_path)
+        for name in files:
+            assert (tmp_path / name).stat().st_size > 200, name
+        data = json.loads((tmp_path / files[1]).read_text())
+        assert data["parameters"]["crush"]["steps"] == 850          # re-runnable
+    breaks = json.loads((tmp_path / "breakmap.json").read_text())
+    table = analysis.read_steps(small_run / "crush")
+    assert breaks["tension"] == table["broken_tension"][-1]
+    assert breaks["compression"] == table["broken_compression"][-1]
+
+
+def lattice_csv(path, n=(5, 5, 8), r=1.5e-3, a=3.1e-3):
+    """A simple cubic lattice of equal spheres: bonds only between axial neighbours."""
+    grid = np.array([(i, j, k) for i in range(n[0]) for j in range(n[1]) for k in range(n[2])])
+    x = grid * a + r
+    rows = [f"{i + 1},{p[0]!r},{p[1]!r},{p[2]!r},{r!r}" for i, p in enumerate(x)]
+    path.write_text("id,x,y,z,r\n" + "\n".join(rows) + "\n")
+
+
+def test_modulus_of_a_simple_cubic_lattice_matches_the_hand_estimate(tmp_path):
+    """Columns of N_z spheres joined by N_z - 1 bonds (k*A each) and touching the platens by
+    two wall springs (k_w*A) in series; lateral bonds do not stretch (no Poisson effect in a
+    simple cubic lattice of axial bonds):
+        E = h0 / A0 * N_columns / ((N_z - 1)/(k A) + 2/(k_w A))."""
+    n, r, a = (5, 5, 8), 1.5e-3, 3.1e-3
+    lattice_csv(tmp_path / "lattice.csv", n, r, a)
+    out = tmp_path / "run"
+    bondgran("run", "--pack", tmp_path / "lattice.csv", "--scenes", "crush", "--out", out,
+             "--set", "bond.d0=2e-4", "--set", "bond.dp=0", "--set", "crush.accel=1e-4",
+             "--set", "crush.steps=1200", "--set", "crush.skin=5e-4")
+    bonds = json.loads((out / "bond" / "bond.json").read_text())["bonds"]
+    assert bonds == 3 * 5 * 5 * 8 - 5 * 8 - 5 * 8 - 5 * 5      # axial neighbours only
+    result = analysis.stress_strain(out / "crush", fit=(0.0, 0.01))
+    k = kw = 1000.0
+    area = math.pi * r**2
+    column = 1.0 / ((n[2] - 1) / (k * area) + 2 / (kw * area))
+    h0 = (n[2] - 1) * a + 2 * r
+    a0 = ((n[0] - 1) * a + 2 * r) * ((n[1] - 1) * a + 2 * r)
+    expected = h0 / a0 * n[0] * n[1] * column
+    assert result["height_m"] == pytest.approx(h0, rel=1e-9)
+    assert result["area_m2"] == pytest.approx(a0, rel=1e-9)
+    assert result["youngs_modulus_pa"] == pytest.approx(expected, rel=0.02)
+
+
+def test_a_killed_run_resumes_to_the_same_result(small_run, tmp_path):
+    """Kill a crush run after its second restart file, resume it, compare with an
+    uninterrupted run: the same table, breaks and final positions."""
+    data = small_run / "bond" / "bonded.data"
+    d0 = json.loads((small_run / "bond" / "bond.json").read_text())["d0"]
+    common = ["compress", data, "--scene", "crush", "--d0", d0, "--config", SMALL_SCENE,
+              "--set", "crush.dt=2.5e-4", "--set", "crush.steps=16000", "--restart-every",
+              2000]
+    bondgran(*common, "--out", tmp_path / "whole")
+    killed = tmp_path / "killed"
+    proc = subprocess.Popen([str(ROOT / "bondgran"), *map(str, common), "--out", killed],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            env=subprocess_env(), start_new_session=True)
+    deadline = time.time() + 300
+    while not (killed / "restart.4000").exists() and proc.poll() is None:
+        assert time.time() < deadline
+        time.sleep(0.02)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    interrupted = analysis.read_steps(killed)
+    assert interrupted["step"][-1] < 16000, "the run ended before it could be killed"
+    bondgran("resume", killed)
+
+    whole, resumed = analysis.read_steps(tmp_path / "whole"), analysis.read_steps(killed)
+    np.testing.assert_array_equal(resumed["step"], np.arange(16001))
+    for name in whole.dtype.names:
+        scale = np.max(np.abs(whole[name]))
+        np.testing.assert_allclose(resumed[name], whole[name], rtol=1e-9,
+                                   atol=1e-9 * scale, err_msg=name)
+    b1, b2 = (analysis.read_breaks(p) for p in (tmp_path / "whole", killed))
+    assert len(b1) > 0
+    np.testing.assert_array_equal(b2[:, :4], b1[:, :4])
+    x1, x2 = (np.loadtxt(p / "spheres.csv", delimiter=",", skiprows=1)
+              for p in (tmp_path / "whole", killed))
+    np.testing.assert_allclose(x2, x1, rtol=0, atol=1e-12)
+    f1, f2 = (analysis.read_bond_frames(p) for p in (tmp_path / "whole", killed))
+    assert f1.keys() == f2.keys()
+
+
+@pytest.mark.parametrize("sets, message", [
+    (["pack.radius=1"], "unknown key pack.radius"),
+    (["packing.N=10"], "unknown section [packing]"),
+    (["pack.N=many"], "pack.N = 'many': expected a number"),
+    (["pack.dmin=2 kg"], "'kg' is not a unit of length"),
+    (["crush.dt=-1e-3"], "crush.dt = '-1e-3': must be > 0"),
+    (["crush.steps=2.5"], "expected an integer"),
+    (["crush.accel=1 m/s^2", "crush.steps=100000"], "the platens would meet"),
+    (["pack.dmin=0.02"], "must be below pack.dmax"),
+    (["crush.dt"], "expected section.key=value"),
+])
+def test_bad_scene_parameters_are_refused(tmp_path, sets, message):
+    with pytest.raises(scene.SceneError, match=None) as info:
+        scene.load(None, sets)
+    assert message in str(info.value)
+    args = [a for s in sets for a in ("--set", s)]
+    proc = bondgran("run", *args, "--out", tmp_path, check=False)
+    assert proc.returncode != 0 and message in proc.stderr
+
+
+def test_units_and_files(tmp_path):
+    (tmp_path / "scene.toml").write_text('[pack]\ndmin = "2 mm"\n[crush]\ndt = "5 ms"\n')
+    params = scene.load(tmp_path / "scene.toml", ["literal.accel=1 mm/s^2"])
+    assert params["pack"]["dmin"] == pytest.approx(0.002)
+    assert params["crush"]["dt"] == pytest.approx(0.005)
+    assert params["literal"]["accel"] == pytest.approx(0.001)
+    (tmp_path / "bad.toml").write_text("[pack\nN = 3\n")
+    with pytest.raises(scene.SceneError, match="not valid TOML"):
+        scene.load(tmp_path / "bad.toml")
+
+
+def test_a_result_json_re_runs_with_its_parameters(small_run):
+    """summary.json holds the validated parameters; loading it gives them back."""
+    summary = json.loads((small_run / "summary.json").read_text())
+    again = scene.load(small_run / "summary.json")
+    assert again == summary["parameters"]
+    assert again["pack"]["N"] == 417 and again["bond"]["dp"] == 2e-4
