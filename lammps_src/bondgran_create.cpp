@@ -26,6 +26,7 @@
 #include "special.h"
 
 #include <cmath>
+#include <functional>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -104,35 +105,37 @@ void BondgranCreate::command(int narg, char **arg)
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
 
+  // every candidate pair (i owned, j any) in the group with gap <= d0, in the same order
+  auto for_each_candidate = [&](const std::function<void(int, int, double)> &visit) {
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      if (!(mask[i] & groupbit)) continue;
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = list->firstneigh[i][jj] & NEIGHMASK;
+        if (!(mask[j] & groupbit) || tag[i] == tag[j]) continue;
+        // same operand order on every rank, so both owners of a pair decide alike
+        const int a = tag[i] < tag[j] ? i : j, b = tag[i] < tag[j] ? j : i;
+        const double dx = x[a][0] - x[b][0], dy = x[a][1] - x[b][1], dz = x[a][2] - x[b][2];
+        const double gap = sqrt(dx * dx + dy * dy + dz * dz) - (radius[a] + radius[b]);
+        if (gap <= d0) visit(i, j, gap);
+      }
+    }
+  };
+
   // pass 1: validate the overlaps and count the bonds each owned atom will store
   std::vector<int> nstore(nlocal, 0);
   std::string problem;
   double worst = dp;
-  auto gap_of = [&](int i, int j) {
-    // same operand order on every rank, so both owners of a pair decide alike
-    const int a = tag[i] < tag[j] ? i : j, b = tag[i] < tag[j] ? j : i;
-    const double dx = x[a][0] - x[b][0], dy = x[a][1] - x[b][1], dz = x[a][2] - x[b][2];
-    return sqrt(dx * dx + dy * dy + dz * dz) - (radius[a] + radius[b]);
-  };
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    if (!(mask[i] & groupbit)) continue;
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = list->firstneigh[i][jj] & NEIGHMASK;
-      if (!(mask[j] & groupbit) || tag[i] == tag[j]) continue;
-      const double gap = gap_of(i, j);
-      if (gap > d0) continue;
-      if (-gap > worst) {
-        worst = -gap;
-        problem = fmt::format("bondgran/create: atoms {} and {} overlap by {} (centre distance "
-                              "{}, radii {} and {}), more than dp = {}; the bonded-sphere model "
-                              "is not valid for this pack", MIN(tag[i], tag[j]),
-                              MAX(tag[i], tag[j]), -gap, gap + radius[i] + radius[j],
-                              radius[i], radius[j], dp);
-      }
-      if (!newton_bond || tag[i] < tag[j]) nstore[i]++;
+  for_each_candidate([&](int i, int j, double gap) {
+    if (-gap > worst) {
+      worst = -gap;
+      problem = fmt::format("bondgran/create: atoms {} and {} overlap by {} (centre distance {}, "
+                            "radii {} and {}), more than dp = {}; the bonded-sphere model is "
+                            "not valid for this pack", MIN(tag[i], tag[j]), MAX(tag[i], tag[j]),
+                            -gap, gap + radius[i] + radius[j], radius[i], radius[j], dp);
     }
-  }
+    if (!newton_bond || tag[i] < tag[j]) nstore[i]++;
+  });
   // report the deepest overlap over all ranks
   struct { double value; int rank; } deepest = {problem.empty() ? -1.0 : worst, comm->me}, all;
   MPI_Allreduce(&deepest, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
@@ -155,26 +158,18 @@ void BondgranCreate::command(int narg, char **arg)
   tagint **bond_atom = atom->bond_atom;
   double gap_min = INFINITY, gap_max = -INFINITY;
   bigint noverlap = 0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    if (!(mask[i] & groupbit)) continue;
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = list->firstneigh[i][jj] & NEIGHMASK;
-      if (!(mask[j] & groupbit) || tag[i] == tag[j]) continue;
-      const double gap = gap_of(i, j);
-      if (gap > d0) continue;
-      if (!newton_bond || tag[i] < tag[j]) {
-        bond_type[i][num_bond[i]] = btype;
-        bond_atom[i][num_bond[i]] = tag[j];
-        num_bond[i]++;
-      }
-      if (tag[i] < tag[j]) {    // statistics once per pair
-        gap_min = MIN(gap_min, gap);
-        gap_max = MAX(gap_max, gap);
-        if (gap < 0.0) noverlap++;
-      }
+  for_each_candidate([&](int i, int j, double gap) {
+    if (!newton_bond || tag[i] < tag[j]) {
+      bond_type[i][num_bond[i]] = btype;
+      bond_atom[i][num_bond[i]] = tag[j];
+      num_bond[i]++;
     }
-  }
+    if (tag[i] < tag[j]) {    // statistics once per pair
+      gap_min = MIN(gap_min, gap);
+      gap_max = MAX(gap_max, gap);
+      if (gap < 0.0) noverlap++;
+    }
+  });
   double **ref = atom->darray[ref_index];
   for (int i = 0; i < nlocal; i++)
     if (mask[i] & groupbit)

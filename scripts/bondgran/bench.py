@@ -54,15 +54,7 @@ def replicate_pack(runner, data, copies, out):
     """nx x ny x nz copies of the bonded pack, side by side: positions, radii, bonds and
     reference positions shifted per copy. Written by numpy, since LAMMPS's replicate refuses the
     property/atom fix that holds the reference positions."""
-    lmp = runner.lammps({})
-    lmp.commands_string(f"""
-        units si
-        atom_style hybrid sphere bond
-        atom_modify map array
-        fix bgref all property/atom d2_bgref 3 ghost yes
-        special_bonds lj/coul 1 1 1
-        read_data {data} nocoeff fix bgref NULL bgref
-        """)
+    lmp = stages.open_data(runner, data)
     x, r = stages.gather_spheres(lmp)
     ref = np.ctypeslib.as_array(lmp.gather("d2_bgref", 1, 3), shape=(len(r) * 3,)).reshape(-1, 3)
     nb, bonds = lmp.gather_bonds()

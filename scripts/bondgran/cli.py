@@ -28,6 +28,14 @@ def _scene_args(parser):
                         help="override one parameter, e.g. --set crush.steps=800 (repeatable)")
 
 
+def _report_args(parser, out):
+    """--from (a 'run' folder whose bonded pack is used) and --out of the report commands."""
+    parser.add_argument("--from", dest="source", type=Path, default=Path("results/reference"),
+                        help="a 'run' folder whose bonded pack is used (default "
+                             "results/reference)")
+    parser.add_argument("--out", type=Path, default=Path(out), help=f"output folder ({out})")
+
+
 def _np_arg(parser):
     parser.add_argument("--np", type=int, default=1, metavar="N",
                         help="MPI ranks: re-runs this command under mpirun -np N (default 1)")
@@ -89,9 +97,7 @@ def build_parser():
                                      "dt, dt/2, dt/4, dt/8; writes CSV, JSON and accuracy.png.")
     _scene_args(acc)
     _np_arg(acc)
-    acc.add_argument("--from", dest="source", type=Path, default=Path("results/reference"),
-                     help="a 'run' folder whose bonded pack is used (default results/reference)")
-    acc.add_argument("--out", type=Path, default=Path("results/accuracy"), help="output folder")
+    _report_args(acc, "results/accuracy")
     acc.add_argument("--scenes", nargs="*", choices=scn.SCENES, default=list(scn.SCENES))
 
     stab = sub.add_parser("stability", help="runs on both sides of the critical time step",
@@ -99,9 +105,7 @@ def build_parser():
                                       "reference pack at 0.5-4x the Gershgorin estimate, with "
                                       "the dt check off; writes CSV, JSON and stability.png.")
     _scene_args(stab)
-    stab.add_argument("--from", dest="source", type=Path, default=Path("results/reference"),
-                      help="a 'run' folder whose bonded pack is used (default results/reference)")
-    stab.add_argument("--out", type=Path, default=Path("results/stability"), help="output folder")
+    _report_args(stab, "results/stability")
 
     bench = sub.add_parser("bench", help="benchmarks: styles vs built-ins, sizes x ranks, set-up "
                                          "time, cost of each output",
@@ -109,9 +113,7 @@ def build_parser():
                                        "are interleaved and repeated, medians are reported. "
                                        "Writes bench.json and bench.md in --out.")
     _scene_args(bench)
-    bench.add_argument("--from", dest="source", type=Path, default=Path("results/reference"),
-                       help="a 'run' folder whose bonded pack is used (default results/reference)")
-    bench.add_argument("--out", type=Path, default=Path("results/bench"), help="output folder")
+    _report_args(bench, "results/bench")
     bench.add_argument("--repeats", type=int, default=3, help="runs per configuration (3)")
     bench.add_argument("--parts", nargs="+", default=["styles", "sizes", "setup", "outputs"],
                        choices=["styles", "sizes", "setup", "outputs"])

@@ -55,38 +55,37 @@ def snapshots(run, title, path):
     plt.close(fig)
 
 
-def bonds_vs_step(runs, path):
-    """Intact bonds and breaks by kind against step, one panel per run."""
+def _per_run(runs, path, draw):
+    """One panel per (label, run folder), drawn by draw(ax, steps table, run folder)."""
     fig, axes = plt.subplots(1, len(runs), figsize=(5.5 * len(runs), 4), constrained_layout=True,
                              squeeze=False)
     for ax, (label, run) in zip(axes[0], runs):
-        table = analysis.read_steps(run)
+        draw(ax, analysis.read_steps(run), run)
+        ax.set_xlabel("step")
+        ax.set_title(label)
+        ax.legend(fontsize=8)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def bonds_vs_step(runs, path):
+    """Intact bonds and breaks by kind against step, one panel per run."""
+    def draw(ax, table, _run):
         ax.plot(table["step"], table["bonds"], "k-", label="intact bonds")
         ax.plot(table["step"], table["broken_tension"], "C3-", label="broken in tension")
         ax.plot(table["step"], table["broken_compression"], "C0-", label="broken in compression")
-        ax.set_xlabel("step")
         ax.set_ylabel("bonds")
         ax.set_ylim(bottom=0)
-        ax.set_title(label)
-        ax.legend()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _per_run(runs, path, draw)
 
 
 def forces_vs_step(runs, path):
     """Force of the pack on the top (F1) and bottom (F2) platen against step."""
-    fig, axes = plt.subplots(1, len(runs), figsize=(5.5 * len(runs), 4), constrained_layout=True,
-                             squeeze=False)
-    for ax, (label, run) in zip(axes[0], runs):
-        table = analysis.read_steps(run)
+    def draw(ax, table, _run):
         ax.plot(table["step"], table["F_top"], "C1-", label="F1, top platen")
         ax.plot(table["step"], table["F_bottom"], "C2--", label="F2, bottom platen")
-        ax.set_xlabel("step")
         ax.set_ylabel("force [N]")
-        ax.set_title(label)
-        ax.legend()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _per_run(runs, path, draw)
 
 
 def diameter_histogram(diameters, pack, path):
@@ -123,23 +122,15 @@ def bonds_vs_d0(curve, d0, nbonds, target, path):
 
 def energy_ledger(runs, path):
     """Energy terms and the balance against step."""
-    fig, axes = plt.subplots(1, len(runs), figsize=(5.5 * len(runs), 4), constrained_layout=True,
-                             squeeze=False)
-    for ax, (label, run) in zip(axes[0], runs):
-        table = analysis.read_steps(run)
+    def draw(ax, table, _run):
         total, drift = analysis.energy_ledger(table)
         for name, colour in (("kinetic", "C0"), ("potential", "C1"), ("platen_work", "C2"),
                              ("broken_energy", "C3")):
             ax.plot(table["step"], table[name], color=colour, label=name.replace("_", " "))
         ax.plot(table["step"], total - total[0], "k--",
                 label=f"balance - initial (max {drift:.1e} of the work)")
-        ax.set_xlabel("step")
         ax.set_ylabel("energy [J]")
-        ax.set_title(label)
-        ax.legend(fontsize=8)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
+    _per_run(runs, path, draw)
 
 
 def accuracy(cases, path):

@@ -116,16 +116,23 @@ def run_pack(runner, params, out):
     return summary
 
 
-def pack_spheres(runner, data):
-    """Positions and radii of a pack or bonded data file, read by LAMMPS itself."""
+def open_data(runner, data):
+    """A lammps object that has read a pack or bonded data file (with its reference section)."""
     lmp = runner.lammps({})
     lmp.commands_string(f"""
         units si
         atom_style hybrid sphere bond
         atom_modify map array
         fix bgref all property/atom d2_bgref 3 ghost yes
+        special_bonds lj/coul 1 1 1
         read_data {data} nocoeff fix bgref NULL bgref
         """)
+    return lmp
+
+
+def pack_spheres(runner, data):
+    """Positions and radii of a pack or bonded data file, read by LAMMPS itself."""
+    lmp = open_data(runner, data)
     x, r = gather_spheres(lmp)
     lmp.close()
     return x, r
