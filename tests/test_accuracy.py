@@ -1,8 +1,6 @@
 """Convergence order of velocity Verlet with the bondgran styles, the stability limit of the
 time step and the energy ledger."""
 
-import math
-
 import numpy as np
 import pytest
 
@@ -21,8 +19,8 @@ def test_dimer_stable_just_below_the_limit_and_unstable_just_above(tmp_path):
     rows, dt_crit = stability.dimer_runs(tmp_path, fractions=(0.98, 1.02), steps=400)
     below, above = rows
     assert below["outcome"] == "stable"
-    # velocity Verlet amplifies the amplitude by 1/sqrt(1 - (omega dt / 2)^2) near the limit
-    assert below["max_stretch_over_s0"] < 1.05 / math.sqrt(1 - 0.98**2)
+    # released from rest, velocity Verlet gives x_n = s0 cos(n theta): never beyond s0
+    assert below["max_stretch_over_s0"] <= 1.0 + 1e-9
     assert above["outcome"].startswith("unstable")
     assert dt_crit == pytest.approx(2 / accuracy.dimer_omega(**accuracy.DIMER), rel=1e-15)
 
