@@ -263,7 +263,7 @@ void BondBondgran::validate(double **ref)
           "the limits are too small", tag[i1], tag[i2], stretch, update->ntimestep,
           tension_limit(btype, r0), compression_limit(btype, r0));
   }
-  BondgranUtil::error_all_if(lmp, !problem.empty(), problem);
+  BondgranUtil::error_all_if(lmp, !problem.empty(), problem, FLERR);
   first_run = 0;
 
   double longest_all;

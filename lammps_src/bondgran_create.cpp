@@ -139,7 +139,7 @@ void BondgranCreate::command(int narg, char **arg)
   // report the deepest overlap over all ranks
   struct { double value; int rank; } deepest = {problem.empty() ? -1.0 : worst, comm->me}, all;
   MPI_Allreduce(&deepest, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
-  BondgranUtil::error_all_if(lmp, all.value >= 0.0 && all.rank == comm->me, problem);
+  BondgranUtil::error_all_if(lmp, all.value >= 0.0 && all.rank == comm->me, problem, FLERR);
 
   int need_local = 0, need;
   for (int i = 0; i < nlocal; i++) need_local = MAX(need_local, nstore[i]);

@@ -9,7 +9,8 @@
 
 using namespace LAMMPS_NS;
 
-void BondgranUtil::error_all_if(LAMMPS *lmp, bool found, const std::string &message)
+void BondgranUtil::error_all_if(LAMMPS *lmp, bool found, const std::string &message,
+                                const std::string &file, int line)
 {
   MPI_Comm world = lmp->world;
   const int me = lmp->comm->me, nprocs = lmp->comm->nprocs;
@@ -22,7 +23,7 @@ void BondgranUtil::error_all_if(LAMMPS *lmp, bool found, const std::string &mess
   std::vector<char> text(n + 1, '\0');
   if (me == root) message.copy(text.data(), n);
   MPI_Bcast(text.data(), n, MPI_CHAR, root, world);
-  lmp->error->all(FLERR, std::string(text.data(), n));
+  lmp->error->all(file, line, std::string(text.data(), n));
 }
 
 void BondgranUtil::check_spheres(LAMMPS *lmp, int groupbit, const char *who)
@@ -49,7 +50,7 @@ void BondgranUtil::check_spheres(LAMMPS *lmp, int groupbit, const char *who)
       problem = fmt::format("{}: atom {} has mass {}; masses must be finite and > 0 "
                             "(check the density column of the data file)", who, atom->tag[i], m);
   }
-  error_all_if(lmp, !problem.empty(), problem);
+  error_all_if(lmp, !problem.empty(), problem, FLERR);
 }
 
 double BondgranUtil::atom_mass(LAMMPS *lmp, int i)

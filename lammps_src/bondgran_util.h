@@ -18,7 +18,9 @@ namespace BondgranUtil {
 
   // Collective. If any rank found a problem, every rank stops with error->all and the message of
   // the lowest such rank, so the user reads the first offending atom or pair instead of a count.
-  void error_all_if(LAMMPS *lmp, bool found, const std::string &message);
+  // file, line: the caller's FLERR.
+  void error_all_if(LAMMPS *lmp, bool found, const std::string &message, const std::string &file,
+                    int line);
 
   // Collective. Owned atoms in groupbit must have finite positions, a finite radius > 0 and (when
   // the atom style stores it) a finite per-atom mass > 0. `who` names the calling style.

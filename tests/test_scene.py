@@ -129,14 +129,16 @@ def test_pack_from_a_csv(one_rank, tmp_path):
 
 @pytest.mark.parametrize("row, message", [
     ("1,0,0,0", "expected 5 values"),
+    ("1.5,0,0,0,0.001", "id '1.5' must be a positive integer"),
     ("1,0,0,zero,0.001", "not numbers"),
     ("1,0,0,0,-0.001", "radius -0.001 must be > 0"),
     ("1,0,0,nan,0.001", "non-finite"),
     ("0,0,0,0,0.001", "must be a positive integer"),
 ])
 def test_malformed_csv_rows_are_refused_with_their_line(tmp_path, row, message):
+    """Every row is checked; the message names the file and line (a spreadsheet's BOM is fine)."""
     path = tmp_path / "bad.csv"
-    path.write_text("id,x,y,z,r\n2,0.01,0,0,0.001\n" + row + "\n")
+    path.write_text("\ufeffid,x,y,z,r\n2,0.01,0,0,0.001\n" + row + "\n", encoding="utf-8")
     with pytest.raises(packio.PackFormatError, match=message) as info:
         packio.read_sphere_csv(path)
     assert "bad.csv:3:" in str(info.value)

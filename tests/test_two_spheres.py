@@ -89,6 +89,21 @@ def test_break_exactly_at_the_limit_and_not_before(kind, tmp_path, monkeypatch):
     lmp.close()
 
 
+@pytest.mark.parametrize("sign", [1.0, -1.0])
+def test_strain_limits_break_at_strain_times_rest_length(sign):
+    """bond_coeff N k strain et ec: the limits are et*l0 and ec*l0."""
+    lmp = system([(0.0, 0.0, 0.0, R_EXACT), (L0_EXACT, 0.0, 0.0, R_EXACT)],
+                 extra=["bond_coeff 1 1000 strain 0.25 0.25"])    # 0.25 * 2^-8 = 2^-10
+    at_limit = L0_EXACT + sign * LIMIT
+    move(lmp, 2, x=math.nextafter(at_limit, L0_EXACT))
+    forces(lmp)
+    assert nbonds(lmp) == 1
+    move(lmp, 2, x=at_limit)
+    forces(lmp)
+    assert bookkeeping(lmp)[:3] == ((0, 1, 0) if sign > 0 else (0, 0, 1))
+    lmp.close()
+
+
 def test_tension_break_is_permanent_and_contact_returns_on_touching():
     lmp = dimer()
     forces(lmp)

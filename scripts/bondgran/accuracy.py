@@ -54,6 +54,7 @@ def dimer_ladder(out, periods=5, per_period=(25, 50, 100, 200, 400)):
 def scene_ladder(runner, params, scene, data, d0, out, factors=(1, 2, 4, 8), reference=32):
     """The scene at dt/f for each f, and at dt/reference as the reference; same end time."""
     results = {}
+    geometry = stages.pack_geometry(runner, data)
     for f in list(factors) + [reference]:
         p = deepcopy(params)
         p[scene]["dt"] = params[scene]["dt"] / f
@@ -61,7 +62,7 @@ def scene_ladder(runner, params, scene, data, d0, out, factors=(1, 2, 4, 8), ref
         run = Path(out) / f"{scene}_x{f}"
         run.mkdir(parents=True, exist_ok=True)
         lmp, wall = runner.script("compress.in",
-                                  stages.compress_variables(p, scene, data, run, d0),
+                                  stages.compress_variables(p, scene, data, run, d0, geometry),
                                   run / "compress.log")
         x, _ = stages.gather_spheres(lmp)
         lmp.close()

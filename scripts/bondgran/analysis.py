@@ -35,11 +35,12 @@ def snapshots(run):
     (shrink-wrapped, free sides) stay relative to the box.
     """
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore", DeprecationWarning)
+        # MDAnalysis 2.4 warns of a deprecated module and that it guesses masses (unused here)
+        warnings.simplefilter("ignore")
         import MDAnalysis as mda
+        universe = mda.Universe(str(Path(run) / "snap.lammpstrj"), format="LAMMPSDUMP",
+                                topology_format="LAMMPSDUMP")
     info = json.loads((Path(run) / "run.json").read_text())
-    universe = mda.Universe(str(Path(run) / "snap.lammpstrj"), format="LAMMPSDUMP",
-                            topology_format="LAMMPSDUMP")
     frames = []
     for ts in universe.trajectory:
         positions = ts.positions.astype(np.float64)
@@ -141,8 +142,11 @@ def stress_strain(run, fit=None):
                       (stress[before] <= 0.4 * stress[ipeak])]
         fit = (float(strain[band[0]]), float(strain[band[-1]])) if band.size > 1 else (0.0, 0.0)
     use = (strain >= fit[0]) & (strain <= fit[1])
-    modulus, intercept = (np.polyfit(strain[use], stress[use], 1) if use.sum() > 1
-                          else (float("nan"), float("nan")))
+    if use.sum() < 2:
+        raise ValueError(f"the fit range of strain {fit[0]:.4g} to {fit[1]:.4g} holds "
+                         f"{int(use.sum())} points; the run's strain goes from 0 to "
+                         f"{strain.max():.4g} (use --fit LO HI inside it)")
+    modulus, intercept = np.polyfit(strain[use], stress[use], 1)
     step, index = first_break(table)
     return {
         "area_m2": float(area), "height_m": float(gap[0]),

@@ -178,7 +178,7 @@ def setup_scaling(runner, params, sizes, out, say):
     return rows, exponents
 
 
-def output_costs(params, data, d0, out, repeats, say):
+def output_costs(params, data, d0, geometry, out, repeats, say):
     """The crush scene with each optional output switched off in turn (same physics)."""
     variants = {"all outputs": {}, "no energy columns": {"energy": 0},
                 "no snapshots": {"snapshots": 0}, "no break log": {"breaklog": 0},
@@ -187,7 +187,7 @@ def output_costs(params, data, d0, out, repeats, say):
     for name, switches in variants.items():
         folder = Path(out) / ("outputs_" + name.replace(" ", "_"))
         folder.mkdir(parents=True, exist_ok=True)
-        variables = stages.compress_variables(params, "crush", data, folder, d0)
+        variables = stages.compress_variables(params, "crush", data, folder, d0, geometry)
         variables.update(switches)
         configs.append((name, INPUTS / "compress.in", variables, 1))
     runs = interleaved(configs, repeats, say)

@@ -1,4 +1,4 @@
-"""Command line of bondgran: python3 -m bondgran COMMAND --help for each command."""
+"""Command line of bondgran: ./bondgran COMMAND --help for each command."""
 
 import argparse
 import os
@@ -16,8 +16,9 @@ pack, the bonds, the literal scene (a = 0.001 m/s^2 for 100 steps of 1 ms: each 
 5 um, nothing can break) and the crush scene (the same acceleration for 6 s: 18 mm each, the
 sample breaks up), then writes figures and summary.json.
 
-Run with /usr/bin/python3 (Debian's python3-lammps). In parallel: --np 2, or
-mpirun -np 2 /usr/bin/python3 -m bondgran ... (mpi4py)."""
+./bondgran runs /usr/bin/python3 -m bondgran with scripts/ on PYTHONPATH (Debian's python3-lammps
+is importable only from /usr/bin/python3). In parallel: --np 2, or
+PYTHONPATH=scripts mpirun -np 2 /usr/bin/python3 -m bondgran ... (mpi4py)."""
 
 
 def _scene_args(parser):
@@ -42,8 +43,11 @@ def _np_arg(parser):
 
 
 def build_parser():
-    parser = argparse.ArgumentParser(prog="python3 -m bondgran", description=DESCRIPTION,
+    parser = argparse.ArgumentParser(prog="./bondgran", description=DESCRIPTION,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quiet", action="store_true",
+                        help="no LAMMPS screen output (each stage's LAMMPS log is kept in its "
+                             "output folder)")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     run = sub.add_parser("run", help="the reference scene end to end, with figures",
@@ -76,9 +80,11 @@ def build_parser():
     _scene_args(comp)
     _np_arg(comp)
     comp.add_argument("data", type=Path, help="bonded data file from the bond stage")
-    comp.add_argument("--scene", choices=scn.SCENES, default="literal")
-    comp.add_argument("--d0", type=float, required=True,
-                      help="the bond stage's d0 [m] (sets the ghost cut-off)")
+    comp.add_argument("--scene", choices=scn.SCENES, default="literal",
+                      help="which scene's parameters (default literal)")
+    comp.add_argument("--d0", type=float,
+                      help="the bond stage's d0 [m], sets the ghost cut-off (default: from "
+                           "bond.json next to the data file)")
     comp.add_argument("--out", type=Path, default=Path("results/compress"), help="output folder")
     comp.add_argument("--restart-every", type=int, metavar="N",
                       help="write restart files every N steps (same as --set run.restart_every=N)")
@@ -87,7 +93,7 @@ def build_parser():
                          description="Reads id,x,y,z,r rows (metres; header line required), "
                                      "checks every row and writes a LAMMPS data file that "
                                      "'bond' and 'run --pack' accept.")
-    imp.add_argument("csv", type=Path)
+    imp.add_argument("csv", type=Path, help="input CSV with the header line id,x,y,z,r")
     imp.add_argument("data", type=Path, help="output data file")
     imp.add_argument("--density", type=float, default=1000.0, help="kg/m^3 (default 1000)")
 
@@ -98,7 +104,8 @@ def build_parser():
     _scene_args(acc)
     _np_arg(acc)
     _report_args(acc, "results/accuracy")
-    acc.add_argument("--scenes", nargs="*", choices=scn.SCENES, default=list(scn.SCENES))
+    acc.add_argument("--scenes", nargs="*", choices=scn.SCENES, default=list(scn.SCENES),
+                     help="scene ladders to run (default both)")
 
     stab = sub.add_parser("stability", help="runs on both sides of the critical time step",
                           description="The dimer at 0.9-1.1x its exact limit 2/omega and the "
@@ -150,7 +157,8 @@ def build_parser():
             cmd.add_argument("--fit", type=float, nargs=2, metavar=("LO", "HI"),
                              help="strain range of the modulus fit")
 
-    sub.add_parser("params", help="list every scene parameter with its default and meaning")
+    par = sub.add_parser("params", help="list every scene parameter with its value and meaning")
+    _scene_args(par)
     return parser
 
 
@@ -196,7 +204,7 @@ def _pack_data(runner, args, out):
 
 def cmd_run(args):
     from . import report, stages
-    runner = stages.Runner()
+    runner = stages.Runner(screen=not args.quiet)
     out = args.out
     pack_data, pack_summary = _pack_data(runner, args, out)
     bond_summary = stages.run_bond(runner, args.params, pack_data, out / "bond")
@@ -206,27 +214,37 @@ def cmd_run(args):
     if runner.root:
         summary = report.make(out, args.params, pack_summary, bond_summary, args.scenes)
         for name, s in summary["scenes"].items():
-            runner.say(f"{name}: bonds {s['bonds_initial']} -> {s['bonds_final']}, first break "
-                       f"at step {s['first_break_step']}, F1/F2 max {s['F_top_max']:.3g} / "
-                       f"{s['F_bottom_max']:.3g} N, {s['wall_time_s']:.1f} s")
+            first = ("no bond broke" if s["first_break_step"] is None else
+                     f"first break at step {s['first_break_step']}")
+            runner.say(f"{name}: bonds {s['bonds_initial']} -> {s['bonds_final']}, {first}, "
+                       f"F1/F2 max {s['F_top_max']:.3g} / {s['F_bottom_max']:.3g} N, "
+                       f"{s['wall_time_s']:.1f} s")
         runner.say(f"figures and summary.json in {out}")
 
 
 def cmd_pack(args):
     from . import stages
-    stages.run_pack(stages.Runner(), args.params, args.out)
+    stages.run_pack(stages.Runner(screen=not args.quiet), args.params, args.out)
 
 
 def cmd_bond(args):
     from . import stages
-    runner = stages.Runner()
+    runner = stages.Runner(screen=not args.quiet)
     data, _ = _pack_data(runner, args, args.out)
     stages.run_bond(runner, args.params, data, args.out)
 
 
 def cmd_compress(args):
+    import json
     from . import stages
-    stages.run_compress(stages.Runner(), args.params, args.scene, args.data, args.d0, args.out)
+    d0 = args.d0
+    if d0 is None:
+        bond_json = args.data.parent / "bond.json"
+        if not bond_json.exists():
+            sys.exit(f"bondgran: error: --d0 not given and no {bond_json} to read it from")
+        d0 = json.loads(bond_json.read_text())["d0"]
+    stages.run_compress(stages.Runner(screen=not args.quiet), args.params, args.scene, args.data,
+                        d0, args.out)
 
 
 def cmd_import(args):
@@ -256,7 +274,7 @@ def _write_rows(path, rows):
 
 def cmd_accuracy(args):
     from . import accuracy, plots, stages
-    runner = stages.Runner()
+    runner = stages.Runner(screen=not args.quiet)
     out = args.out
     out.mkdir(parents=True, exist_ok=True)
     data, d0 = _bonded_pack(args.source)
@@ -294,13 +312,14 @@ def cmd_accuracy(args):
 
 def cmd_stability(args):
     from . import plots, stability, stages
-    runner = stages.Runner()
+    runner = stages.Runner(screen=not args.quiet)
     out = args.out
     out.mkdir(parents=True, exist_ok=True)
     data, d0 = _bonded_pack(args.source)
     dimer_rows, dimer_crit = stability.dimer_runs(out)
-    estimate = stability.pack_estimate(runner, args.params, data, d0, out)
-    pack_rows = stability.pack_runs(args.params, data, d0, estimate, out)
+    geometry = stages.pack_geometry(runner, data)
+    estimate = stability.pack_estimate(runner, args.params, data, d0, geometry, out)
+    pack_rows = stability.pack_runs(args.params, data, d0, geometry, estimate, out)
     _write_rows(out / "stability.csv", dimer_rows + pack_rows)
     stages.write_json(out / "stability.json", {
         "dimer_dt_critical_exact": dimer_crit, "pack_dt_critical_estimate": estimate,
@@ -313,7 +332,7 @@ def cmd_stability(args):
 
 def cmd_bench(args):
     from . import bench, stages
-    runner = stages.Runner()
+    runner = stages.Runner(screen=not args.quiet)
     out = args.out
     out.mkdir(parents=True, exist_ok=True)
     data, d0 = _bonded_pack(args.source)
@@ -345,7 +364,9 @@ def cmd_bench(args):
         rows, exponents = bench.setup_scaling(runner, args.params, args.setup_sizes, out, say)
         result["setup"] = {"rows": rows, "exponent": exponents}
     if "outputs" in args.parts:
-        result["outputs"] = bench.output_costs(args.params, data, d0, out, args.repeats, say)
+        result["outputs"] = bench.output_costs(args.params, data, d0,
+                                               stages.pack_geometry(runner, data), out,
+                                               args.repeats, say)
     stages.write_json(out / "bench.json", result)
     (out / "bench.md").write_text(bench.markdown(result))
     say(f"bench: bench.json and bench.md in {out}")
@@ -362,7 +383,7 @@ def _count_atoms(data):
 
 def cmd_resume(args):
     from . import stages
-    stages.resume_compress(stages.Runner(), args.run)
+    stages.resume_compress(stages.Runner(screen=not args.quiet), args.run)
 
 
 def _analysis_out(args):
@@ -373,33 +394,43 @@ def _analysis_out(args):
 
 def cmd_stress_strain(args):
     from . import report
-    r = report.stress_strain(args.run, _analysis_out(args), fit=args.fit)
+    out = _analysis_out(args)
+    try:
+        r = report.stress_strain(args.run, out, fit=args.fit)
+    except ValueError as exc:
+        sys.exit(f"bondgran: error: {exc}")
     print(f"E = {r['youngs_modulus_pa']:.4g} Pa (strain {r['fit_strain_range'][0]:.3g} to "
           f"{r['fit_strain_range'][1]:.3g}), peak {r['peak_stress_pa']:.4g} Pa at strain "
-          f"{r['strain_at_peak']:.3g}"
-          + (" (the last step: the debris is still being compacted)"
-             if r["peak_is_last_step"] else ""))
+          f"{r['strain_at_peak']:.3g}" + (" (the last step)" if r["peak_is_last_step"] else ""))
+    print(f"stress_strain.csv, .json and .png in {out}")
 
 
 def cmd_fragments(args):
     from . import report
-    r = report.fragments(args.run, _analysis_out(args))
+    out = _analysis_out(args)
+    r = report.fragments(args.run, out)
     for step, d in r["dumped"].items():
         print(f"step {step}: {d['fragments_2_or_more']} fragments of >= 2 spheres, largest "
               f"{d['largest']} of {r['spheres']} spheres")
+    print(f"fragments.csv, .json and .png in {out}")
 
 
 def cmd_breakmap(args):
     from . import report
-    r = report.breakmap(args.run, _analysis_out(args))
+    out = _analysis_out(args)
+    r = report.breakmap(args.run, out)
     print(f"{r['breaks']} breaks: {r['tension']} tension, {r['compression']} compression")
+    print(f"breaks.csv, breakmap.json and breakmap.png in {out}")
 
 
-def cmd_params(_args):
+def cmd_params(args):
+    """The parameters in effect (defaults, --config, --set), in TOML."""
     for section, keys in scn.PARAMETERS.items():
         print(f"[{section}]")
-        for key, (default, _kind, _dim, meaning) in keys.items():
-            print(f"  {key:13s} = {default!s:12s} # {meaning}")
+        for key, (_default, _kind, _dim, meaning) in keys.items():
+            value = args.params[section][key]
+            text = f'"{value}"' if isinstance(value, str) else repr(value)
+            print(f"{key:13s} = {text:14s} # {meaning}")
 
 
 COMMANDS = {"run": cmd_run, "pack": cmd_pack, "bond": cmd_bond, "compress": cmd_compress,
@@ -426,3 +457,6 @@ def main(argv=None):
     except FileNotFoundError as exc:
         sys.exit(f"bondgran: error: {exc.filename} not found" if exc.filename else
                  f"bondgran: error: {exc}")
+    except KeyboardInterrupt:
+        sys.exit("bondgran: interrupted (a run with --restart-every N can be continued with "
+                 "'./bondgran resume RUN')")

@@ -13,9 +13,11 @@ class PackFormatError(ValueError):
 def read_sphere_csv(path):
     """ids (int), positions (N, 3) and radii (N,) from a CSV with the header id,x,y,z,r."""
     path = Path(path)
-    lines = path.read_text().splitlines()
+    lines = path.read_text(encoding="utf-8-sig").splitlines()    # -sig: a spreadsheet's BOM
     if not lines or [c.strip() for c in lines[0].split(",")] != ["id", "x", "y", "z", "r"]:
-        raise PackFormatError(f"{path}:1: the first line must be the header 'id,x,y,z,r'")
+        got = lines[0][:60] if lines else "an empty file"
+        raise PackFormatError(f"{path}:1: the first line must be the header 'id,x,y,z,r' "
+                              f"(comma-separated, in that order), got {got!r}")
     ids, rows, seen = [], [], {}
     for number, line in enumerate(lines[1:], start=2):
         if not line.strip() or line.lstrip().startswith("#"):
@@ -25,10 +27,14 @@ def read_sphere_csv(path):
             raise PackFormatError(f"{path}:{number}: expected 5 values id,x,y,z,r, got "
                                   f"{len(fields)}: {line!r}")
         try:
-            atom = int(fields[0])
             x, y, z, r = (float(f) for f in fields[1:])
         except ValueError:
             raise PackFormatError(f"{path}:{number}: not numbers: {line!r}") from None
+        try:
+            atom = int(fields[0])
+        except ValueError:
+            raise PackFormatError(f"{path}:{number}: id {fields[0]!r} must be a positive "
+                                  "integer") from None
         if atom <= 0:
             raise PackFormatError(f"{path}:{number}: id {atom} must be a positive integer")
         if atom in seen:
@@ -59,4 +65,5 @@ def write_pack_data(path, ids, positions, radii, density, source):
     lines += ["", "Masses", "", "1 1.0", "", "Atoms # hybrid", ""]
     for atom, (x, y, z), r in zip(ids, positions, radii):
         lines.append(f"{atom} 1 {x:.17g} {y:.17g} {z:.17g} {2 * r:.17g} {density:.17g} 0")
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
     Path(path).write_text("\n".join(lines) + "\n")

@@ -254,7 +254,10 @@ def break_map(breaks, table, title, path):
         ax.set_aspect("equal")
         ax.set_xlabel(xl)
         ax.set_ylabel(yl)
-        ax.legend(fontsize=8, markerscale=3)
+        if len(breaks):
+            ax.legend(fontsize=8, markerscale=3)
+        else:
+            ax.text(0.5, 0.5, "no bond broke", transform=ax.transAxes, ha="center")
     axes[0].set_title(title + ": side view")
     axes[1].set_title("top view")
     fig.colorbar(points, ax=axes[1], label="step of the break")

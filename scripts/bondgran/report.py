@@ -10,10 +10,6 @@ import numpy as np
 from . import analysis, plots
 from .stages import write_json
 
-SCENE_TITLES = {"literal": "literal scene: a = 0.001 m/s^2, 100 steps of 1e-3 s",
-                "crush": "crush scene"}
-
-
 def make(out, params, pack_summary, bond_summary, scenes):
     """Writes out/summary.json and out/*.png; returns the summary dict."""
     out = Path(out)
@@ -27,8 +23,7 @@ def make(out, params, pack_summary, bond_summary, scenes):
     for scene in scenes:
         run = out / scene
         sc = params[scene]
-        title = (SCENE_TITLES["literal"] if scene == "literal" else
-                 f"crush scene: a = {sc['accel']} m/s^2, {sc['steps']} steps of {sc['dt']} s")
+        title = f"{scene} scene: a = {sc['accel']:g} m/s^2, {sc['steps']} steps of {sc['dt']:g} s"
         plots.snapshots(run, title, out / f"snapshots_{scene}.png")
         figures.append(f"snapshots_{scene}.png")
         runs.append((title, run))

@@ -28,21 +28,22 @@ def dimer_runs(out, fractions=(0.9, 0.98, 1.02, 1.1), steps=400):
     return rows, dt_crit
 
 
-def pack_estimate(runner, params, data, d0, out):
+def pack_estimate(runner, params, data, d0, geometry, out):
     """fix bondgran/bonds' critical time step estimate for the bonded pack, from a 1-step run."""
     p = deepcopy(params)
     p["literal"]["steps"] = 1
     run = Path(out) / "estimate"
     run.mkdir(parents=True, exist_ok=True)
-    lmp, _ = runner.script("compress.in", stages.compress_variables(p, "literal", data, run, d0),
+    lmp, _ = runner.script("compress.in", stages.compress_variables(p, "literal", data, run, d0,
+                                                                  geometry),
                            run / "compress.log")
     estimate = lmp.extract_fix("bonds", 0, 1, 4)
     lmp.close()
     return estimate
 
 
-def pack_runs(params, data, d0, dt_estimate, out, fractions=(0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0),
-              end_time=2.0):
+def pack_runs(params, data, d0, geometry, dt_estimate, out,
+              fractions=(0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0), end_time=2.0):
     """The crush scene's platens until end_time (before any bond breaks) at
     dt = fraction * estimate, check off. Each run is a separate process, so a blow-up that
     LAMMPS stops cannot stop this report."""
@@ -54,7 +55,7 @@ def pack_runs(params, data, d0, dt_estimate, out, fractions=(0.5, 1.0, 1.5, 2.0,
         p["crush"]["steps"] = steps
         run = Path(out) / f"pack_x{f:g}"
         run.mkdir(parents=True, exist_ok=True)
-        variables = stages.compress_variables(p, "crush", data, run, d0)
+        variables = stages.compress_variables(p, "crush", data, run, d0, geometry)
         variables["dt_safety"] = "none"
         proc = run_input(INPUTS / "compress.in", variables, check=False, timeout=1800)
         row = {"case": "pack", "dt_over_estimate": f, "dt": f * dt_estimate, "steps": steps}

@@ -173,8 +173,13 @@ def run_bond(runner, params, pack_data, out):
     gaps = gap_curve(x, r, gap_max=max(1e-3, 0 if bd["d0"] == "auto" else bd["d0"]))
     d0 = bd["d0"]
     if d0 == "auto":
-        d0 = choose_d0(gaps, bd["target_bonds"], bd["dp"])
-        runner.say(f"bond: d0 = {d0:.3g} m gives the bond count nearest {bd['target_bonds']}")
+        # the target is per pack.N spheres; another pack gets as many bonds per sphere
+        target = max(1, round(bd["target_bonds"] * len(r) / params["pack"]["N"]))
+        d0 = choose_d0(gaps, target, bd["dp"])
+        runner.say(f"bond: d0 = {d0:.3g} m gives the bond count nearest {target}"
+                   + ("" if len(r) == params["pack"]["N"] else
+                      f" ({bd['target_bonds']} bonds per {params['pack']['N']} spheres, scaled "
+                      f"to this pack's {len(r)})"))
     runner.say(f"bond: every pair with gap <= {d0:.3g} m or overlap <= {bd['dp']:.3g} m")
     variables = {"pack": pack_data, "d0": d0, "dp": bd["dp"], "out": out / "bonded.data"}
     lmp, wall = runner.script("bond.in", variables, out / "bond.log")
@@ -197,31 +202,36 @@ def run_bond(runner, params, pack_data, out):
     return summary
 
 
-def compress_variables(params, scene, data, out, d0, newton="on", platens=None):
-    """The -var values of compress.in for one scene; d0 is the bond stage's gap, platens the
-    start positions (z0, z1) of the platens, or None to let the script put them at the pack."""
+def pack_geometry(runner, data):
+    """Box around the spheres' surfaces (lower, upper corner) and the largest diameter of a
+    pack or bonded data file."""
+    x, r = pack_spheres(runner, data)
+    return {"lo": (x - r[:, None]).min(axis=0).tolist(),
+            "hi": (x + r[:, None]).max(axis=0).tolist(), "dmax": float(2 * r.max())}
+
+
+def compress_variables(params, scene, data, out, d0, geometry, newton="on"):
+    """The -var values of compress.in for one scene of the pack in `data`: d0 is the bond
+    stage's gap, geometry = pack_geometry(data) (the platens start at its lowest and highest
+    sphere surface)."""
     sc, mat = params[scene], params["material"]
+    travel, _ = scn.platen_travel(sc)
+    height = geometry["hi"][2] - geometry["lo"][2]
+    if 2 * travel >= height:
+        raise scn.SceneError(f"{scene}: the platens would meet: each travels {travel:.4g} m, the "
+                             f"pack is {height:.4g} m tall; lower {scene}.steps or {scene}.accel")
     d1, d2, d3, d4 = scn.dump_steps(sc["steps"])
     # the ghost shell must hold the partner of any bond not broken yet: the longest rest
     # length is at most dmax + d0 (the C++ style checks it as well)
-    ghost = params["pack"]["dmax"] + d0 + mat["tension"] + 2 * sc["skin"]
-    variables = {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"], "kw": mat["kw"],
-                 "tension": mat["tension"], "compression": mat["compression"],
-                 "accel": sc["accel"], "dt": sc["dt"], "steps": sc["steps"],
-                 "dump1": d1, "dump2": d2, "dump3": d3, "dump4": d4,
-                 "thermo": max(1, sc["steps"] // 20), "skin": sc["skin"],
-                 "ghost": f"{ghost:.6g}", "dt_safety": params["run"]["dt_safety"],
-                 "newton": newton, "restart": params["run"]["restart_every"]}
-    if platens is not None:
-        variables["z0"], variables["z1"] = (repr(float(z)) for z in platens)
-        variables["touch"] = "no"
-    return variables
-
-
-def pack_bounds(runner, data):
-    """Lower and upper corner of the box around the spheres' surfaces in a data file."""
-    x, r = pack_spheres(runner, data)
-    return (x - r[:, None]).min(axis=0).tolist(), (x + r[:, None]).max(axis=0).tolist()
+    ghost = geometry["dmax"] + d0 + mat["tension"] + 2 * sc["skin"]
+    return {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"], "kw": mat["kw"],
+            "tension": mat["tension"], "compression": mat["compression"],
+            "accel": sc["accel"], "dt": sc["dt"], "steps": sc["steps"],
+            "dump1": d1, "dump2": d2, "dump3": d3, "dump4": d4,
+            "thermo": max(1, sc["steps"] // 20), "skin": sc["skin"],
+            "ghost": f"{ghost:.6g}", "dt_safety": params["run"]["dt_safety"],
+            "newton": newton, "restart": params["run"]["restart_every"], "touch": "no",
+            "z0": repr(float(geometry["lo"][2])), "z1": repr(float(geometry["hi"][2]))}
 
 
 def run_compress(runner, params, scene, data, d0, out):
@@ -232,11 +242,11 @@ def run_compress(runner, params, scene, data, d0, out):
     travel, speed = scn.platen_travel(sc)
     runner.say(f"{scene}: {sc['steps']} steps of {sc['dt']} s, platens accelerate at "
                f"{sc['accel']} m/s^2 -> {travel * 1e3:.4g} mm each, final speed {speed:.3g} m/s")
-    lo, hi = pack_bounds(runner, data)
-    variables = compress_variables(params, scene, data, out, d0, platens=(lo[2], hi[2]))
+    geometry = pack_geometry(runner, data)
+    variables = compress_variables(params, scene, data, out, d0, geometry)
     info = {"scene": scene, "parameters": params, "variables":
             {k: str(v) for k, v in variables.items()},
-            "pack_lo": lo, "pack_hi": hi,
+            "pack_lo": geometry["lo"], "pack_hi": geometry["hi"],
             "platen_travel_m": travel, "platen_final_speed": speed}
     if runner.root:
         write_json(out / "run.json", info)
