@@ -16,7 +16,9 @@ def read_steps(run):
 
 def read_breaks(run):
     """(n, 9): step atom1 atom2 kind x y z stretch energy, kind 1 = tension, 2 = compression."""
-    return np.loadtxt(Path(run) / "breaks.txt", ndmin=2).reshape(-1, 9)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)    # a log without breaks: no rows
+        return np.loadtxt(Path(run) / "breaks.txt", ndmin=2).reshape(-1, 9)
 
 
 def read_radii(run):
