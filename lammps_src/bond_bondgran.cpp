@@ -37,7 +37,8 @@ using namespace LAMMPS_NS;
 
 BondBondgran::BondBondgran(LAMMPS *lmp) :
     Bond(lmp), k(nullptr), tension(nullptr), compression(nullptr), strain_flag(nullptr),
-    ref_index(-1), validate_pending(1), first_run(1), bookkeeper(nullptr), contact(nullptr)
+    ref_index(-1), validate_pending(1), first_run(1), any_strain(0), bookkeeper(nullptr),
+    contact(nullptr)
 {
   writedata = 1;
 }
@@ -105,9 +106,7 @@ void BondBondgran::compute(int eflag, int vflag)
   }
   if (neighbor->ago == 0 || (int) springs.size() != neighbor->nbondlist) refresh_springs(ref);
 
-  int strain = 0;
-  for (int t = 1; t <= atom->nbondtypes; t++) strain |= strain_flag[t];
-  const int variant = 4 * evflag + 2 * force->newton_bond + strain;
+  const int variant = 4 * evflag + 2 * force->newton_bond + any_strain;
   switch (variant) {
     case 0: eval<0, 0, 0>(); break;
     case 1: eval<0, 0, 1>(); break;
@@ -343,6 +342,8 @@ void BondBondgran::init_style()
   if (force->pair && !contact && comm->me == 0)
     error->warning(FLERR, "bond_style bondgran: pair style {} also acts on bonded pairs",
                    force->pair_style);
+  any_strain = 0;
+  for (int t = 1; t <= atom->nbondtypes; t++) any_strain |= strain_flag[t];
   validate_pending = 1;
 }
 

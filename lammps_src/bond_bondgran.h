@@ -43,6 +43,7 @@ class BondBondgran : public Bond {
   int ref_index;          // atom->darray index of the reference positions
   int validate_pending;   // validate every bond at the first force evaluation of a run
   int first_run;          // no run of this bond style yet
+  int any_strain;         // some bond type has strain limits (set in init_style)
   class FixBondgranBonds *bookkeeper;
   class Pair *contact;    // pair bondgran/contact (for the energy a break leaves), or null
 

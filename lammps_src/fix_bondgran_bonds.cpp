@@ -42,8 +42,7 @@ static constexpr double DEFAULT_DT_SAFETY = 0.5;
 
 FixBondgranBonds::FixBondgranBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), ref_fix_id(nullptr), ref_index(-1), energy_broken(0.0),
-    dt_safety(DEFAULT_DT_SAFETY), dt_critical(INFINITY), logfp(nullptr), log_requested(0),
-    contact(nullptr)
+    dt_safety(DEFAULT_DT_SAFETY), dt_critical(INFINITY), logfp(nullptr), contact(nullptr)
 {
   nbroken[0] = nbroken[1] = 0.0;
   nevery = 1;
@@ -90,11 +89,6 @@ FixBondgranBonds::FixBondgranBonds(LAMMPS *lmp, int narg, char **arg) :
       fprintf(logfp, "# bond breaks: step atom1 atom2 kind(1=tension,2=compression) x y z "
                      "stretch(l-l0) energy\n");
   }
-  // every rank must know whether breaks are gathered for the log
-  int logging = logname.empty() ? 0 : 1;
-  MPI_Bcast(&logging, 1, MPI_INT, 0, world);
-  if (!logging && logfp) { fclose(logfp); logfp = nullptr; }
-  log_requested = logging;
 }
 
 FixBondgranBonds::~FixBondgranBonds()
@@ -183,40 +177,20 @@ void FixBondgranBonds::flush_breaks()
   atom->nbonds -= nbreak;
 
   if (nbreak > 0) {
-    // every rank learns every broken pair: either atom may be owned anywhere
-    std::vector<tagint> mine_pairs, all_pairs;
-    for (const Break &b : pending) {
-      mine_pairs.push_back((tagint) b.tag1);
-      mine_pairs.push_back((tagint) b.tag2);
-    }
-    const int nprocs = comm->nprocs;
-    int nmine = (int) mine_pairs.size();
-    std::vector<int> counts(nprocs), displs(nprocs);
-    MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-    int ntotal = 0;
-    for (int p = 0; p < nprocs; p++) {
-      displs[p] = ntotal;
-      ntotal += counts[p];
-    }
-    all_pairs.resize(ntotal);
-    MPI_Allgatherv(mine_pairs.data(), nmine, MPI_LMP_TAGINT, all_pairs.data(), counts.data(),
-                   displs.data(), MPI_LMP_TAGINT, world);
-    forget_bonds(all_pairs);
-  }
-
-  if (nbreak > 0 && log_requested) {
+    // every rank learns every break: either atom of a broken bond may be owned anywhere
     const int nprocs = comm->nprocs;
     int nsend = (int) pending.size() * BREAK_VALUES;
     std::vector<int> counts(nprocs), displs(nprocs);
-    MPI_Gather(&nsend, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+    MPI_Allgather(&nsend, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
     int ntotal = 0;
     for (int p = 0; p < nprocs; p++) {
       displs[p] = ntotal;
       ntotal += counts[p];
     }
-    std::vector<Break> gathered(comm->me == 0 ? ntotal / BREAK_VALUES : 0);
-    MPI_Gatherv((double *) pending.data(), nsend, MPI_DOUBLE, (double *) gathered.data(),
-                counts.data(), displs.data(), MPI_DOUBLE, 0, world);
+    std::vector<Break> gathered(ntotal / BREAK_VALUES);
+    MPI_Allgatherv((double *) pending.data(), nsend, MPI_DOUBLE, (double *) gathered.data(),
+                   counts.data(), displs.data(), MPI_DOUBLE, world);
+    forget_bonds(gathered);
     if (logfp) {
       // the same order for any number of ranks
       std::sort(gathered.begin(), gathered.end(), [](const Break &a, const Break &b) {
@@ -231,26 +205,27 @@ void FixBondgranBonds::flush_breaks()
   pending.clear();
 }
 
-/* Broken bonds (pairs of IDs) leave the special 1-2 lists of their owned atoms, and their
-   pairs become contacts of pair bondgran/contact from the next force evaluation on. */
+/* Broken bonds leave the special 1-2 lists of their owned atoms, and their pairs become contacts
+   of pair bondgran/contact from the next force evaluation on. */
 
-void FixBondgranBonds::forget_bonds(const std::vector<tagint> &pairs)
+void FixBondgranBonds::forget_bonds(const std::vector<Break> &breaks)
 {
   int **nspecial = atom->nspecial;
   tagint **special = atom->special;
-  for (size_t n = 0; n + 1 < pairs.size(); n += 2)
+  for (const Break &b : breaks) {
+    const tagint pair[2] = {(tagint) b.tag1, (tagint) b.tag2};
     for (int side = 0; side < 2; side++) {
-      const int i = atom->map(pairs[n + side]);
+      const int i = atom->map(pair[side]);
       if (i < 0 || i >= atom->nlocal) continue;
-      const tagint partner = pairs[n + 1 - side];
+      const tagint partner = pair[1 - side];
       int m = 0;
       while (m < nspecial[i][0] && special[i][m] != partner) m++;
       if (m == nspecial[i][0]) continue;
       for (int q = m; q < nspecial[i][2] - 1; q++) special[i][q] = special[i][q + 1];
       for (int c = 0; c < 3; c++) nspecial[i][c]--;
     }
-  if (contact)
-    for (size_t n = 0; n + 1 < pairs.size(); n += 2) contact->unmark(pairs[n], pairs[n + 1]);
+    if (contact) contact->unmark(pair[0], pair[1]);
+  }
 }
 
 /* Critical time step of velocity Verlet, dt_c = 2 / omega_max. omega_max^2 is bounded from above

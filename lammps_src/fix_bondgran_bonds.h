@@ -57,13 +57,12 @@ class FixBondgranBonds : public Fix {
   double dt_critical;       // last estimate, at setup
   std::vector<Break> pending;
   FILE *logfp;             // break log, rank 0 only
-  int log_requested;        // 1 on every rank if breaks are logged
   std::vector<double> omega2;    // per-atom Gershgorin row sums, for the dt estimate
   class PairBondgranContact *contact;    // its neighbour list marks bonded pairs, or null
 
   class FixPropertyAtom *find_reference_fix();
   void flush_breaks();
-  void forget_bonds(const std::vector<tagint> &pairs);
+  void forget_bonds(const std::vector<Break> &breaks);
   void estimate_dt();
 };
 
