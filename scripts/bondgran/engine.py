@@ -47,7 +47,6 @@ def new_lammps(variables=None, log=None, screen=True, comm=None):
     (serially when started without mpirun).
     """
     _require_build()
-    os.environ.setdefault("OMP_NUM_THREADS", "1")
     try:
         from lammps import lammps
     except ImportError as exc:
