@@ -2,6 +2,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 
 #include <cmath>
@@ -29,6 +30,7 @@ void BondgranUtil::error_all_if(LAMMPS *lmp, bool found, const std::string &mess
 void BondgranUtil::check_spheres(LAMMPS *lmp, int groupbit, const char *who)
 {
   Atom *atom = lmp->atom;
+  Domain *domain = lmp->domain;
   if (!atom->radius_flag)
     lmp->error->all(FLERR, std::string(who) +
                     " requires per-atom radius (use atom_style sphere or hybrid sphere bond)");
@@ -49,6 +51,14 @@ void BondgranUtil::check_spheres(LAMMPS *lmp, int groupbit, const char *who)
     else if (!(m > 0.0) || !std::isfinite(m))
       problem = fmt::format("{}: atom {} has mass {}; masses must be finite and > 0 "
                             "(check the density column of the data file)", who, atom->tag[i], m);
+    else
+      for (int d = 0; d < 3 && problem.empty(); d++)
+        // a periodic or fixed box side shorter than a sphere: a units mistake (a shrink-wrapped
+        // side follows the centres, so a flat layer of spheres is fine)
+        if (domain->boundary[d][0] <= 1 && 2.0 * r > domain->prd[d])
+          problem = fmt::format("{}: atom {} has diameter {}, larger than the box ({} along {}); "
+                                "check the units of the radii", who, atom->tag[i], 2.0 * r,
+                                domain->prd[d], "xyz"[d]);
   }
   error_all_if(lmp, !problem.empty(), problem, FLERR);
 }

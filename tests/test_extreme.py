@@ -57,10 +57,11 @@ def test_a_sphere_leaving_the_box_stops_the_run(tmp_path):
 
 @pytest.mark.parametrize("setting, message", [
     ("set atom 2 diameter 0.0", "atom 2 has radius 0"),
+    ("set atom 2 diameter 0.2", "atom 2 has diameter 0.2, larger than the box (0.1 along x)"),
     ("set atom 2 density 0.0", "Invalid density in set command"),      # LAMMPS refuses it
     ("set atom 2 mass 0.0", "Invalid mass in set command"),
 ])
-def test_zero_radius_or_mass(tmp_path, setting, message):
+def test_zero_radius_or_mass_or_a_sphere_larger_than_the_box(tmp_path, setting, message):
     fails_with(tmp_path, two_spheres() + setting + "\n" + styles() + create() + run(), message)
 
 
