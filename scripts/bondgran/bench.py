@@ -280,8 +280,13 @@ def markdown(result):
             lines.append(f"| {ns} | {speed(ours)} | {speed(theirs)} | {_min_median(ratio)} | "
                          f"{parts(ours)} | {parts(theirs)} |")
         det, sp = part["detection"], part["speedup_2_ranks"]
-        lines += ["", f"2-rank speed-up ({STANDARD}, paired, min / median): bondgran "
-                      f"{_min_median(sp['bondgran'])}, built-in {_min_median(sp['builtin'])}. "
+        of_minima = {styles: runs[f"{styles}/{STANDARD}"]["loop_s_min"] /
+                     runs[f"{styles}/{STANDARD}, 2 ranks"]["loop_s_min"]
+                     for styles in ("bondgran", "builtin")}
+        lines += ["", f"2-rank speed-up ({STANDARD}; ratio of the minima, and paired min / "
+                      f"median): bondgran {of_minima['bondgran']:.2f} "
+                      f"({_min_median(sp['bondgran'])}), built-in {of_minima['builtin']:.2f} "
+                      f"({_min_median(sp['builtin'])}). "
                       "Contact detection (loop time rebuilding every 10 steps less never, "
                       f"medians): bondgran {det['bondgran']['seconds']:.3f} s = "
                       f"{100 * det['bondgran']['share']:.0f} % of its step, built-in "
@@ -292,12 +297,14 @@ def markdown(result):
         lines += ["Sizes x ranks, bondgran styles, lists rebuilt every 10 steps (ns per "
                   f"atom-step, min / median of {sz['repeats']}; speed-up paired; peak resident "
                   "memory per rank):", "",
-                  "| spheres | steps | 1 rank | 2 ranks | speed-up | MB/rank, 1 rank | "
-                  "MB/rank, 2 ranks |", "|---|---|---|---|---|---|---|"]
+                  "| spheres | steps | 1 rank | 2 ranks | speed-up, ratio of the minima | "
+                  "speed-up, paired min / median | MB/rank, 1 rank | MB/rank, 2 ranks |",
+                  "|---|---|---|---|---|---|---|---|"]
         for label, n in sz["atoms"].items():
             one, two = sz["runs"][f"{label}/np1"], sz["runs"][f"{label}/np2"]
             speed = lambda r: f"{r['ns_per_atom_step_min']:.1f} / {r['ns_per_atom_step']:.1f}"
             lines.append(f"| {n} | {one['steps']} | {speed(one)} | {speed(two)} | "
+                         f"{one['loop_s_min'] / two['loop_s_min']:.2f} | "
                          f"{_min_median(sz['speedup_2_ranks'][label])} | "
                          f"{one['maxrss_mb_max']:.0f} | {two['maxrss_mb_max']:.0f} |")
         lines.append("")
@@ -306,14 +313,16 @@ def markdown(result):
                   "1200 steps, analyses and figures; seconds, min / median; peak resident "
                   "memory of the largest rank, whole process):", "",
                   "| spheres | ranks | runs | pack | bond | crush | analyses | total | "
-                  "MB/rank | bytes/sphere | bonds | intact at end |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "speed-up of the total, paired | MB/rank | bytes/sphere | bonds | "
+                  "intact at end |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for row in sorted(result["endtoend"].values(),
                           key=lambda r: (r["spheres"], r["ranks"])):
             t = lambda k: _min_median(row[k], 1)
             lines.append(f"| {row['spheres']} | {row['ranks']} | {row['repeats']} | "
                          f"{t('pack_s')} | {t('bond_s')} | {t('crush_s')} | {t('analyses_s')} | "
-                         f"{t('total_s')} | {row['maxrss_mb']:.0f} | "
+                         f"{t('total_s')} | "
+                         f"{_min_median(row['speedup_total']) if 'speedup_total' in row else ''}"
+                         f" | {row['maxrss_mb']:.0f} | "
                          f"{row['bytes_per_sphere']:.0f} | {row['bonds']} | "
                          f"{row['bonds_final']} |")
         lines.append("")

@@ -307,7 +307,7 @@ def write_ensemble(out, params, observations, extra):
                          for name, band in bands.items()}}
     write_json(out / "ensemble.json", jsonable(report))
     write_rows(out / "members.csv", member_rows(observations))
-    plots.ensemble(summary, observations, out / "ensemble.png")
+    plots.ensemble(summary, observations, CURVES, OBSERVABLES, out / "ensemble.png")
     return report
 
 
@@ -406,7 +406,7 @@ def run_ladder(groups, params, members, variants, reference, out, name, meaning,
         **{k: v for k, v in comparison.items() if k != "bands"},
         "members": {label: member_rows(obs) for label, obs in results.items()}}))
     from . import plots     # matplotlib: loaded only to draw (see report.py)
-    plots.ladder(comparison, f"{name}: {meaning}", out / f"{name}.png")
+    plots.ladder(comparison, f"{name}: {meaning}", CURVES, OBSERVABLES, out / f"{name}.png")
     return comparison
 
 

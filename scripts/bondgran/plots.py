@@ -317,14 +317,14 @@ def _band(ax, grid, band, colour, label):
     ax.plot(grid, band["mean"], color=colour, lw=1.5, label=label)
 
 
-def ensemble(summary, observations, path):
+def ensemble(summary, observations, curves, observables, path):
     """The ensemble's stress, intact-bond and fragment curves against strain (each member thin,
     the mean with its +-1 std band and 95 % interval of the mean), and each member's
-    observables relative to the ensemble mean."""
-    from .ensemble import CURVES, OBSERVABLES
+    observables relative to the ensemble mean. curves, observables: {name: meaning} of what
+    to draw (ensemble.CURVES, ensemble.OBSERVABLES)."""
     fig, axes = plt.subplots(2, 2, figsize=(12, 8.5), constrained_layout=True)
     grid = summary["strain"]
-    for ax, (name, meaning) in zip(axes.flat, CURVES.items()):
+    for ax, (name, meaning) in zip(axes.flat, curves.items()):
         band = summary["curves"][name]
         for row in band["members"]:
             ax.plot(grid, row, color="0.6", lw=0.6)
@@ -334,7 +334,7 @@ def ensemble(summary, observations, path):
         ax.set_ylabel(meaning)
         ax.legend(fontsize=8)
     ax = axes.flat[3]
-    names = list(OBSERVABLES)
+    names = list(observables)
     for j, name in enumerate(names):
         s = summary["statistics"][name]
         if not s["mean"]:
@@ -354,16 +354,15 @@ def ensemble(summary, observations, path):
     plt.close(fig)
 
 
-def ladder(comparison, title, path):
+def ladder(comparison, title, curves, observables, path):
     """Variants of an ensemble (a dt or loading-rate ladder): each variant's mean curves with
     the reference's bands, and each observable's mean difference from the reference in units
     of its pack-to-pack standard deviation (error bars: standard error of the paired
-    differences; dotted: +-0.1 sigma)."""
-    from .ensemble import CURVES, OBSERVABLES
+    differences; dotted: +-0.1 sigma). curves, observables: as for ensemble()."""
     fig, axes = plt.subplots(2, 2, figsize=(12, 8.5), constrained_layout=True)
     grid, reference = comparison["strain"], comparison["reference"]
     labels = list(comparison["variants"])
-    for ax, (name, meaning) in zip(axes.flat, CURVES.items()):
+    for ax, (name, meaning) in zip(axes.flat, curves.items()):
         _band(ax, grid, comparison["bands"][reference][name], "0.4", f"{reference} (reference)")
         for k, label in enumerate(l for l in labels if l != reference):
             ax.plot(grid, comparison["bands"][label][name]["mean"], color=f"C{k}", lw=1.2,
@@ -372,7 +371,7 @@ def ladder(comparison, title, path):
         ax.set_ylabel(meaning)
         ax.legend(fontsize=8)
     ax = axes.flat[3]
-    names = list(OBSERVABLES)
+    names = list(observables)
     width = 0.8 / max(len(labels), 1)
     for k, label in enumerate(labels):
         entries = [comparison["variants"][label]["observables"][n] for n in names]

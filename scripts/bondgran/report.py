@@ -7,7 +7,7 @@ import csv
 import time
 from pathlib import Path
 
-from . import analysis, packio, stages
+from . import analysis, packio
 from .results import output_folder, replacing, write_columns, write_json
 from .run import Run
 
@@ -22,7 +22,7 @@ def make(out, params, pack_summary, bond_summary, runs):
     _, _, radii = packio.read_sphere_csv(out / "pack" / "spheres.csv")
     plots.diameter_histogram(2 * radii, params["pack"], out / "pack_diameters.png")
     plots.bonds_vs_d0(bond_summary["bonds_vs_d0"], bond_summary["d0"], bond_summary["bonds"],
-                      stages.target_bonds(params["bond"], len(radii)), out / "bonds_vs_d0.png")
+                      bond_summary["target_bonds"], out / "bonds_vs_d0.png")
     figures += ["pack_diameters.png", "bonds_vs_d0.png"]
     panels, summaries = [], {}
     for scene, run in runs.items():

@@ -143,7 +143,7 @@ def run_bond(runner, params, pack_data, out):
     nbonds = int(lmp.get_thermo("bonds"))
     lmp.close()
     summary = dict(bond_statistics(gaps, d0, bd["dp"], nbonds, len(r)),
-                   wall_time_s=wall, ranks=runner.size)
+                   target_bonds=target_bonds(bd, len(r)), wall_time_s=wall, ranks=runner.size)
     if runner.root:
         write_json(out / BOND_JSON, summary)
     runner.say(f"bond: {nbonds} bonds ({summary['mean_bonds_per_sphere']:.2f} per sphere) "
@@ -176,7 +176,8 @@ def file_bonds(runner, pack, source, params, out):
     summary = dict(bond_statistics(gap_curve(pack.positions, pack.radii, max(1e-3, d0)), d0,
                                    float(max(0.0, -gaps.min())), len(pack.bonds),
                                    len(pack.ids)),
-                   source="file", bond_gap_min=float(gaps.min()), wall_time_s=0.0,
+                   source="file", bond_gap_min=float(gaps.min()),
+                   target_bonds=target_bonds(params["bond"], len(pack.ids)), wall_time_s=0.0,
                    ranks=runner.size)
     if runner.root:
         packio.import_pack(pack, source, out / "bonded.data",
