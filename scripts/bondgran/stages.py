@@ -13,10 +13,11 @@ import numpy as np
 from . import packio, scene as scn
 from .engine import PREAMBLE, Runner, add_np_argument
 from .packio import write_sphere_csv
-from .results import output_folder, write_json, write_text
+from .results import output_folder, replacing, write_json, write_text
 from .run import BOND_DUMP, BREAKS, INFO, SNAPSHOTS, SPHERES, STEPS, Run
 
 BOND_JSON = "bond.json"      # the bond stage's summary, with the d0 it used
+GAP_CLASS_RATIO = 1.5         # size classes of gap_curve: radii within this factor
 
 
 def gather_spheres(lmp):
@@ -97,12 +98,33 @@ def pack_spheres(runner, data):
 def gap_curve(x, r, gap_max):
     """Sorted surface gaps r_ij - r_i - r_j of all pairs with gap <= gap_max, in double
     precision: packs made elsewhere (GenGeo) have gaps of nanometres, which float32 distances
-    (MDAnalysis's) turn into overlaps of that size. Candidate pairs from scipy's k-d tree."""
+    (MDAnalysis's) turn into overlaps of that size. Candidate pairs from scipy's k-d trees, one
+    per size class (radii within a factor GAP_CLASS_RATIO), searched class pair by class pair
+    with the cut-off of their largest radii: one cut-off of 2 r_max + gap_max for all pairs
+    gives ~150 candidates per sphere in a small-dominated pack (5.6 kB per sphere of memory),
+    the class pairs ~10."""
     from scipy.spatial import cKDTree
-    pairs = cKDTree(x).query_pairs(2 * r.max() + gap_max, output_type="ndarray")
-    i, j = pairs[:, 0], pairs[:, 1]
-    gap = np.linalg.norm(x[i] - x[j], axis=1) - r[i] - r[j]
-    return np.sort(gap[gap <= gap_max])
+    if len(r) == 0:
+        return np.empty(0)
+    bins = max(1, math.ceil(math.log(r.max() / r.min()) / math.log(GAP_CLASS_RATIO)))
+    label = np.minimum((np.log(r / r.min()) / math.log(GAP_CLASS_RATIO)).astype(int), bins - 1)
+    classes = [np.flatnonzero(label == c) for c in range(bins)]
+    classes = [(ids, cKDTree(x[ids]), r[ids].max()) for ids in classes if ids.size]
+    found = []
+    for a, (ids_a, tree_a, r_a) in enumerate(classes):
+        for ids_b, tree_b, r_b in classes[a:]:
+            cutoff = r_a + r_b + gap_max
+            if ids_b is ids_a:
+                pairs = tree_a.query_pairs(cutoff, output_type="ndarray")
+                i, j = ids_a[pairs[:, 0]], ids_a[pairs[:, 1]]
+            else:
+                hits = tree_a.sparse_distance_matrix(tree_b, cutoff, output_type="ndarray")
+                i, j = ids_a[hits["i"]], ids_b[hits["j"]]
+            # the lower index first, as for one tree: the same gap to the last bit
+            i, j = np.minimum(i, j), np.maximum(i, j)
+            gap = np.linalg.norm(x[i] - x[j], axis=1) - r[i] - r[j]
+            found.append(gap[gap <= gap_max])
+    return np.sort(np.concatenate(found))
 
 
 def target_bonds(bond_params, spheres):
@@ -313,22 +335,43 @@ def _rows(path, fields, keep):
 
 
 def _frames(path, keep):
-    """The frames of a LAMMPS dump whose step passes keep(step), up to the first frame a kill
-    cut short."""
-    lines = path.read_text().splitlines(keepends=True)
-    frames, i = [], 0
-    while i + 9 <= len(lines) and lines[i].startswith("ITEM: TIMESTEP"):
-        step, count = int(lines[i + 1]), int(lines[i + 3])
-        end = i + 9 + count
-        body = lines[i + 9:end]
-        columns = len(lines[i + 8].split()) - 2          # ITEM: ATOMS|ENTRIES name ...
-        if len(body) < count or any(not row.endswith("\n") or len(row.split()) != columns
-                                    for row in body):
-            break
-        if keep(step):
-            frames.append("".join(lines[i:end]))
-        i = end
+    """(step, start, end) byte ranges of the frames of a LAMMPS dump whose step passes
+    keep(step), up to the first frame a kill cut short. Read line by line: a snapshot dump of
+    10^6 spheres is ~1 GB of text."""
+    frames = []
+    with open(path, "rb") as handle:
+        start = 0
+        while True:
+            head = [handle.readline() for _ in range(9)]
+            if not head[0].startswith(b"ITEM: TIMESTEP") or not head[8].endswith(b"\n"):
+                break
+            step, count = int(head[1]), int(head[3])
+            columns = len(head[8].split()) - 2          # ITEM: ATOMS|ENTRIES name ...
+            rows = (handle.readline() for _ in range(count))
+            if not all(row.endswith(b"\n") and len(row.split()) == columns for row in rows):
+                break
+            end = handle.tell()
+            if keep(step):
+                frames.append((step, start, end))
+            start = end
     return frames
+
+
+def _keep_frames(path, keep):
+    """Cuts a dump down to its complete frames that pass keep(step), replacing it whole (it is
+    left alone when that is all of it)."""
+    frames = _frames(path, keep)
+    contiguous = all(a[2] == b[1] for a, b in zip(frames, frames[1:]))
+    if contiguous and (frames[0][1] if frames else 0) == 0 and \
+            (frames[-1][2] if frames else 0) == path.stat().st_size:
+        return
+    with open(path, "rb") as source, replacing(path, "wb") as handle:
+        for _, start, end in frames:
+            source.seek(start)
+            while start < end:
+                chunk = source.read(min(end - start, 1 << 24))
+                handle.write(chunk)
+                start += len(chunk)
 
 
 def _tidy_outputs(out, last_step):
@@ -351,7 +394,7 @@ def _tidy_outputs(out, last_step):
         write_text(out / BREAKS, "".join(head + rows))
     for dump in (SNAPSHOTS, BOND_DUMP):
         if (out / dump).exists():
-            write_text(out / dump, "".join(_frames(out / dump, upto)))
+            _keep_frames(out / dump, upto)
 
 
 def check_outputs(out, variables):
@@ -371,7 +414,7 @@ def check_outputs(out, variables):
     if int(variables.get("snapshots", 1)):
         expected = snapshot_steps(variables)
         for dump in (SNAPSHOTS, BOND_DUMP):
-            frames = [int(f.split("\n")[1]) for f in _frames(out / dump, lambda step: True)]
+            frames = [step for step, _, _ in _frames(out / dump, lambda step: True)]
             if frames != expected:
                 raise OutputError(f"{out / dump} holds frames at steps {frames[:3]}... "
                                   f"({len(frames)}), not the {len(expected)} expected "
