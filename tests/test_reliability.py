@@ -1,6 +1,7 @@
 """Reliability of a compress run: a run killed at any moment resumes to the bit-identical result
 of the uninterrupted one; every error is one clear line; rank counts up to 8 agree."""
 
+import contextlib
 import hashlib
 import os
 import random
@@ -72,6 +73,24 @@ def test_killed_at_20_random_moments_the_run_resumes_bit_identical(small_run, wh
     proc = launch()
     assert proc.wait(timeout=600) == 0, proc.stderr.read()
     assert digests(out) == digests(whole)
+
+
+def test_resume_from_a_restart_written_at_a_compression_break_is_bit_identical(small_run, whole,
+                                                                                tmp_path):
+    """A restart file written at a step whose evaluation broke a bond in compression (so that the
+    pair's contact force came from the bond style in that step): resumed from it, the run ends
+    byte-identical to the same run uninterrupted. Fails if the resumed set-up does not put the
+    step's broken bonds back for its evaluation to break again (fix bondgran/bonds' replay):
+    the pair's force then comes from the contact style, summed in another order."""
+    breaks = Run(whole).breaks
+    step = int(breaks[breaks[:, 3] == 2][0, 0])         # the first compression break
+    out, resumed = tmp_path / "run", tmp_path / "resumed"
+    bondgran(*crush(small_run, out, "--set", f"crush.steps={step + 1000}",
+                    "--restart-every", step))
+    subprocess.run(["cp", "-r", str(out), str(resumed)], check=True)
+    assert sorted(p.name for p in resumed.glob("restart.*")) == [f"restart.{step}"]
+    bondgran("resume", resumed)
+    assert digests(resumed) == digests(out)
 
 
 def test_an_incomplete_newest_restart_is_passed_over(whole, tmp_path):
@@ -169,16 +188,24 @@ def test_clear_errors_instead_of_tracebacks(small_run, tmp_path):
     assert "is missing: build with" in one_error_line(proc)
 
 
+@contextlib.contextmanager
+def tmpfs(folder, options):
+    """A tmpfs mounted with options on folder (root only; skips the test where it cannot be)."""
+    folder.mkdir()
+    if subprocess.run(["mount", "-t", "tmpfs", "-o", options, "tmpfs", str(folder)],
+                      capture_output=True).returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs ({options}) here")
+    try:
+        yield folder
+    finally:
+        subprocess.run(["umount", "-l", str(folder)], check=False)
+
+
 @pytest.fixture
 def tiny_filesystem(tmp_path):
-    """A 1 MB tmpfs (root only; skipped where it cannot be mounted)."""
-    mount = tmp_path / "tiny"
-    mount.mkdir()
-    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1m", "tmpfs", str(mount)],
-                      capture_output=True).returncode != 0:
-        pytest.skip("cannot mount a tmpfs here")
-    yield mount
-    subprocess.run(["umount", "-l", str(mount)], check=False)
+    """A 1 MB tmpfs."""
+    with tmpfs(tmp_path / "tiny", "size=1m") as mount:
+        yield mount
 
 
 def test_a_full_disk_stops_the_run_and_leaves_no_partial_data_file(small_run, tiny_filesystem):
@@ -203,16 +230,9 @@ def test_a_full_disk_stops_the_break_log(small_run, tiny_filesystem):
 
 
 def test_a_read_only_output_folder_is_one_clear_error(tmp_path):
-    folder = tmp_path / "ro"
-    folder.mkdir()
-    if subprocess.run(["mount", "-t", "tmpfs", "-o", "ro", "tmpfs", str(folder)],
-                      capture_output=True).returncode != 0:
-        pytest.skip("cannot mount a read-only tmpfs here")
-    try:
+    with tmpfs(tmp_path / "ro", "ro") as folder:
         line = one_error_line(bondgran("pack", "--out", folder / "pack", check=False))
-        assert "Read-only file system" in line
-    finally:
-        subprocess.run(["umount", "-l", str(folder)], check=False)
+    assert "Read-only file system" in line
 
 
 @pytest.mark.parametrize("nprocs", [4, 8])
