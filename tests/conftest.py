@@ -1,9 +1,19 @@
 """Fixtures: the small reference scene (417 spheres, tests/small_scene.toml) run once per
 session as a user runs it, with ./bondgran. (pytest.ini puts scripts/ and tests/ on sys.path.)"""
 
+import os
+
 import pytest
 
+from bondgran import engine
 from helpers import SMALL_PACK, SMALL_SCENE, bondgran
+
+
+def pytest_configure(config):
+    """An error in a test's in-process LAMMPS ends the pytest process (Debian's LAMMPS has no
+    C++ exceptions), before pytest reports anything: its ERROR line goes to the stderr the
+    session started with, past the output capture (tests/spheres.py)."""
+    engine.ERRORS_FD = os.dup(2)
 
 
 @pytest.fixture(scope="session")

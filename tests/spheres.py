@@ -20,7 +20,7 @@ def system(atoms, types=None, ntypes=1, k=1000.0, tension=1e-3, compression=1e-3
 
     bond=True applies the bond rule (bondgran/create with d0, dp) before anything runs.
     """
-    lmp = new_lammps()
+    lmp = new_lammps(screen=False)    # errors only (conftest.py)
     h = half_box
     box = box or (-h, h, -h, h, -h, h)
     lmp.commands_string(f"""

@@ -86,6 +86,9 @@ def new_lammps(variables=None, log=None, screen=True, comm=None):
 _QUIET_SCREEN = []
 # prints LAMMPS's error lines, each with the "Last command" line that follows it
 ERROR_FILTER = ["sed", "-nu", "/ERROR/{p;n;/^Last command:/p}"]
+# where the filter prints them: stderr (the tests set the stderr their session started with,
+# which pytest's output capture does not hide when LAMMPS ends the process)
+ERRORS_FD = 2
 
 
 def _quiet_screen(rank):
@@ -99,7 +102,7 @@ def _quiet_screen(rank):
         return None
     if not _QUIET_SCREEN:
         read, write = os.pipe()
-        subprocess.Popen(ERROR_FILTER, stdin=read, stdout=2,
+        subprocess.Popen(ERROR_FILTER, stdin=read, stdout=ERRORS_FD,
                          start_new_session=True)    # outlives a process group killed by mpirun
         os.close(read)
         _QUIET_SCREEN.append(f"/proc/self/fd/{write}")
