@@ -355,7 +355,8 @@ def register(commands):
                        help="runs per configuration (default 6)")
     bench.add_argument("--parts", nargs="+", default=["styles", "sizes", "outputs"],
                        choices=PARTS, help="what to measure (default: styles sizes outputs; "
-                                           "endtoend takes 20 min per 10^6-sphere run)")
+                                           "endtoend: ~15 min per repeat of a 10^6-sphere "
+                                           "size, 1 and 2 ranks)")
     bench.add_argument("--copies", nargs="+", default=["5x3x2", "10x10x3"], metavar="NXxNYxNZ",
                        help="replications of the reference pack for the large sizes "
                             "(default 5x3x2 = 100k and 10x10x3 = 1M spheres)")
