@@ -166,51 +166,57 @@ def universe(path, dump=None, bond_frames=None, dt=None, frames=None):
     """
     mda = mdanalysis()
     data = read_data(path)
+    lazy = False
+    if dump is not None:
+        frames = read_dump(dump) if frames is None else frames
+        if not frames:
+            raise ValueError(f"{dump}: no complete frame")
+        columns = _SnapshotColumns(frames, data.ids, dump, bond_frames or {}, dt or 1.0)
+        lazy = 36 * len(data.ids) * len(frames) > IN_MEMORY_BYTES
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)    # masses guessed from types: set below
-        if dump is None:
-            u = mda.Universe(str(path), format="DATA", atom_style=ATOM_STYLE)
-        else:
+        if lazy:
             u = mda.Universe(str(path), str(dump), topology_format="DATA", format="LAMMPSDUMP",
                              atom_style=ATOM_STYLE)
+        else:
+            u = mda.Universe(str(path), format="DATA", atom_style=ATOM_STYLE)
     if not np.array_equal(u.atoms.ids, data.ids):
         raise ValueError(f"{path}: MDAnalysis read other atom IDs than the file holds")
     u.add_TopologyAttr("radii", data.diameters / 2)
     u.atoms.masses = data.densities * np.pi / 6 * data.diameters ** 3
     if dump is None:
         u.trajectory.add_transformations(_DataFileStep(data.step, dt or 1.0))
-        return u
-    frames = read_dump(dump) if frames is None else frames
-    columns = _SnapshotColumns(frames, data.ids, dump, bond_frames or {}, dt or 1.0)
-    u.trajectory.add_transformations(columns)
-    if 36 * len(u.atoms) * u.trajectory.n_frames <= IN_MEMORY_BYTES:
-        u.trajectory = _frames_in_memory(u.trajectory, columns.frame_data)
+    elif lazy:
+        u.trajectory.add_transformations(columns)
+    else:
+        # from the frames read here: MDAnalysis's dump reader would parse each frame again
+        u.trajectory = _frames_in_memory(frames, columns.frame_data, dump)
     return u
 
 
-def _frames_in_memory(reader, frame_data):
-    """The frames of `reader` (each parsed once, transformations applied) as a MemoryReader that
-    sets ts.data anew at every frame it visits (MDAnalysis's own applies transformations once,
-    to its arrays, and keeps one ts.data for all frames)."""
+def _frames_in_memory(frames, frame_data, filename):
+    """The dump frames (positions, velocities and forces in float32, the box from its bounds)
+    as a MemoryReader that sets ts.data anew at every frame it visits (MDAnalysis's own keeps
+    one ts.data for all frames)."""
     from MDAnalysis.coordinates.memory import MemoryReader
 
     class FramesInMemory(MemoryReader):
         def _read_next_timestep(self, ts=None):
             return frame_data(super()._read_next_timestep(ts))
 
-    shape = (reader.n_frames, reader.n_atoms, 3)
-    x = np.empty(shape, dtype=np.float32)
-    v = np.empty(shape, dtype=np.float32) if reader.ts.has_velocities else None
-    f = np.empty(shape, dtype=np.float32) if reader.ts.has_forces else None
-    box = np.empty((reader.n_frames, 6), dtype=np.float32)
-    for i, ts in enumerate(reader):
-        x[i], box[i] = ts.positions, ts.dimensions
-        if v is not None:
-            v[i] = ts.velocities
-        if f is not None:
-            f[i] = ts.forces
-    return FramesInMemory(x, velocities=v, forces=f, dimensions=box, dt=1.0,
-                          filename=reader.filename)
+    def stacked(*names):
+        if not all(name in frames[0].columns for name in names):
+            return None
+        out = np.empty((len(frames), len(frames[0].columns[names[0]]), 3), dtype=np.float32)
+        for i, frame in enumerate(frames):
+            out[i] = frame.vectors(*names)
+        return out
+
+    box = np.array([[*(frame.hi - frame.lo), 90.0, 90.0, 90.0] for frame in frames],
+                   dtype=np.float32)
+    return FramesInMemory(stacked("x", "y", "z"), velocities=stacked("vx", "vy", "vz"),
+                          forces=stacked("fx", "fy", "fz"), dimensions=box, dt=1.0,
+                          filename=str(filename))
 
 
 class _DataFileStep:
