@@ -161,8 +161,9 @@ def universe(path, dump=None, bond_frames=None, dt=None, frames=None):
     ts.data["nbonds"] (intact bonds per sphere); bond_frames ({step: (n, 2) atom-ID pairs of
     the intact bonds}, e.g. run.Run.bond_frames) adds ts.data["bonds"] at the steps it has.
     The topology's bonds stay those of the data file. frames: read_dump(dump) if the caller
-    has it already. A trajectory of at most IN_MEMORY_BYTES is read once into MDAnalysis's
-    MemoryReader (MDAnalysis parses a frame of 10^5 spheres in 0.5 s, each time it is visited).
+    has it already. A trajectory of at most IN_MEMORY_BYTES becomes a MemoryReader of those
+    frames; a larger one is read by MDAnalysis's dump reader, which parses a frame (0.5 s at
+    10^5 spheres) each time it is visited.
     """
     mda = mdanalysis()
     data = read_data(path)
