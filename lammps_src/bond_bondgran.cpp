@@ -182,10 +182,8 @@ template <int EVFLAG, int NEWTON_BOND, int STRAIN> void BondBondgran::eval()
                                                compression_limits[btype] * scale);
       if (kind == BondgranLaw::INTACT) {
         if (l == 0.0)
-          error->one(FLERR, fmt::format("bond_style bondgran: bonded atoms {} {} "
-                                                   "have coincident centres at step {}",
-                                                   atom->tag[i1], atom->tag[i2],
-                                                   update->ntimestep));
+          error->one(FLERR, "bond_style bondgran: bonded atoms {} {} have coincident centres "
+                            "at step {}", atom->tag[i1], atom->tag[i2], update->ntimestep);
         fbond = -BondgranLaw::force(ka, stretch) / l;
         if (EVFLAG && eflag_either) ebond = BondgranLaw::energy(ka, stretch);
       } else {

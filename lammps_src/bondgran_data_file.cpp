@@ -176,8 +176,8 @@ void BondgranWriteData::command(int narg, char **arg)
   try {
     WriteData(lmp).command((int) args.size(), args.data());
   } catch (std::exception &e) {    // {fmt} throws when a write fails
-    error->one(FLERR, fmt::format("bondgran/write_data: writing {} failed: {} (disk "
-                                             "full?)", part, e.what()));
+    error->one(FLERR, "bondgran/write_data: writing {} failed: {} (disk full?)", part,
+               e.what());
   }
   std::string problem;
   if (comm->me == 0) {

@@ -87,8 +87,8 @@ FixBondgranBonds::FixBondgranBonds(LAMMPS *lmp, int narg, char **arg) :
   if (!logname.empty() && comm->me == 0) {
     logfp = fopen(logname.c_str(), append ? "a" : "w");
     if (!logfp)
-      error->one(FLERR, fmt::format("fix bondgran/bonds: cannot open log file {}: {}",
-                                               logname, utils::getsyserror()));
+      error->one(FLERR, "fix bondgran/bonds: cannot open log file {}: {}", logname,
+                 utils::getsyserror());
     if (!append)
       fprintf(logfp, "# bond breaks: step atom1 atom2 kind(1=tension,2=compression) x y z "
                      "stretch(l-l0) energy\n");
@@ -123,8 +123,8 @@ void FixBondgranBonds::find_reference_fix()
 static void check_written(LAMMPS *lmp, FILE *fp, const std::string &what)
 {
   if (fflush(fp) != 0 || ferror(fp))
-    lmp->error->one(FLERR, fmt::format("fix bondgran/bonds: writing {} failed: {} (disk "
-                                             "full?)", what, utils::getsyserror()));
+    lmp->error->one(FLERR, "fix bondgran/bonds: writing {} failed: {} (disk full?)", what,
+                    utils::getsyserror());
 }
 
 void FixBondgranBonds::check_log()
@@ -181,10 +181,9 @@ void FixBondgranBonds::setup_pre_exchange()
     if (i < 0 || i >= atom->nlocal) continue;
     const int slot = (int) s->slot;
     if (num_bond[i] >= atom->bond_per_atom || slot > num_bond[i])
-      error->one(FLERR, fmt::format("fix bondgran/bonds: restart file lists a broken "
-                                               "bond {}-{} in slot {} that atom {} cannot hold",
-                                               (tagint) s->owner, (tagint) s->partner, slot,
-                                               (tagint) s->owner));
+      error->one(FLERR, "fix bondgran/bonds: restart file lists a broken bond {}-{} in slot "
+                        "{} that atom {} cannot hold", (tagint) s->owner, (tagint) s->partner,
+                 slot, (tagint) s->owner);
     for (int m = num_bond[i]; m > slot; m--) {
       bond_atom[i][m] = bond_atom[i][m - 1];
       bond_type[i][m] = bond_type[i][m - 1];
@@ -213,8 +212,9 @@ void FixBondgranBonds::end_of_step()
 }
 
 /* Bond n of the bondlist broke: its type is negated, which bond_style bondgran reads as "a
-   contact until the bondlist is built again"; the rest is applied at the end of the step. With newton_bond off a bond between two ranks is
-   in both ranks' bondlists; the rank of its first atom reports it. */
+   contact until the bondlist is built again"; the rest is applied at the end of the step.
+   With newton_bond off a bond between two ranks is in both ranks' bondlists; the rank of its
+   first atom reports it. */
 
 void FixBondgranBonds::record_break(int n, int kind, double stretch, double ka)
 {

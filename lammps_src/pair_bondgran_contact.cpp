@@ -93,11 +93,9 @@ void PairBondgranContact::compute(int eflag, int vflag)
 
     const double r = sqrt(rsq);
     if (r == 0.0)
-      error->one(FLERR, fmt::format("pair bondgran/contact: atoms {} {} have "
-                                               "coincident centres at step {}",
-                                               MIN(atom->tag[i], atom->tag[j]),
-                                               MAX(atom->tag[i], atom->tag[j]),
-                                               update->ntimestep));
+      error->one(FLERR, "pair bondgran/contact: atoms {} {} have coincident centres at step {}",
+                 MIN(atom->tag[i], atom->tag[j]), MAX(atom->tag[i], atom->tag[j]),
+                 update->ntimestep);
     const double ka = BondgranLaw::stiffness(kc[type[i]][type[j]], radius[i], radius[j]);
     double fpair;
     const double e = contact_law(ka, radsum, r, fpair);
