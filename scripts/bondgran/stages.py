@@ -101,8 +101,8 @@ def gap_curve(x, r, gap_max):
     (MDAnalysis's) turn into overlaps of that size. Candidate pairs from scipy's k-d trees, one
     per size class (radii within a factor GAP_CLASS_RATIO), searched class pair by class pair
     with the cut-off of their largest radii: one cut-off of 2 r_max + gap_max for all pairs
-    gives ~150 candidates per sphere in a small-dominated pack (5.6 kB per sphere of memory),
-    the class pairs ~10."""
+    gives ~150 candidates per sphere in a small-dominated pack (6 kB per sphere of memory at
+    10^6 spheres), the class pairs ~10."""
     from scipy.spatial import cKDTree
     if len(r) == 0:
         return np.empty(0)
@@ -275,8 +275,7 @@ def finish_compress(runner, out, info, variables, log):
     info.update({"wall_time_s": info.get("wall_time_s", 0.0) + wall, "ranks": runner.size,
                  "box_lo": list(box[0]), "box_hi": list(box[1])})
     if runner.root:
-        _tidy_outputs(out, last_step=None)
-        check_outputs(out, variables)
+        check_outputs(out, variables, _tidy_outputs(out, last_step=None))
         write_sphere_csv(out / SPHERES, x, r)
         write_json(out / INFO, info)
     runner.say(f"{info['scene']}: done in {wall:.1f} s on {runner.size} rank(s)")
@@ -306,8 +305,8 @@ def complete_restart(path):
 
 
 def newest_restart(out):
-    """(step, path) of the newest complete restart.<step> in `out` ((None, None) if there is
-    none), and the incomplete ones newer than it."""
+    """(step, path, skipped): the newest complete restart.<step> in `out` (None, None if there
+    is none) and the incomplete ones newer than it."""
     found = sorted(((int(p.suffix[1:]), p) for p in out.glob("restart.*")
                     if p.suffix[1:].isdigit()), reverse=True)
     skipped = []
@@ -359,12 +358,13 @@ def _frames(path, keep):
 
 def _keep_frames(path, keep):
     """Cuts a dump down to its complete frames that pass keep(step), replacing it whole (it is
-    left alone when that is all of it)."""
+    left alone when that is all of it); returns the steps of the frames kept."""
     frames = _frames(path, keep)
+    steps = [step for step, _, _ in frames]
     contiguous = all(a[2] == b[1] for a, b in zip(frames, frames[1:]))
     if contiguous and (frames[0][1] if frames else 0) == 0 and \
             (frames[-1][2] if frames else 0) == path.stat().st_size:
-        return
+        return steps
     with open(path, "rb") as source, replacing(path, "wb") as handle:
         for _, start, end in frames:
             source.seek(start)
@@ -372,13 +372,15 @@ def _keep_frames(path, keep):
                 chunk = source.read(min(end - start, 1 << 24))
                 handle.write(chunk)
                 start += len(chunk)
+    return steps
 
 
 def _tidy_outputs(out, last_step):
     """Cuts the outputs of a compress run back to last_step (None: keeps every step) and drops
     what a kill or a resume left in them (cut lines and frames, repeated title lines), each
     file replaced whole. A resumed run prints its restart step's table row again at its set-up
-    and does not log that step's breaks again (fix bondgran/bonds re-derives them)."""
+    and does not log that step's breaks again (fix bondgran/bonds re-derives them). Returns
+    {dump file name: the steps of its frames} of the dumps there are."""
     def upto(step):
         return last_step is None or step <= last_step
 
@@ -392,15 +394,14 @@ def _tidy_outputs(out, last_step):
     if (out / BREAKS).exists():
         head, rows = _rows(out / BREAKS, 9, upto)
         write_text(out / BREAKS, "".join(head + rows))
-    for dump in (SNAPSHOTS, BOND_DUMP):
-        if (out / dump).exists():
-            _keep_frames(out / dump, upto)
+    return {dump: _keep_frames(out / dump, upto) for dump in (SNAPSHOTS, BOND_DUMP)
+            if (out / dump).exists()}
 
 
-def check_outputs(out, variables):
+def check_outputs(out, variables, frame_steps):
     """A finished compress run wrote every step's row, every break and every snapshot: LAMMPS's
     writers of the table and the dumps do not report a full disk themselves (the break log's
-    writer does)."""
+    writer does). frame_steps: {dump file name: steps of its complete frames}."""
     run = Run(out)
     steps = int(variables["steps"])
     table = run.steps
@@ -414,7 +415,7 @@ def check_outputs(out, variables):
     if int(variables.get("snapshots", 1)):
         expected = snapshot_steps(variables)
         for dump in (SNAPSHOTS, BOND_DUMP):
-            frames = [step for step, _, _ in _frames(out / dump, lambda step: True)]
+            frames = frame_steps.get(dump, [])
             if frames != expected:
                 raise OutputError(f"{out / dump} holds frames at steps {frames[:3]}... "
                                   f"({len(frames)}), not the {len(expected)} expected "
