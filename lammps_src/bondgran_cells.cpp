@@ -38,6 +38,7 @@ void PairSearch::bin(int npoints, int nsearch_, const double *xin, const double 
   z.assign(npoints + BLOCK - 1, 0.0);
   r.assign(npoints + BLOCK - 1, 0.0);
   index.resize(npoints);
+  slot.resize(npoints);
   key.resize(npoints);
   cell_start.assign(1, 0);
   if (npoints == 0) return;
@@ -132,6 +133,50 @@ void PairSearch::bin(int npoints, int nsearch_, const double *xin, const double 
     z[s] = xin[3 * i + 2];
     r[s] = rin[i];
     index[s] = i;
+    slot[i] = s;
     key[s] = input_key[i];
   }
+}
+
+/* The pairs within level g, each found once: every point of the level (searcher or not: the
+   larger sphere of a pair may come later in binned order) scans the points after it, half
+   the search of scanning all and keeping the smaller ones. Each pair is kept for its larger
+   sphere if that is a searcher, less partners, and sorted by it, stably: its partners from the
+   scans of the points before it, in their order, then those of its own scan, in binned order,
+   so each sphere's partners come in binned order, as a full scan of its own would give them. */
+
+long long PairSearch::own_pairs(const Level &g) const
+{
+  long long tested = 0;
+  own_found.clear();
+  for (int a = g.first_point; a < g.end_point; a++) {
+    // a pair of the level is at most r_a + R_g apart (+ margin)
+    const double reach = (r[a] + g.rmax + margin) * (1.0 + 1e-12) + slack;
+    tested += scan<true>(a, g, reach, [&](int *hit, int nhit) {
+      // kept without a branch each (which of two spheres of a level is larger is a coin toss)
+      int pair[2 * HITS], nkeep = 0;
+      for (int k = 0; k < nhit; k++) {
+        const int b = hit[k];
+        const bool a_larger = larger(a, b);
+        const int big = a_larger ? a : b, other = a_larger ? b : a;
+        const bool listed_pair =
+            listed > 0 && (index[big] < listed ? partner(big, other) : partner(other, big));
+        // two points equal in all five are one sphere, no pair
+        pair[2 * nkeep] = big;
+        pair[2 * nkeep + 1] = other;
+        nkeep += (a_larger | larger(b, a)) & (index[big] < nsearch) & !listed_pair;
+      }
+      own_found.insert(own_found.end(), pair, pair + 2 * nkeep);
+    });
+  }
+  const int n = g.end_point - g.first_point;
+  own_first.assign(n + 1, 0);
+  const int npairs = (int) own_found.size() / 2;
+  for (int m = 0; m < npairs; m++) own_first[own_found[2 * m] - g.first_point + 1]++;
+  for (int a = 0; a < n; a++) own_first[a + 1] += own_first[a];
+  own_partner.resize(npairs);
+  std::vector<int> fill(own_first.begin(), own_first.end() - 1);
+  for (int m = 0; m < npairs; m++)
+    own_partner[fill[own_found[2 * m] - g.first_point]++] = own_found[2 * m + 1];
+  return tested;
 }

@@ -58,7 +58,8 @@ namespace BondgranCells {
     // build, and pairs to leave out (e.g. bonded spheres): points 0..nlisted-1 have lists,
     // partners(i, &keys) returns the number of keys of point i's partners at keys. A pair is
     // left out if the list of its reporting point holds the other's key or, when the reporting
-    // point has no list, the other's list holds its key. The lists are copied in binned order,
+    // point has no list, the other's list holds its key. The lists are read in input order (a
+    // stream, where binned order missed the cache at every point) and stored in binned order,
     // so the test reads one short contiguous list per searcher.
     template <typename Key, typename Partners>
     void build(int npoints, int nsearch, const double *x, const double *r, const Key *key,
@@ -66,17 +67,19 @@ namespace BondgranCells {
     {
       build(npoints, nsearch, x, r, key, margin);
       listed = nlisted;
-      const int n = npoints;
-      partner_start.assign(n + 1, 0);
-      for (int s = 0; s < n; s++) {
-        const Key *keys = nullptr;
-        const int count = index[s] < nlisted ? partners(index[s], &keys) : 0;
-        partner_start[s + 1] = partner_start[s] + count;
+      partner_start.assign(npoints + 1, 0);
+      const Key *keys = nullptr;
+      for (int i = 0; i < nlisted; i++) partner_start[slot[i] + 1] = partners(i, &keys);
+      for (int s = 0; s < npoints; s++) partner_start[s + 1] += partner_start[s];
+      partner_key.resize(partner_start[npoints]);
+      for (int i = 0; i < nlisted; i++) {
+        const int count = partners(i, &keys);
+        int *out = &partner_key[partner_start[slot[i]]];
         for (int m = 0; m < count; m++) {
           // 4 bytes a partner: 25 MB less for the 6 x 10^6 bonds of 10^6 spheres
           if (keys[m] != (Key) (int) keys[m])
             throw std::invalid_argument("PairSearch::build: partner keys must fit in an int");
-          partner_key.push_back((int) keys[m]);
+          out[m] = (int) keys[m];
         }
       }
     }
@@ -111,6 +114,7 @@ namespace BondgranCells {
     // binned points, level by level, cell by cell; padded by BLOCK - 1 for the last block
     std::vector<double> x, y, z, r;
     std::vector<int> index;              // index given to build of each binned point
+    std::vector<int> slot;               // binned position of each index given to build
     std::vector<long long> key;          // key of each binned point
     std::vector<long long> input_key;    // keys by the index given to build
     std::vector<int> cell_start;         // first binned point of each cell, all levels
@@ -127,9 +131,14 @@ namespace BondgranCells {
       return found;
     }
 
+    // a level's own pairs, by reporting point: the partners of binned point a are
+    // own_partner[own_first[a - first_point] .. own_first[a - first_point + 1] - 1]
+    mutable std::vector<int> own_found, own_first, own_partner;
+
     void bin(int npoints, int nsearch, const double *x, const double *r, double margin);
-    template <bool own, typename Visit> long long scan(int a, const Level &g, Visit &visit) const;
-    template <bool own, typename Visit> void report(int a, int *hit, int nhit, Visit &visit) const;
+    long long own_pairs(const Level &g) const;
+    template <bool half, typename Hits>
+    long long scan(int a, const Level &g, double reach, Hits hits) const;
 
     // true iff binned point a comes after binned point b in the reporting order; free of
     // branches, since within a size level the outcome is a coin toss
@@ -156,36 +165,63 @@ namespace BondgranCells {
   {
     long long tested = 0;
     const int nlevel = (int) level.size();
-    for (int big = 0; big < nlevel; big++)
-      for (int a = level[big].first_point; a < level[big].end_point; a++) {
+    for (int big = 0; big < nlevel; big++) {
+      const Level &g = level[big];
+      tested += own_pairs(g);
+      for (int a = g.first_point; a < g.end_point; a++) {
         if (index[a] >= nsearch) continue;
-        tested += scan<true>(a, level[big], visit);
-        for (int l = big - 1; l >= 0; l--)
-          if (level[l].end_point > level[l].first_point) tested += scan<false>(a, level[l], visit);
+        const double px = x[a], py = y[a], pz = z[a];
+        auto emit = [&](int b) {
+          const double dx = px - x[b], dy = py - y[b], dz = pz - z[b];
+          visit(index[a], index[b], dx * dx + dy * dy + dz * dz, key[b]);
+        };
+        for (int m = own_first[a - g.first_point]; m < own_first[a - g.first_point + 1]; m++)
+          emit(own_partner[m]);
+        // the smaller levels: a reports all its pairs there, less its partners
+        for (int l = big - 1; l >= 0; l--) {
+          const Level &small = level[l];
+          if (small.end_point == small.first_point) continue;
+          // a sphere of level l that touches is at most R_l big
+          const double reach = (r[a] + small.rmax + margin) * (1.0 + 1e-12) + slack;
+          const bool has_list = index[a] < listed;
+          tested += scan<false>(a, small, reach, [&](int *hit, int nhit) {
+            // the partners dropped without a branch each, then the rest visited
+            int nkeep = 0;
+            for (int k = 0; k < nhit; k++) {
+              hit[nkeep] = hit[k];
+              nkeep += !(listed > 0 && (has_list ? partner(a, hit[k]) : partner(hit[k], a)));
+            }
+            for (int k = 0; k < nkeep; k++) emit(hit[k]);
+          });
+        }
       }
+    }
     return tested;
   }
 
-  // visits the pairs of binned point a with the points of level g (a's own level if own)
-  template <bool own, typename Visit>
-  long long PairSearch::scan(int a, const Level &g, Visit &visit) const
+  // Calls hits(hit, nhit) with the points of level g within r_a + r_b + margin of binned point
+  // a, in binned order, in batches; half: only the points after a in binned order. The search
+  // box reaches reach (more than r_a + the largest r_b + margin, widened by more than the
+  // round-off of its bounds, so no pair at the cut-off is missed). Returns the number of
+  // candidates tested.
+  template <bool half, typename Hits>
+  long long PairSearch::scan(int a, const Level &g, double reach, Hits hits) const
   {
     const double *xs = x.data(), *ys = y.data(), *zs = z.data(), *rs = r.data();
     const double px = xs[a], py = ys[a], pz = zs[a], pr = rs[a];
-    // a sphere of level g that touches is at most min(r_i, R_g) big; the search box is
-    // widened by more than the round-off of its bounds, so no pair at the cut-off is missed
-    const double reach = (pr + (own ? pr : g.rmax) + margin) * (1.0 + 1e-12) + slack;
     const int x0 = cell_of(g, 0, px - reach), x1 = cell_of(g, 0, px + reach) + 1;
     const int y0 = cell_of(g, 1, py - reach), y1 = cell_of(g, 1, py + reach);
     const int z0 = cell_of(g, 2, pz - reach), z1 = cell_of(g, 2, pz + reach);
+    // a's own row: the rows before it hold only points before a
+    const int za = half ? cell_of(g, 2, pz) : z0, ya = half ? cell_of(g, 1, py) : y0;
     long long tested = 0;
     int hit[HITS], nhit = 0;
-    for (int cz = z0; cz <= z1; cz++)
-      for (int cy = y0; cy <= y1; cy++) {
+    for (int cz = za; cz <= z1; cz++)
+      for (int cy = cz == za ? ya : y0; cy <= y1; cy++) {
         // a row of cells along x is one contiguous run of points
         const int *row = &cell_start[g.first_cell + (cz * g.n[1] + cy) * g.n[0]];
-        const int begin = row[x0], end = row[x1];
-        tested += end - begin;
+        const int begin = half && cz == za && cy == ya ? a + 1 : row[x0], end = row[x1];
+        tested += std::max(end - begin, 0);
         // most candidates are out of reach: the hits are collected without a branch each;
         // the mask drops what the last block reads past the row
         for (int b = begin; b < end; b += BLOCK) {
@@ -200,42 +236,13 @@ namespace BondgranCells {
             nhit += within[k];
           }
           if (nhit > HITS - BLOCK) {
-            report<own>(a, hit, nhit, visit);
+            hits(hit, nhit);
             nhit = 0;
           }
         }
       }
-    report<own>(a, hit, nhit, visit);
+    hits(hit, nhit);
     return tested;
-  }
-
-  // visits binned point a's pairs with the hits (in a's own level only the smaller ones),
-  // less its partners
-  template <bool own, typename Visit>
-  void PairSearch::report(int a, int *hit, int nhit, Visit &visit) const
-  {
-    if (own) {
-      int nkeep = 0;
-      for (int k = 0; k < nhit; k++) {
-        hit[nkeep] = hit[k];
-        nkeep += larger(a, hit[k]);
-      }
-      nhit = nkeep;
-    }
-    if (listed > 0) {
-      const bool has_list = index[a] < listed;
-      int nkeep = 0;
-      for (int k = 0; k < nhit; k++) {
-        hit[nkeep] = hit[k];
-        nkeep += !(has_list ? partner(a, hit[k]) : partner(hit[k], a));
-      }
-      nhit = nkeep;
-    }
-    for (int k = 0; k < nhit; k++) {
-      const int b = hit[k];
-      const double dx = x[a] - x[b], dy = y[a] - y[b], dz = z[a] - z[b];
-      visit(index[a], index[b], dx * dx + dy * dy + dz * dz, key[b]);
-    }
   }
 
 }    // namespace BondgranCells
