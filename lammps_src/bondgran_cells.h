@@ -12,12 +12,14 @@
    choice of levels is discussed in D. Krijgsman, V. Ogarko and S. Luding, Comput. Part. Mech. 1
    (2014) 357-372). The spheres are split into size levels whose radii differ by at most a factor
    level_ratio, and each level has its own grid. Since a pair is reported from its larger sphere,
-   sphere i searches only its own level, out to r_i + r_i + margin, and the levels of smaller
-   spheres, out to r_i + R_l + margin (R_l the largest radius of level l): a small sphere never
-   scans the neighbourhood a large one needs, unlike one grid sized by 2 r_max + skin for all.
-   A level's cells are long across the search direction and short along x, so that the box
-   around a sphere is a few rows of cells, each one contiguous run of points, and the distance
-   tests run in fixed-size blocks without a branch per candidate (compilers vectorise them).
+   sphere i searches the levels of smaller spheres out to r_i + R_l + margin (R_l the largest
+   radius of level l): a small sphere never scans the neighbourhood a large one needs, unlike
+   one grid sized by 2 r_max + skin for all. Within its own level (R its largest radius) each
+   sphere scans only the points after it in binned order, out to r_i + R + margin, so each pair
+   of the level is tested once; those pairs are then sorted by their larger sphere. A level's
+   cells are long across the search direction and short along x, so that the box around a
+   sphere is a few rows of cells, each one contiguous run of points, and the distance tests run
+   in fixed-size blocks without a branch per candidate.
 
    Deterministic: for a given input the pairs are visited in the same order on any machine. */
 
