@@ -3,12 +3,15 @@
    Bonds every pair of atoms in the group whose surface gap r - (r_i + r_j) lies in [-dp, d0] and
    records every atom's current position as its reference position, so each bond's rest length
    is its current centre distance (a stress-free start). A pair overlapping by more than dp stops
-   the command: the model is not valid for such a pack. Uses a full occasional neighbour list,
-   like create_bonds many, so with newton_bond on each bond is stored once, on the atom with the
-   smaller ID, and with newton_bond off on both atoms. See doc/bondgran_create.md. */
+   the command: the model is not valid for such a pack. The pairs come from the size-aware
+   search of bondgran_cells.h over owned and ghost atoms (a LAMMPS full neighbour list out to
+   2 r_max + skin held 116 neighbours per sphere, 0.46 kB, in a 10^6-sphere pack of radii 1-5 mm).
+   With newton_bond on each bond is stored once, on the atom with the smaller ID, and with
+   newton_bond off on both atoms. See doc/bondgran_create.md. */
 
 #include "bondgran_create.h"
 
+#include "bondgran_cells.h"
 #include "bondgran_reference.h"
 #include "bondgran_util.h"
 
@@ -21,16 +24,60 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
-#include "neigh_list.h"
-#include "neigh_request.h"
 #include "neighbor.h"
 #include "special.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <vector>
 
 using namespace LAMMPS_NS;
+
+namespace {
+
+// The bins of a LAMMPS neighbour list of style bin, as NBinStandard::setup_bins and
+// NBin::coord2bin of this LAMMPS version make them: edge half the neighbour cut-off (or the
+// neigh_modify binsize), fitted to the box; positions outside it get the bins beyond.
+class LammpsBins {
+ public:
+  explicit LammpsBins(LAMMPS *lmp)
+  {
+    Neighbor *neighbor = lmp->neighbor;
+    const double *bboxlo = neighbor->bboxlo, *bboxhi = neighbor->bboxhi;
+    double size = neighbor->binsizeflag ? neighbor->binsize_user : 0.5 * neighbor->cutneighmax;
+    if (size == 0.0) size = bboxhi[0] - bboxlo[0];
+    const double inv_size = 1.0 / size;
+    for (int d = 0; d < 3; d++) {
+      lo[d] = bboxlo[d];
+      hi[d] = bboxhi[d];
+      const double length = hi[d] - lo[d];
+      n[d] = (d == 2 && lmp->domain->dimension == 2) ? 1 : static_cast<int>(length * inv_size);
+      if (n[d] == 0) n[d] = 1;
+      inv[d] = 1.0 / (length / n[d]);
+    }
+  }
+
+  // bin coordinates (z, y, x) of position v: in this order they sort as the bins' indices
+  std::array<int, 3> of(const double *v) const
+  {
+    return {coordinate(2, v[2]), coordinate(1, v[1]), coordinate(0, v[0])};
+  }
+
+ private:
+  double lo[3], hi[3], inv[3];
+  int n[3];
+
+  int coordinate(int d, double v) const
+  {
+    if (v >= hi[d]) return static_cast<int>((v - hi[d]) * inv[d]) + n[d];
+    if (v >= lo[d]) return MIN(static_cast<int>((v - lo[d]) * inv[d]), n[d] - 1);
+    return static_cast<int>((v - lo[d]) * inv[d]) - 1;
+  }
+};
+
+}    // namespace
 
 void BondgranCreate::command(int narg, char **arg)
 {
@@ -71,59 +118,84 @@ void BondgranCreate::command(int narg, char **arg)
     return;
   }
 
-  const int irequest = neighbor->request(this);
-  NeighRequest *request = neighbor->requests[irequest];
-  request->pair = 0;
-  request->command = 1;
-  request->half = 0;
-  request->full = 1;
-  request->occasional = 1;
-  request->command_style = "bondgran/create";
   lmp->init();
-
-  if (force->pair == nullptr)
-    error->all(FLERR, "bondgran/create needs a pair style for its neighbour list (e.g. "
-                      "pair_style bondgran/contact)");
   double rmax_local = 0.0, rmax;
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit) rmax_local = MAX(rmax_local, atom->radius[i]);
   MPI_Allreduce(&rmax_local, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  if (2.0 * rmax + d0 > neighbor->cutneighmax)
-    error->all(FLERR, "bondgran/create: neighbour cut-off {} is below 2*r_max + d0 = {}; raise "
-                      "the neighbor skin to at least d0", neighbor->cutneighmax, 2.0 * rmax + d0);
+  // the partner of an owned atom lies within 2 r_max + d0 of it: a ghost, if not owned
+  const double cutghost = MAX(comm->cutghostuser, neighbor->cutneighmax);
+  if (2.0 * rmax + d0 > cutghost)
+    error->all(FLERR, "bondgran/create: ghost cut-off {} is below 2*r_max + d0 = {}; raise the "
+                      "neighbor skin to at least d0 (with a pair style whose cut-off is 2*r_max) "
+                      "or the comm_modify cutoff", cutghost, 2.0 * rmax + d0);
 
   domain->pbc();
   domain->reset_box();
   comm->setup();
-  if (neighbor->style) neighbor->setup_bins();
   comm->exchange();
   comm->borders();
-  neighbor->build(1);
-  NeighList *list = neighbor->lists[irequest];
-  neighbor->build_one(list, 1);
 
   tagint *tag = atom->tag;
   int *mask = atom->mask;
   double **x = atom->x;
   double *radius = atom->radius;
-  const int nlocal = atom->nlocal;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const int newton_bond = force->newton_bond;
+
+  // gap of a pair, in the same operand order on every rank, so both owners of a pair decide
+  // alike
+  auto gap_of = [&](int i, int j) {
+    const int a = tag[i] < tag[j] ? i : j, b = tag[i] < tag[j] ? j : i;
+    const double dx = x[a][0] - x[b][0], dy = x[a][1] - x[b][1], dz = x[a][2] - x[b][2];
+    return sqrt(dx * dx + dy * dy + dz * dz) - (radius[a] + radius[b]);
+  };
+
+  // Candidate pairs from the size-aware search, which tests centre distance < r_i + r_j +
+  // margin: a margin a little above d0 (far more than the round-off of either test) finds
+  // every pair with gap <= d0, which the exact test then keeps. Ghosts search as well, so
+  // that every pair of an owned atom is found here, whichever sphere is larger.
+  std::vector<int> found;
+  {
+    BondgranCells::PairSearch search;
+    search.build(nall, nall, x[0], radius, tag, d0 + 1e-9 * (2.0 * rmax + d0));
+    search.for_each_pair([&](int i, int j, double, long long) {
+      if ((i >= nlocal && j >= nlocal) || !(mask[i] & groupbit) || !(mask[j] & groupbit) ||
+          tag[i] == tag[j])
+        return;
+      if (gap_of(i, j) <= d0) {
+        found.push_back(i);
+        found.push_back(j);
+      }
+    });
+  }
+
+  // the partners of each owned atom (first[i]..first[i+1]-1 in partner)
+  std::vector<int> first(nlocal + 1, 0), partner(found.size());
+  for (size_t n = 0; n < found.size(); n++)
+    if (found[n] < nlocal) first[found[n] + 1]++;
+  for (int i = 0; i < nlocal; i++) first[i + 1] += first[i];
+  {
+    std::vector<int> next(first.begin(), first.end() - 1);
+    for (size_t n = 0; n < found.size(); n++)
+      if (found[n] < nlocal) partner[next[found[n]]++] = found[n ^ 1];
+  }
+  std::vector<int>().swap(found);
+  // each atom's partners in the order of a LAMMPS full neighbour list of style bin (by the
+  // partner's bin in z, y, x, then by its index), the order bondgran/create took them from
+  // such a list before: it decides the order of the bonds in data files, hence the order of
+  // force summation in later runs
+  const LammpsBins bins(lmp);
+  for (int i = 0; i < nlocal; i++)
+    std::sort(partner.begin() + first[i], partner.begin() + first[i + 1], [&](int a, int b) {
+      const std::array<int, 3> ka = bins.of(x[a]), kb = bins.of(x[b]);
+      return ka != kb ? ka < kb : a < b;
+    });
 
   // every candidate pair (i owned, j any) in the group with gap <= d0, in the same order
   auto for_each_candidate = [&](const std::function<void(int, int, double)> &visit) {
-    for (int ii = 0; ii < list->inum; ii++) {
-      const int i = list->ilist[ii];
-      if (!(mask[i] & groupbit)) continue;
-      for (int jj = 0; jj < list->numneigh[i]; jj++) {
-        const int j = list->firstneigh[i][jj] & NEIGHMASK;
-        if (!(mask[j] & groupbit) || tag[i] == tag[j]) continue;
-        // same operand order on every rank, so both owners of a pair decide alike
-        const int a = tag[i] < tag[j] ? i : j, b = tag[i] < tag[j] ? j : i;
-        const double dx = x[a][0] - x[b][0], dy = x[a][1] - x[b][1], dz = x[a][2] - x[b][2];
-        const double gap = sqrt(dx * dx + dy * dy + dz * dz) - (radius[a] + radius[b]);
-        if (gap <= d0) visit(i, j, gap);
-      }
-    }
+    for (int i = 0; i < nlocal; i++)
+      for (int m = first[i]; m < first[i + 1]; m++) visit(i, partner[m], gap_of(i, partner[m]));
   };
 
   // pass 1: validate the overlaps and count the bonds each owned atom will store

@@ -1,0 +1,99 @@
+"""bondgran/create finds its pairs with the size-aware search of bondgran_cells.h: exactly the
+pairs with -dp <= gap <= d0, and each atom's bonds in the order of a LAMMPS full neighbour list
+(that of create_bonds many, which bondgran/create used before), since that order decides the
+order of force summation in every later run; on 1 and 2 ranks."""
+
+import numpy as np
+import pytest
+
+from helpers import SMALL_PACK
+from lmpscripts import preamble, runs_ok
+
+
+def section(text, name):
+    """The rows of a data file section, split into fields."""
+    rows = text.split(f"\n{name}", 1)[1].split("\n\n", 2)[1]
+    return [row.split() for row in rows.splitlines()]
+
+
+def bonds_of(text):
+    """(atom1, atom2) of each row of the Bonds section, in the file's order."""
+    return [(int(row[2]), int(row[3])) for row in section(text, "Bonds")]
+
+
+def gap_rule(text, d0, dp):
+    """The pairs (smaller ID first) with -dp <= gap <= d0 among the atoms of a data file, by
+    brute force, with the gap computed as bondgran/create does (smaller ID first)."""
+    atoms = sorted((int(row[0]), [float(v) for v in row[2:6]]) for row in section(text, "Atoms"))
+    tag = np.array([a[0] for a in atoms])
+    x = np.array([a[1][:3] for a in atoms])
+    r = np.array([0.5 * a[1][3] for a in atoms])
+    i, j = np.triu_indices(len(tag), 1)
+    d = x[i] - x[j]
+    gap = np.sqrt(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2]) - (r[i] + r[j])
+    keep = (gap <= d0) & (gap >= -dp)
+    return {(int(a), int(b)) for a, b in zip(tag[i[keep]], tag[j[keep]])}
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_the_bonds_of_the_small_pack_are_the_gap_rule(tmp_path, nprocs):
+    """Radii 1-5 mm: every pair with -dp <= gap <= d0 once, stored on its smaller ID."""
+    d0, dp = 2e-4, 2e-4
+    runs_ok(tmp_path, preamble() + f"""
+bondgran/read_data {SMALL_PACK} extra/bond/types 1
+pair_style bondgran/contact
+pair_coeff * * 1000
+fix bonds all bondgran/bonds
+neighbor {d0 + 1e-4!r} bin
+bondgran/create all 1 {d0!r} {dp!r}
+write_data bonded.data nocoeff
+""", nprocs=nprocs)
+    text = (tmp_path / "bonded.data").read_text()
+    bonds = bonds_of(text)
+    assert all(a < b for a, b in bonds)
+    expected = gap_rule(SMALL_PACK.read_text(), d0, dp)
+    assert len(bonds) == len(set(bonds)) == len(expected) > 1000
+    assert set(bonds) == expected
+
+
+def jittered_lattice(n=6, radius=1e-3, spacing=2.05e-3, jitter=8e-5, seed=13):
+    """create_atoms commands for n^3 spheres of one radius on a jittered cubic lattice centred
+    on x = 0 (the processor boundary with 2 ranks)."""
+    rng = np.random.default_rng(seed)
+    grid = (np.indices((n, n, n)).reshape(3, -1).T - (n - 1) / 2) * spacing
+    x = grid + rng.uniform(-jitter, jitter, grid.shape)
+    return "".join(f"create_atoms 1 single {p[0]!r} {p[1]!r} {p[2]!r}\n" for p in x) + \
+        f"set group all diameter {2 * radius!r} density 1000\n"
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+@pytest.mark.parametrize("newton_bond", ["on", "off"])
+@pytest.mark.parametrize("binsize", [0.0, 4e-3])
+def test_each_atom_has_its_bonds_in_the_order_of_create_bonds_many(tmp_path, nprocs,
+                                                                   newton_bond, binsize):
+    """One radius R, so -R <= gap <= d0 is create_bonds many's distance <= 2 R + d0: the same
+    bonds in the same slots, in a data file written the same way. Bins of 4 mm hold several
+    partners of an atom each (the default ones, half the neighbour cut-off, rarely more than
+    one)."""
+    radius, d0 = 1e-3, 1.5e-4
+    commands = {"bondgran": f"bondgran/create all 1 {d0!r} {radius!r}",
+                "lammps": f"create_bonds many all all 1 0.0 {2 * radius + d0!r}"}
+    written = {}
+    for name, command in commands.items():
+        folder = tmp_path / name
+        folder.mkdir()
+        runs_ok(folder, f"newton on {newton_bond}\n" + preamble() + """
+region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
+create_box 1 box bond/types 1 extra/bond/per/atom 12 extra/special/per/atom 12
+""" + jittered_lattice(radius=radius) + f"""
+pair_style bondgran/contact
+pair_coeff * * 1000
+fix bonds all bondgran/bonds
+neighbor 2.5e-4 bin
+neigh_modify binsize {binsize!r}
+{command}
+write_data bonded.data nocoeff
+""", nprocs=nprocs)
+        written[name] = bonds_of((folder / "bonded.data").read_text())
+    assert len(written["lammps"]) > 300
+    assert written["bondgran"] == written["lammps"]
