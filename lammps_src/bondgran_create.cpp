@@ -6,8 +6,8 @@
    the command: the model is not valid for such a pack. The pairs come from the size-aware
    search of bondgran_cells.h over owned and ghost atoms (a LAMMPS full neighbour list out to
    2 r_max + skin held 116 neighbours per sphere, 0.46 kB, in a 10^6-sphere pack of radii 1-5 mm).
-   With newton_bond on each bond is stored once, on the atom with the smaller ID, and with
-   newton_bond off on both atoms. See doc/bondgran_create.md. */
+   With newton_bond on each bond is stored once, on its smaller sphere (ties: the smaller ID),
+   and with newton_bond off on both atoms. See doc/bondgran_create.md. */
 
 #include "bondgran_create.h"
 
@@ -192,6 +192,13 @@ void BondgranCreate::command(int narg, char **arg)
       return ka != kb ? ka < kb : a < b;
     });
 
+  // With newton_bond on, a bond is stored on its smaller sphere (ties: the smaller ID), whose
+  // partners are few, the larger one's many: every atom has as many bond slots as the most any
+  // atom stores (10^6 spheres of radii 1-5 mm: 9 on the smaller sphere, 45 on the smaller ID).
+  auto stores = [&](int i, int j) {
+    return !newton_bond || radius[i] < radius[j] || (radius[i] == radius[j] && tag[i] < tag[j]);
+  };
+
   // every candidate pair (i owned, j any) in the group with gap <= d0, in the same order
   auto for_each_candidate = [&](const std::function<void(int, int, double)> &visit) {
     for (int i = 0; i < nlocal; i++)
@@ -210,7 +217,7 @@ void BondgranCreate::command(int narg, char **arg)
                             "not valid for this pack", MIN(tag[i], tag[j]), MAX(tag[i], tag[j]),
                             -gap, gap + radius[i] + radius[j], radius[i], radius[j], dp);
     }
-    if (!newton_bond || tag[i] < tag[j]) nstore[i]++;
+    if (stores(i, j)) nstore[i]++;
   });
   // report the deepest overlap over all ranks
   struct { double value; int rank; } deepest = {problem.empty() ? -1.0 : worst, comm->me}, all;
@@ -235,7 +242,7 @@ void BondgranCreate::command(int narg, char **arg)
   double gap_min = INFINITY, gap_max = -INFINITY;
   bigint noverlap = 0;
   for_each_candidate([&](int i, int j, double gap) {
-    if (!newton_bond || tag[i] < tag[j]) {
+    if (stores(i, j)) {
       bond_type[i][num_bond[i]] = btype;
       bond_atom[i][num_bond[i]] = tag[j];
       num_bond[i]++;

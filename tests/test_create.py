@@ -3,6 +3,8 @@ pairs with -dp <= gap <= d0, and each atom's bonds in the order of a LAMMPS full
 (that of create_bonds many, which bondgran/create used before), since that order decides the
 order of force summation in every later run; on 1 and 2 ranks."""
 
+from collections import Counter
+
 import numpy as np
 import pytest
 
@@ -37,7 +39,8 @@ def gap_rule(text, d0, dp):
 
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_the_bonds_of_the_small_pack_are_the_gap_rule(tmp_path, nprocs):
-    """Radii 1-5 mm: every pair with -dp <= gap <= d0 once, stored on its smaller ID."""
+    """Radii 1-5 mm: every pair with -dp <= gap <= d0 once, stored on its smaller sphere (ties:
+    the smaller ID)."""
     d0, dp = 2e-4, 2e-4
     runs_ok(tmp_path, preamble() + f"""
 bondgran/read_data {SMALL_PACK} extra/bond/types 1
@@ -50,10 +53,16 @@ write_data bonded.data nocoeff
 """, nprocs=nprocs)
     text = (tmp_path / "bonded.data").read_text()
     bonds = bonds_of(text)
-    assert all(a < b for a, b in bonds)
+    radius = {int(row[0]): float(row[5]) for row in section(text, "Atoms")}
+    assert all((radius[a], a) < (radius[b], b) for a, b in bonds)
     expected = gap_rule(SMALL_PACK.read_text(), d0, dp)
-    assert len(bonds) == len(set(bonds)) == len(expected) > 1000
-    assert set(bonds) == expected
+    pairs = {(min(a, b), max(a, b)) for a, b in bonds}
+    assert len(bonds) == len(pairs) == len(expected) > 1000
+    assert pairs == expected
+    # fewer bond slots per atom than on the smaller ID: a large sphere's many partners are
+    # mostly smaller spheres, which store those bonds
+    most = max(Counter(a for a, _ in bonds).values())
+    assert most < max(Counter(a for a, _ in pairs).values())
 
 
 def jittered_lattice(n=6, radius=1e-3, spacing=2.05e-3, jitter=8e-5, seed=13):
