@@ -253,6 +253,10 @@ void BondgranCreate::command(int narg, char **arg)
       if (gap < 0.0) noverlap++;
     }
   });
+  // not kept through Special::build, the command's peak of memory (25 MB at 10^6 spheres)
+  std::vector<int>().swap(partner);
+  std::vector<int>().swap(first);
+  std::vector<int>().swap(nstore);
   double **ref = atom->darray[ref_index];
   for (int i = 0; i < nlocal; i++)
     if (mask[i] & groupbit)

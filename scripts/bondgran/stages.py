@@ -160,12 +160,15 @@ def run_bond(runner, params, pack_data, out):
         runner.say(f"bond: d0 = {d0:.3g} m gives the bond count nearest {target} "
                    f"({bd['bonds_per_sphere']} per sphere)")
     runner.say(f"bond: every pair with gap <= {d0:.3g} m or overlap <= {bd['dp']:.3g} m")
+    # the pack's arrays (70 MB at 10^6 spheres) are not kept while LAMMPS makes the bonds
+    spheres, gap_stats = len(r), gap_statistics(gaps, d0, bd["dp"])
+    del x, r, gaps
     variables = {"pack": pack_data, "d0": d0, "dp": bd["dp"], "out": out / "bonded.data"}
     lmp, wall = runner.script("bond.in", variables, out / "bond.log")
     nbonds = int(lmp.get_thermo("bonds"))
     lmp.close()
-    summary = dict(bond_statistics(gaps, d0, bd["dp"], nbonds, len(r)),
-                   target_bonds=target_bonds(bd, len(r)), wall_time_s=wall, ranks=runner.size)
+    summary = dict(bond_counts(d0, bd["dp"], nbonds, spheres), **gap_stats,
+                   target_bonds=target_bonds(bd, spheres), wall_time_s=wall, ranks=runner.size)
     if runner.root:
         write_json(out / BOND_JSON, summary)
     runner.say(f"bond: {nbonds} bonds ({summary['mean_bonds_per_sphere']:.2f} per sphere) "
@@ -176,10 +179,19 @@ def run_bond(runner, params, pack_data, out):
 def bond_statistics(gaps, d0, dp, nbonds, spheres):
     """bond.json's numbers: the bonds, the pack's overlaps and the gap rule's bond count
     against d0 (gaps = gap_curve of the pack)."""
+    return dict(bond_counts(d0, dp, nbonds, spheres), **gap_statistics(gaps, d0, dp))
+
+
+def bond_counts(d0, dp, nbonds, spheres):
+    """bond.json's numbers of the bonds made."""
+    return {"d0": d0, "dp": dp, "bonds": nbonds, "mean_bonds_per_sphere": 2.0 * nbonds / spheres}
+
+
+def gap_statistics(gaps, d0, dp):
+    """bond.json's numbers of the pack: its overlaps and the gap rule's bond count against d0
+    (gaps = gap_curve of the pack)."""
     grid = np.array(sorted({*np.round(np.linspace(0, 1e-3, 41), 12), d0}))
     return {
-        "d0": d0, "dp": dp, "bonds": nbonds,
-        "mean_bonds_per_sphere": 2.0 * nbonds / spheres,
         "max_overlap": float(max(0.0, -gaps[0])) if gaps.size else 0.0,
         "contacts_overlapping": int(np.sum(gaps < 0)),
         "bonds_vs_d0": {"d0": grid.tolist(),
