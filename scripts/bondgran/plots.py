@@ -35,6 +35,37 @@ def snapshot_limits(frames, radii, z_platens=()):
     return (x_lo - dx, x_hi + dx), (z_lo - dz, z_hi + dz)
 
 
+def shown_discs(x, z, r, cell, block=4096):
+    """Which discs (centres x, z, radii r) show when drawn in index order, each over those
+    before it. Checked on a square grid of spacing `cell`, front to back in blocks of `block`
+    discs: a disc is hidden only if every grid point within its radius + cell lies inside a
+    disc of a block in front of its own, shrunk by cell, and then each of its points lies
+    inside a later disc. So any cell leaves the picture as it is, but for antialiased rims; a
+    smaller one finds more hidden discs, in more time."""
+    pad = r.max() + 3 * cell
+    x0, z0 = x.min() - pad, z.min() - pad
+    nz = int((z.max() + pad - z0) / cell) + 1
+    covered = np.zeros((int((x.max() + pad - x0) / cell) + 1) * nz, dtype=bool)
+    ix, iz = ((x - x0) / cell).astype(np.int64), ((z - z0) / cell).astype(np.int64)
+    half = np.ceil(r / cell).astype(np.int64) + 2       # grid points either side of a centre
+    visible = np.zeros(len(x), dtype=bool)
+    for end in range(len(x), 0, -block):
+        discs, covers = np.arange(max(0, end - block), end), []
+        for k in np.unique(half[discs]):
+            sel = discs[half[discs] == k]
+            d = np.arange(-k, k + 1)
+            dx = (x0 + (ix[sel, None] + d + 0.5) * cell - x[sel, None]) ** 2
+            dz = (z0 + (iz[sel, None] + d + 0.5) * cell - z[sel, None]) ** 2
+            points = (ix[sel] * nz + iz[sel])[:, None] + (d[:, None] * nz + d).ravel()
+            dist2 = (dx[:, :, None] + dz[:, None, :]).reshape(len(sel), -1)
+            visible[sel] = (~covered[points] & (dist2 <= (r[sel, None] + cell) ** 2)).any(axis=1)
+            shrunk = np.where(r[sel] > cell, (r[sel] - cell) ** 2, -1.0)
+            covers.append(points[dist2 <= shrunk[:, None]])
+        for points in covers:           # after the block: it is checked against those in front
+            covered[points] = True
+    return visible
+
+
 def _draw_pack(ax, positions, radii, colours, limits, z_platens=None):
     """Orthographic side view along +y: spheres drawn back to front, farther ones darker."""
     y = positions[:, 1]
@@ -42,6 +73,11 @@ def _draw_pack(ax, positions, radii, colours, limits, z_platens=None):
     depth = (y - y.min()) / max(np.ptp(y), 1e-300)
     shade = (0.55 + 0.45 * (1.0 - depth))[:, None]
     x, z = _side_view(positions)
+    # only the spheres that show (9 % of 10^6, 17 % of 10^5): a tenth of the memory to draw.
+    # Cells of 0.4 median radii (0.5 mm here): finer ones find few more hidden spheres in much
+    # more time (10^6 spheres: 61k shown in 3.7 s with 0.25 mm cells, 87k in 1.5 s with 0.52)
+    r = radii[order] * MM
+    order = order[shown_discs(x[order], z[order], r, 0.4 * np.median(r))]
     # one collection of discs sized in data units: ten times faster to draw than one patch per
     # sphere, which matters at 10^5 spheres and more
     diameters = 2 * radii[order] * MM
