@@ -142,6 +142,39 @@ def test_a_run_opens_as_a_universe_frame_by_frame(movie_run):
     np.testing.assert_array_equal(ours.atoms.radii, final[:, 4])
 
 
+def test_frames_parsed_when_used_are_the_frames_of_the_dump(movie_run):
+    """io.DumpFrames (a frame parsed when it is asked for, in any order) holds the frames
+    read_dump reads one after the other."""
+    path = movie_run / "snap.lammpstrj"
+    frames, lazy = io.read_dump(path), io.DumpFrames(path)
+    assert len(lazy) == len(frames) == 12 and lazy.steps == [f.step for f in frames]
+    for i in (11, 0, 5, 5, -1):
+        mine, theirs = lazy[i], frames[i]
+        assert mine.step == theirs.step and mine.columns.keys() == theirs.columns.keys()
+        np.testing.assert_array_equal(mine.lo, theirs.lo)
+        for name, column in theirs.columns.items():
+            np.testing.assert_array_equal(mine.columns[name], column)
+    with pytest.raises(IndexError):
+        lazy[12]
+
+
+def test_a_large_run_read_frame_by_frame_gives_the_same_universe(movie_run, monkeypatch):
+    """A trajectory above io.IN_MEMORY_BYTES is read by MDAnalysis's dump reader, a frame each
+    visit; its frames are those of the one read into memory."""
+    run = Run(movie_run)
+    in_memory = io.universe(run.data_file, movie_run / "snap.lammpstrj", run.bond_frames)
+    monkeypatch.setattr(io, "IN_MEMORY_BYTES", 0)
+    from_file = io.universe(run.data_file, movie_run / "snap.lammpstrj", run.bond_frames)
+    assert type(from_file.trajectory) is not type(in_memory.trajectory)
+    assert from_file.trajectory.n_frames == in_memory.trajectory.n_frames == 12
+    for mine, theirs in zip(from_file.trajectory, in_memory.trajectory):
+        assert mine.data["step"] == theirs.data["step"] and mine.time == theirs.time
+        np.testing.assert_array_equal(mine.positions, theirs.positions)
+        np.testing.assert_allclose(mine.velocities, theirs.velocities, rtol=1e-6)
+        np.testing.assert_array_equal(mine.data["nbonds"], theirs.data["nbonds"])
+        np.testing.assert_array_equal(mine.data["bonds"], theirs.data["bonds"])
+
+
 def test_mdanalysis_is_imported_without_its_deprecation_warning():
     code = "from bondgran import io; io.mdanalysis(); import MDAnalysis"
     proc = subprocess.run([sys.executable, "-W", "default", "-c", code], capture_output=True,

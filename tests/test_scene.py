@@ -101,7 +101,7 @@ def test_snapshot_axes_hold_every_sphere_of_every_frame(movie_run):
     """The snapshot figures' axes are fitted to the data (they were fixed at +-45 mm): every
     sphere of the crushed frames, and one flung 0.2 m sideways, lies inside them."""
     run = Run(movie_run)
-    frames = run.snapshots
+    frames = run.snapshots()
     flung = frames[-1][1].copy()
     flung[0, 0] += 0.2
     frames.append((0, flung))

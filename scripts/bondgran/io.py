@@ -10,6 +10,7 @@ sphere (ts.data["nbonds"]). Lengths stay in metres (MDAnalysis's own unit labels
 
 import re
 import warnings
+from collections.abc import Sequence
 from pathlib import Path
 from typing import NamedTuple
 
@@ -122,27 +123,66 @@ def read_dump(path):
     no more than the frames themselves in memory (a 10^6-sphere snapshot is 0.2 GB of text)."""
     frames = []
     with open(path) as f:
-        while True:
-            line = f.readline()
-            if not line:
-                return frames
-            if line.strip() != "ITEM: TIMESTEP":
-                raise ValueError(f"{path}: expected 'ITEM: TIMESTEP', got {line.strip()[:40]!r}")
-            step = int(f.readline())
-            f.readline()                                  # ITEM: NUMBER OF ATOMS / ENTRIES
-            count = int(f.readline())
-            f.readline()                                  # ITEM: BOX BOUNDS ...
-            bounds = np.array([f.readline().split()[:2] for _ in range(3)], dtype=float)
-            names = f.readline().split()[2:]
-            values = np.loadtxt(f, max_rows=count, ndmin=2) if count else \
-                np.zeros((0, len(names)))
-            if values.shape != (count, len(names)):
-                raise ValueError(f"{path}: step {step} holds {values.shape[0]} rows of "
-                                 f"{values.shape[1]} values, not {count} of {len(names)}")
-            if "id" in names:
-                values = values[np.argsort(values[:, names.index("id")], kind="stable")]
-            frames.append(DumpFrame(step, bounds[:, 0], bounds[:, 1],
-                                    {name: values[:, i] for i, name in enumerate(names)}))
+        while (frame := _read_frame(f, path)) is not None:
+            frames.append(frame)
+    return frames
+
+
+def _read_frame(f, path):
+    """The frame of a dump that starts at f's position (None at the file's end)."""
+    line = f.readline()
+    if not line:
+        return None
+    if line.strip() != "ITEM: TIMESTEP":
+        raise ValueError(f"{path}: expected 'ITEM: TIMESTEP', got {line.strip()[:40]!r}")
+    step = int(f.readline())
+    f.readline()                                  # ITEM: NUMBER OF ATOMS / ENTRIES
+    count = int(f.readline())
+    f.readline()                                  # ITEM: BOX BOUNDS ...
+    bounds = np.array([f.readline().split()[:2] for _ in range(3)], dtype=float)
+    names = f.readline().split()[2:]
+    values = np.loadtxt(f, max_rows=count, ndmin=2) if count else np.zeros((0, len(names)))
+    if values.shape != (count, len(names)):
+        raise ValueError(f"{path}: step {step} holds {values.shape[0]} rows of "
+                         f"{values.shape[1]} values, not {count} of {len(names)}")
+    if "id" in names:
+        values = values[np.argsort(values[:, names.index("id")], kind="stable")]
+    return DumpFrame(step, bounds[:, 0], bounds[:, 1],
+                     {name: values[:, i] for i, name in enumerate(names)})
+
+
+class DumpFrames(Sequence):
+    """The frames of a dump as read_dump reads them, each parsed when it is asked for (the
+    last one kept), and their steps: a 10^6-sphere run then holds one frame (0.1 GB) instead
+    of all. A scan of the file's lines finds where each frame starts."""
+
+    def __init__(self, path):
+        self.path = Path(path)
+        self.steps, self._starts, self._last = [], [], (None, None)
+        with open(self.path, "rb") as f:
+            while True:
+                start = f.tell()
+                head = [f.readline() for _ in range(4)]     # TIMESTEP, step, NUMBER, count
+                if not head[0]:
+                    break
+                if head[0].strip() != b"ITEM: TIMESTEP":
+                    raise ValueError(f"{path}: expected 'ITEM: TIMESTEP', got "
+                                     f"{head[0].strip()[:40].decode(errors='replace')!r}")
+                self.steps.append(int(head[1]))
+                self._starts.append(start)
+                for _ in range(5 + int(head[3])):            # box, column names, rows
+                    f.readline()
+
+    def __len__(self):
+        return len(self._starts)
+
+    def __getitem__(self, index):
+        index = range(len(self))[index]
+        if self._last[0] != index:
+            with open(self.path) as f:
+                f.seek(self._starts[index])         # a byte offset: the text is ASCII
+                self._last = (index, _read_frame(f, self.path))
+        return self._last[1]
 
 
 # a dump trajectory at most this large (positions, velocities and forces in float32) is read
@@ -160,20 +200,22 @@ def universe(path, dump=None, bond_frames=None, dt=None, frames=None):
     the dump's values instead), velocities, forces, ts.data["step"], ts.time and
     ts.data["nbonds"] (intact bonds per sphere); bond_frames ({step: (n, 2) atom-ID pairs of
     the intact bonds}, e.g. run.Run.bond_frames) adds ts.data["bonds"] at the steps it has.
-    The topology's bonds stay those of the data file. frames: read_dump(dump) if the caller
+    The topology's bonds stay those of the data file. frames: DumpFrames(dump) if the caller
     has it already. A trajectory of at most IN_MEMORY_BYTES becomes a MemoryReader of those
-    frames; a larger one is read by MDAnalysis's dump reader, which parses a frame (0.5 s at
-    10^5 spheres) each time it is visited.
+    frames, each parsed once; a larger one is read by MDAnalysis's dump reader, which parses a
+    frame (0.5 s at 10^5 spheres) each time it is visited, and the positions are parsed again
+    from the frame here.
     """
     mda = mdanalysis()
     data = read_data(path)
     lazy = False
     if dump is not None:
-        frames = read_dump(dump) if frames is None else frames
+        frames = DumpFrames(dump) if frames is None else frames
         if not frames:
             raise ValueError(f"{dump}: no complete frame")
-        columns = _SnapshotColumns(frames, data.ids, dump, bond_frames or {}, dt or 1.0)
         lazy = 36 * len(data.ids) * len(frames) > IN_MEMORY_BYTES
+        columns = _SnapshotColumns(frames, data.ids, dump, bond_frames or {}, dt or 1.0,
+                                   in_memory=not lazy)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)    # masses guessed from types: set below
         if lazy:
@@ -191,33 +233,8 @@ def universe(path, dump=None, bond_frames=None, dt=None, frames=None):
         u.trajectory.add_transformations(columns)
     else:
         # from the frames read here: MDAnalysis's dump reader would parse each frame again
-        u.trajectory = _frames_in_memory(frames, columns.frame_data, dump)
+        u.trajectory = columns.in_memory(dump)
     return u
-
-
-def _frames_in_memory(frames, frame_data, filename):
-    """The dump frames (positions, velocities and forces in float32, the box from its bounds)
-    as a MemoryReader that sets ts.data anew at every frame it visits (MDAnalysis's own keeps
-    one ts.data for all frames)."""
-    from MDAnalysis.coordinates.memory import MemoryReader
-
-    class FramesInMemory(MemoryReader):
-        def _read_next_timestep(self, ts=None):
-            return frame_data(super()._read_next_timestep(ts))
-
-    def stacked(*names):
-        if not all(name in frames[0].columns for name in names):
-            return None
-        out = np.empty((len(frames), len(frames[0].columns[names[0]]), 3), dtype=np.float32)
-        for i, frame in enumerate(frames):
-            out[i] = frame.vectors(*names)
-        return out
-
-    box = np.array([[*(frame.hi - frame.lo), 90.0, 90.0, 90.0] for frame in frames],
-                   dtype=np.float32)
-    return FramesInMemory(stacked("x", "y", "z"), velocities=stacked("vx", "vy", "vz"),
-                          forces=stacked("fx", "fy", "fz"), dimensions=box, dt=1.0,
-                          filename=str(filename))
 
 
 class _DataFileStep:
@@ -235,14 +252,30 @@ class _DataFileStep:
 
 class _SnapshotColumns:
     """Transformation of a snapshot dump's frames: the positions as the dump has them (rounded
-    to float32 once), the intact bonds per sphere and the frame's intact bonds into ts.data."""
+    to float32 once), the intact bonds per sphere and the frame's intact bonds into ts.data.
+    Each frame is parsed once here for its step, box and intact bonds per sphere and, if
+    in_memory, its positions, velocities and forces in float32 (36 bytes a sphere): a
+    10^6-sphere frame in double precision is 0.1 GB."""
 
-    def __init__(self, frames, ids, dump, bond_frames, dt):
-        for frame in frames:
+    VECTORS = {"positions": ("x", "y", "z"), "velocities": ("vx", "vy", "vz"),
+               "forces": ("fx", "fy", "fz")}
+
+    def __init__(self, frames, ids, dump, bond_frames, dt, in_memory):
+        self.frames, self.bond_frames, self.dt = frames, bond_frames, dt
+        self.steps, self.boxes, self.nbonds, self.vectors = [], [], [], {}
+        for i, frame in enumerate(frames):
             if not np.array_equal(frame.columns["id"].astype(np.int64), ids):
                 raise ValueError(f"{dump}: step {frame.step} holds other atom IDs than the "
                                  "data file")
-        self.frames, self.bond_frames, self.dt = frames, bond_frames, dt
+            self.steps.append(frame.step)
+            self.boxes.append([*(frame.hi - frame.lo), 90.0, 90.0, 90.0])
+            self.nbonds.append(frame.columns["c_nbonds"].astype(np.int64)
+                               if "c_nbonds" in frame.columns else None)
+            for key, names in self.VECTORS.items() if in_memory else ():
+                if all(name in frame.columns for name in names):
+                    if key not in self.vectors:
+                        self.vectors[key] = np.empty((len(frames), len(ids), 3), np.float32)
+                    self.vectors[key][i] = frame.vectors(*names)
 
     def __call__(self, ts):
         ts.positions = self.frames[ts.frame].vectors("x", "y", "z")
@@ -250,11 +283,25 @@ class _SnapshotColumns:
 
     def frame_data(self, ts):
         """The frame's step, time, intact bonds per sphere and intact bonds into ts.data."""
-        frame = self.frames[ts.frame]
-        ts.data["step"] = frame.step
-        ts.data["time"] = frame.step * self.dt
-        if "c_nbonds" in frame.columns:
-            ts.data["nbonds"] = frame.columns["c_nbonds"].astype(np.int64)
-        if frame.step in self.bond_frames:
-            ts.data["bonds"] = self.bond_frames[frame.step]
+        step = self.steps[ts.frame]
+        ts.data["step"] = step
+        ts.data["time"] = step * self.dt
+        if self.nbonds[ts.frame] is not None:
+            ts.data["nbonds"] = self.nbonds[ts.frame]
+        if step in self.bond_frames:
+            ts.data["bonds"] = self.bond_frames[step]
         return ts
+
+    def in_memory(self, filename):
+        """The frames kept (in_memory) as a MemoryReader that sets ts.data anew at every
+        frame it visits (MDAnalysis's own keeps one ts.data for all frames)."""
+        from MDAnalysis.coordinates.memory import MemoryReader
+        frame_data = self.frame_data
+
+        class FramesInMemory(MemoryReader):
+            def _read_next_timestep(self, ts=None):
+                return frame_data(super()._read_next_timestep(ts))
+
+        return FramesInMemory(self.vectors["positions"], velocities=self.vectors.get(
+            "velocities"), forces=self.vectors.get("forces"),
+            dimensions=np.array(self.boxes, dtype=np.float32), dt=1.0, filename=str(filename))

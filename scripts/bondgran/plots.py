@@ -101,7 +101,7 @@ def snapshots(run, title, path):
     radii, table = run.radii, run.steps
     colours = particle_colours(len(radii))
     scene_steps = {int(run.info["variables"][f"dump{i}"]) for i in range(1, 5)}
-    frames = [(step, x) for step, x in run.snapshots if step in scene_steps]
+    frames = run.snapshots(scene_steps)
     rows = [np.searchsorted(table["step"], step) for step, _ in frames]
     platens = [(table["z_bottom"][row], table["z_top"][row]) for row in rows]
     limits = snapshot_limits(frames, radii, [z for pair in platens for z in pair])

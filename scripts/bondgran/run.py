@@ -3,7 +3,8 @@
 inputs/compress.in writes steps.dat, breaks.txt, snap.lammpstrj and bonds.dump into the folder;
 the driver adds run.json (scene, parameters, -var values, pack bounds, box) and spheres.csv
 (final positions and radii). Each file is read once, when first used, with numpy (the dumps
-by io.read_dump, at full precision); Run.universe() opens the run in MDAnalysis.
+at full precision, the snapshot dump a frame at a time: io.DumpFrames); Run.universe() opens
+the run in MDAnalysis.
 """
 
 import json
@@ -90,13 +91,16 @@ class Run:
     @cached_property
     def dump_frames(self):
         """The frames of the snapshot dump (io.DumpFrame: step, box, columns id type x y z
-        radius vx vy vz fx fy fz c_nbonds in double precision, sorted by id)."""
-        return io.read_dump(self.folder / SNAPSHOTS)
+        radius vx vy vz fx fy fz c_nbonds in double precision, sorted by id), each parsed
+        when used (io.DumpFrames; .steps without parsing)."""
+        return io.DumpFrames(self.folder / SNAPSHOTS)
 
-    @property
-    def snapshots(self):
-        """[(step, positions)]: positions (N, 3) in m, ordered by atom ID."""
-        return [(frame.step, frame.vectors("x", "y", "z")) for frame in self.dump_frames]
+    def snapshots(self, steps=None):
+        """[(step, positions)] of the frames at `steps` (default: all): positions (N, 3) in m,
+        ordered by atom ID."""
+        frames = self.dump_frames
+        return [(step, frames[i].vectors("x", "y", "z")) for i, step in enumerate(frames.steps)
+                if steps is None or step in steps]
 
     @cached_property
     def bond_states(self):
