@@ -84,6 +84,23 @@ def test_every_data_file_opens_in_mdanalysis(data_files, kind):
     np.testing.assert_array_equal(u.atoms.radii, atoms[:, 5] / 2)
     np.testing.assert_allclose(u.atoms.masses, atoms[:, 6] * np.pi / 6 * atoms[:, 5] ** 3,
                                rtol=1e-6)
+    # io.universe makes the topology from numpy: the same as MDAnalysis's parser makes
+    for attribute in ("types", "resids", "resnums", "segids"):
+        np.testing.assert_array_equal(getattr(u.atoms, attribute),
+                                      getattr(plain.atoms, attribute))
+    np.testing.assert_array_equal(u.dimensions, plain.dimensions)
+    # velocities in m/s as in the file (MDAnalysis's DATA reader converts them as if in A/fs,
+    # which leaves them 1000 times smaller)
+    velocities = section(path, "Velocities", 4)
+    velocities = velocities[np.argsort(velocities[:, 0]), 1:]
+    assert u.trajectory.ts.has_velocities == plain.trajectory.ts.has_velocities == \
+        (len(velocities) > 0)
+    if len(velocities):
+        np.testing.assert_allclose(u.atoms.velocities, velocities, rtol=1e-6, atol=1e-30)
+        np.testing.assert_allclose(plain.atoms.velocities, velocities / 1000, rtol=1e-5,
+                                   atol=1e-30)
+    without = io.universe(path, bonds=False)
+    assert not hasattr(without, "bonds") and len(without.atoms) == 417
     if kind in ("bonded", "geo", "midrun"):
         assert len(bonds) > 900 and len(u.atoms.fragments) < 10
 

@@ -129,8 +129,8 @@ class StressStrain(RunAnalysis):
 class Fragments(RunAnalysis):
     """Fragments of the intact-bond graph (connected components; a sphere without intact bonds
     is a fragment of 1) at each frame and at `steps`. The intact bonds at a step are the
-    Universe's bonds (those of the data file the run started from) less the bonds the break log
-    lists up to that step: bonds never reform.
+    Universe's bonds (for a Run, those of the data file it started from) less the bonds the
+    break log lists up to that step: bonds never reform.
 
     breaks: the break log (run.read_break_log(breaks.txt)); steps: where results.curve is
     evaluated, default 101 steps from 0 to the last frame's step.
@@ -148,7 +148,9 @@ class Fragments(RunAnalysis):
         natoms = len(self.universe.atoms)
         key = lambda pairs: np.minimum(pairs[:, 0], pairs[:, 1]) * (natoms + 1) + \
             np.maximum(pairs[:, 0], pairs[:, 1])
-        self._initial = self.universe.bonds.indices.reshape(-1, 2)
+        # a Run's Universe has no bonds (Run.universe): they come from its data file
+        self._initial = self._atom_index(self.source_run.data.bonds) if self.source_run \
+            else self.universe.bonds.indices.reshape(-1, 2)
         self._initial_keys = key(self._initial)
         self._broken_keys = key(self._atom_index(self._breaks[:, 1:3].astype(np.int64)))
         self._broken_steps = self._breaks[:, 0]

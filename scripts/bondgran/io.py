@@ -5,7 +5,8 @@ MDAnalysis 2.4.2 (Debian 12) reads a data file of atom_style hybrid sphere bond 
 ATOM_STYLE, but not its diameters, and reads dumps in float32, shifted to the box's lower corner,
 without their extra columns (radius, c_nbonds). universe() adds what it leaves out: radii and
 masses from the data file, and for a dump the box origin and each frame's intact bonds per
-sphere (ts.data["nbonds"]). Lengths stay in metres (MDAnalysis's own unit labels do not apply).
+sphere (ts.data["nbonds"]); its topology is the one MDAnalysis's DATA parser makes, from
+read_data's arrays. Lengths stay in metres (MDAnalysis's own unit labels do not apply).
 """
 
 import re
@@ -43,12 +44,15 @@ class DataFile(NamedTuple):
     densities: np.ndarray
     bonds: np.ndarray       # (n, 2) atom-ID pairs, in the file's order
     reference: np.ndarray   # (N, 3) reference positions, or None without that section
+    types: np.ndarray       # atom types
+    molecules: np.ndarray   # molecule IDs
+    velocities: np.ndarray  # (N, 3), or None without that section
 
 
 # rows of each data-file section: the header count that gives it, and the columns read
 SECTIONS = {"Masses": ("atom types", 0), "Pair Coeffs": ("atom types", 0),
             "Bond Coeffs": ("bond types", 0), "Atoms": ("atoms", 8),
-            "Velocities": ("atoms", 0), "Bonds": ("bonds", 4),
+            "Velocities": ("atoms", 4), "Bonds": ("bonds", 4),
             "Bond Reference Positions": ("atoms", 4)}
 
 
@@ -93,16 +97,17 @@ def read_data(path):
     order = np.argsort(atoms[:, 0], kind="stable")
     atoms = atoms[order]
     ids = atoms[:, 0].astype(np.int64)
-    reference = None
-    if "Bond Reference Positions" in tables:
-        ref = tables["Bond Reference Positions"]
-        reference = ref[np.argsort(ref[:, 0], kind="stable"), 1:]
+    by_id = {name: table[np.argsort(table[:, 0], kind="stable"), 1:] for name, table in
+             tables.items() if name in ("Bond Reference Positions", "Velocities")}
     bonds = tables.get("Bonds", np.zeros((0, 4)))
     step = re.search(r"timestep = (\d+)", title)
     return DataFile(step=int(step.group(1)) if step else 0,
                     box=(np.array(box[0]), np.array(box[1])), ids=ids,
                     positions=atoms[:, 2:5], diameters=atoms[:, 5], densities=atoms[:, 6],
-                    bonds=bonds[:, 2:].astype(np.int64), reference=reference)
+                    bonds=bonds[:, 2:].astype(np.int64),
+                    reference=by_id.get("Bond Reference Positions"),
+                    types=atoms[:, 1].astype(np.int64), molecules=atoms[:, 7].astype(np.int64),
+                    velocities=by_id.get("Velocities"))
 
 
 class DumpFrame(NamedTuple):
@@ -152,13 +157,13 @@ def _read_frame(f, path):
 
 
 class DumpFrames(Sequence):
-    """The frames of a dump as read_dump reads them, each parsed when it is asked for (the
-    last one kept), and their steps: a 10^6-sphere run then holds one frame (0.1 GB) instead
-    of all. A scan of the file's lines finds where each frame starts."""
+    """The frames of a dump as read_dump reads them, each parsed each time it is asked for,
+    and their steps: a 10^6-sphere run then holds the frame in use (0.1 GB) instead of all. A
+    scan of the file's lines finds where each frame starts."""
 
     def __init__(self, path):
         self.path = Path(path)
-        self.steps, self._starts, self._last = [], [], (None, None)
+        self.steps, self._starts = [], []
         with open(self.path, "rb") as f:
             while True:
                 start = f.tell()
@@ -177,12 +182,9 @@ class DumpFrames(Sequence):
         return len(self._starts)
 
     def __getitem__(self, index):
-        index = range(len(self))[index]
-        if self._last[0] != index:
-            with open(self.path) as f:
-                f.seek(self._starts[index])         # a byte offset: the text is ASCII
-                self._last = (index, _read_frame(f, self.path))
-        return self._last[1]
+        with open(self.path) as f:
+            f.seek(self._starts[index])             # a byte offset: the text is ASCII
+            return _read_frame(f, self.path)
 
 
 # a dump trajectory at most this large (positions, velocities and forces in float32) is read
@@ -190,10 +192,12 @@ class DumpFrames(Sequence):
 IN_MEMORY_BYTES = 2 ** 28
 
 
-def universe(path, dump=None, bond_frames=None, dt=None, frames=None):
+def universe(path, dump=None, bond_frames=None, dt=None, frames=None, data=None, bonds=True):
     """An MDAnalysis Universe of a data file (atoms sorted by ID, positions, velocities, bonds;
     radii = diameter / 2 and masses = density x volume added); ts.data["step"] is the data
-    file's step, ts.time = step x dt (the time step in s; without it, the step).
+    file's step, ts.time = step x dt (the time step in s; without it, the step). data:
+    read_data(path) if the caller has it already. bonds=False leaves the bonds out of the
+    topology: MDAnalysis holds each as Python objects (0.5 GB for 3 x 10^6 bonds).
 
     dump: a snapshot dump of compress.in (inputs/compress.in) as the trajectory: positions in
     the run's coordinates (MDAnalysis shifts them by the box's lower corner: they are set from
@@ -206,8 +210,7 @@ def universe(path, dump=None, bond_frames=None, dt=None, frames=None):
     frame (0.5 s at 10^5 spheres) each time it is visited, and the positions are parsed again
     from the frame here.
     """
-    mda = mdanalysis()
-    data = read_data(path)
+    data = read_data(path) if data is None else data
     lazy = False
     if dump is not None:
         frames = DumpFrames(dump) if frames is None else frames
@@ -216,24 +219,39 @@ def universe(path, dump=None, bond_frames=None, dt=None, frames=None):
         lazy = 36 * len(data.ids) * len(frames) > IN_MEMORY_BYTES
         columns = _SnapshotColumns(frames, data.ids, dump, bond_frames or {}, dt or 1.0,
                                    in_memory=not lazy)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", UserWarning)    # masses guessed from types: set below
-        if lazy:
-            u = mda.Universe(str(path), str(dump), topology_format="DATA", format="LAMMPSDUMP",
-                             atom_style=ATOM_STYLE)
-        else:
-            u = mda.Universe(str(path), format="DATA", atom_style=ATOM_STYLE)
-    if not np.array_equal(u.atoms.ids, data.ids):
-        raise ValueError(f"{path}: MDAnalysis read other atom IDs than the file holds")
-    u.add_TopologyAttr("radii", data.diameters / 2)
-    u.atoms.masses = data.densities * np.pi / 6 * data.diameters ** 3
+    u = _topology(data, bonds)
     if dump is None:
+        from MDAnalysis.coordinates.memory import MemoryReader
+        box = np.array([[*(data.box[1] - data.box[0]), 90.0, 90.0, 90.0]], dtype=np.float32)
+        u.trajectory = MemoryReader(
+            data.positions[None].astype(np.float32), dimensions=box, dt=1.0,
+            velocities=None if data.velocities is None else
+            data.velocities[None].astype(np.float32), filename=str(path))
         u.trajectory.add_transformations(_DataFileStep(data.step, dt or 1.0))
     elif lazy:
+        u.load_new(str(dump), format="LAMMPSDUMP")
         u.trajectory.add_transformations(columns)
     else:
         # from the frames read here: MDAnalysis's dump reader would parse each frame again
         u.trajectory = columns.in_memory(dump)
+    return u
+
+
+def _topology(data, bonds):
+    """A Universe without coordinates of a data file's atoms (read_data), with the attributes
+    MDAnalysis's DATA parser gives them (ids, types, resids = molecule IDs, one segment; bonds),
+    the radii and the masses. The parser holds each line of the file as a string (1.1 GB at its
+    peak for 10^6 spheres), and its reader of the positions does again."""
+    resids, resindex = np.unique(data.molecules, return_inverse=True)
+    names, type_index = np.unique(data.types, return_inverse=True)
+    u = mdanalysis().Universe.empty(len(data.ids), len(resids), atom_resindex=resindex)
+    for name, values in (("ids", data.ids), ("resids", resids), ("resnums", resids),
+                         ("types", np.array([str(t) for t in names], dtype=object)[type_index]),
+                         ("segids", ["SYSTEM"]), ("radii", data.diameters / 2),
+                         ("masses", data.densities * np.pi / 6 * data.diameters ** 3)):
+        u.add_TopologyAttr(name, values)
+    if bonds:
+        u.add_TopologyAttr("bonds", np.searchsorted(data.ids, data.bonds).tolist())
     return u
 
 

@@ -89,6 +89,11 @@ class Run:
         return Path(self.info["variables"]["data"])
 
     @cached_property
+    def data(self):
+        """The data file the run started from (io.read_data)."""
+        return io.read_data(self.data_file)
+
+    @cached_property
     def dump_frames(self):
         """The frames of the snapshot dump (io.DumpFrame: step, box, columns id type x y z
         radius vx vy vz fx fy fz c_nbonds in double precision, sorted by id), each parsed
@@ -116,14 +121,16 @@ class Run:
 
     def universe(self, bonds=True):
         """The run as an MDAnalysis Universe (io.universe): topology from the data file it
-        started from (atoms, radii, masses, bonds), trajectory = the snapshot dump, each frame
-        with ts.time [s], ts.data["step"], ["nbonds"] (intact bonds per sphere) and, with
-        bonds, ["bonds"] (the intact bonds, from bonds.dump: 3 x 10^6 rows for 10^6 spheres,
-        left out by the analyses, which take them from the break log). Made once per value of
-        bonds; every call returns the same Universe."""
+        started from (atoms, radii, masses and, with bonds, its bonds), trajectory = the
+        snapshot dump, each frame with ts.time [s], ts.data["step"], ["nbonds"] (intact bonds
+        per sphere) and, with bonds, ["bonds"] (the intact bonds, from bonds.dump). The
+        analyses leave the bonds out (3 x 10^6 for 10^6 spheres, each way): they take them
+        from the data file and the break log. Made once per value of bonds; every call
+        returns the same Universe."""
         if bonds not in self._universes:
             frames = self.bond_frames if bonds and (self.folder / BOND_DUMP).exists() else None
             self._universes[bonds] = io.universe(
                 self.data_file, self.folder / SNAPSHOTS, frames,
-                dt=float(self.info["variables"]["dt"]), frames=self.dump_frames)
+                dt=float(self.info["variables"]["dt"]), frames=self.dump_frames,
+                data=self.data, bonds=bonds)
         return self._universes[bonds]
