@@ -4,7 +4,6 @@ LAMMPS data files in atom_style hybrid sphere bond."""
 
 import math
 import warnings
-from io import StringIO
 from pathlib import Path
 from typing import NamedTuple
 
@@ -112,21 +111,22 @@ def _read_csv(path):
         got = lines[0][:60] if lines else "an empty file"
         raise PackFormatError(f"{path}:1: the first line must be the header 'id,x,y,z,r' "
                               f"(comma-separated, in that order), got {got!r}")
-    pack = _read_plain_csv(text)
+    pack = _read_plain_csv(text, lines)
     return pack if pack is not None else _read_csv_lines(path, lines)
 
 
-def _read_plain_csv(text):
-    """The Pack of a CSV that passes every check of _read_csv_lines, read at numpy's speed (a
-    10^6-sphere file in 1 s instead of 12 s); None for any other file, which _read_csv_lines
-    then reads line by line to say what is wrong where."""
+def _read_plain_csv(text, lines):
+    """The Pack of a CSV (its text and lines) that passes every check of _read_csv_lines, read
+    at numpy's speed (a 10^6-sphere file in 1 s instead of 12 s); None for any other file,
+    which _read_csv_lines then reads line by line to say what is wrong where."""
     body = text.partition("\n")[2]
     if "#" in body or "\n\n" in body.strip("\n"):
         return None
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("error")      # a short row is an error, not a warning
-            table = np.loadtxt(StringIO(body), delimiter=",", ndmin=2)
+            # the lines there are: a StringIO of the text held it again, 4 bytes a character
+            table = np.loadtxt(lines[1:], delimiter=",", ndmin=2)
     except (ValueError, UserWarning):
         return None
     if table.shape[1] != 5 or len(table) == 0:
