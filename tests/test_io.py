@@ -173,6 +173,9 @@ def test_frames_parsed_when_used_are_the_frames_of_the_dump(movie_run):
             np.testing.assert_array_equal(mine.columns[name], column)
     with pytest.raises(IndexError):
         lazy[12]
+    some = lazy.read(3, ("id", "z", "x"))               # only these columns, sorted by id
+    assert list(some.columns) == ["id", "z", "x"]
+    np.testing.assert_array_equal(some.vectors("x", "z"), frames[3].vectors("x", "z"))
 
 
 def test_a_large_run_read_frame_by_frame_gives_the_same_universe(movie_run, monkeypatch):

@@ -133,8 +133,9 @@ def read_dump(path):
     return frames
 
 
-def _read_frame(f, path):
-    """The frame of a dump that starts at f's position (None at the file's end)."""
+def _read_frame(f, path, names=None):
+    """The frame of a dump that starts at f's position (None at the file's end), with the
+    columns `names` (default: all)."""
     line = f.readline()
     if not line:
         return None
@@ -145,8 +146,10 @@ def _read_frame(f, path):
     count = int(f.readline())
     f.readline()                                  # ITEM: BOX BOUNDS ...
     bounds = np.array([f.readline().split()[:2] for _ in range(3)], dtype=float)
-    names = f.readline().split()[2:]
-    values = np.loadtxt(f, max_rows=count, ndmin=2) if count else np.zeros((0, len(names)))
+    header = f.readline().split()[2:]
+    names = header if names is None else list(names)
+    values = np.loadtxt(f, max_rows=count, ndmin=2, usecols=[header.index(n) for n in names]) \
+        if count else np.zeros((0, len(names)))
     if values.shape != (count, len(names)):
         raise ValueError(f"{path}: step {step} holds {values.shape[0]} rows of "
                          f"{values.shape[1]} values, not {count} of {len(names)}")
@@ -182,9 +185,13 @@ class DumpFrames(Sequence):
         return len(self._starts)
 
     def __getitem__(self, index):
+        return self.read(index)
+
+    def read(self, index, names=None):
+        """Frame `index` with the columns `names` (default: all; "id" sorts the rows)."""
         with open(self.path) as f:
             f.seek(self._starts[index])             # a byte offset: the text is ASCII
-            return _read_frame(f, self.path)
+            return _read_frame(f, self.path, names)
 
 
 # a dump trajectory at most this large (positions, velocities and forces in float32) is read

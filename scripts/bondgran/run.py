@@ -104,8 +104,8 @@ class Run:
         """[(step, positions)] of the frames at `steps` (default: all): positions (N, 3) in m,
         ordered by atom ID."""
         frames = self.dump_frames
-        return [(step, frames[i].vectors("x", "y", "z")) for i, step in enumerate(frames.steps)
-                if steps is None or step in steps]
+        return [(step, frames.read(i, ("id", "x", "y", "z")).vectors("x", "y", "z"))
+                for i, step in enumerate(frames.steps) if steps is None or step in steps]
 
     @cached_property
     def bond_states(self):
