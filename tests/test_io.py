@@ -178,6 +178,18 @@ def test_frames_parsed_when_used_are_the_frames_of_the_dump(movie_run):
     np.testing.assert_array_equal(some.vectors("x", "z"), frames[3].vectors("x", "z"))
 
 
+def test_the_rows_of_a_dump_come_sorted_by_id(tmp_path):
+    """A dump of several ranks holds each rank's atoms in turn; its frames come sorted by id
+    (the columns of a row stay together), as do those of one rank."""
+    head = "ITEM: TIMESTEP\n7\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS ff ff ff\n" + \
+        "0 1\n0 1\n0 1\nITEM: ATOMS id x c_nbonds\n"
+    (tmp_path / "dump").write_text(head + "2 0.2 5\n3 0.3 6\n1 0.1 4\n" +
+                                   head.replace("\n7\n", "\n8\n") + "1 0.1 4\n2 0.2 5\n3 0.3 6\n")
+    for frame in io.DumpFrames(tmp_path / "dump"):
+        np.testing.assert_array_equal(frame.vectors("id", "x", "c_nbonds"),
+                                      [[1, 0.1, 4], [2, 0.2, 5], [3, 0.3, 6]])
+
+
 def test_a_large_run_read_frame_by_frame_gives_the_same_universe(movie_run, monkeypatch):
     """A trajectory above io.IN_MEMORY_BYTES is read by MDAnalysis's dump reader, a frame each
     visit; its frames are those of the one read into memory."""

@@ -18,7 +18,7 @@ the commands that use it.)
 import numpy as np
 
 from .analysis import AnalysisError, first_break, fragments
-from .io import mdanalysis
+from .io import mdanalysis, read_data
 from .run import Run
 
 mdanalysis()        # before MDAnalysis's own import of xdrlib can print its warning
@@ -148,9 +148,10 @@ class Fragments(RunAnalysis):
         natoms = len(self.universe.atoms)
         key = lambda pairs: np.minimum(pairs[:, 0], pairs[:, 1]) * (natoms + 1) + \
             np.maximum(pairs[:, 0], pairs[:, 1])
-        # a Run's Universe has no bonds (Run.universe): they come from its data file
-        self._initial = self._atom_index(self.source_run.data.bonds) if self.source_run \
-            else self.universe.bonds.indices.reshape(-1, 2)
+        # a Run's Universe has no bonds (Run.universe): they come from its data file, read
+        # again rather than kept from the Universe's making (0.2 GB of arrays at 10^6 spheres)
+        self._initial = self._atom_index(read_data(self.source_run.data_file).bonds) \
+            if self.source_run else self.universe.bonds.indices.reshape(-1, 2)
         self._initial_keys = key(self._initial)
         self._broken_keys = key(self._atom_index(self._breaks[:, 1:3].astype(np.int64)))
         self._broken_steps = self._breaks[:, 0]

@@ -49,11 +49,14 @@ class DataFile(NamedTuple):
     velocities: np.ndarray  # (N, 3), or None without that section
 
 
-# rows of each data-file section: the header count that gives it, and the columns read
-SECTIONS = {"Masses": ("atom types", 0), "Pair Coeffs": ("atom types", 0),
-            "Bond Coeffs": ("bond types", 0), "Atoms": ("atoms", 8),
-            "Velocities": ("atoms", 4), "Bonds": ("bonds", 4),
-            "Bond Reference Positions": ("atoms", 4)}
+# rows of each data-file section: the header count that gives it, the columns read and their
+# type (a Bonds row's atom IDs as integers: 3 x 10^6 rows of 4 floats were 96 MB)
+SECTIONS = {"Masses": ("atom types", (0,), float),
+            "Pair Coeffs": ("atom types", (0,), float),
+            "Bond Coeffs": ("bond types", (0,), float),
+            "Atoms": ("atoms", range(8), float), "Velocities": ("atoms", range(4), float),
+            "Bonds": ("bonds", (2, 3), np.int64),
+            "Bond Reference Positions": ("atoms", range(4), float)}
 
 
 def read_data(path):
@@ -77,12 +80,11 @@ def read_data(path):
                 if text not in SECTIONS:
                     raise ValueError(f"{path}: section {text!r} is not one this atom style's "
                                      "data files have")
-                count_key, columns = SECTIONS[text]
+                count_key, columns, dtype = SECTIONS[text]
                 count = counts.get(count_key, 0)
                 if f.readline().strip():
                     raise ValueError(f"{path}: the line after {text!r} must be blank")
-                table = np.loadtxt(f, max_rows=count, ndmin=2,
-                                   usecols=range(columns) if columns else (0,))
+                table = np.loadtxt(f, max_rows=count, ndmin=2, usecols=columns, dtype=dtype)
                 if len(table) != count:
                     raise ValueError(f"{path}: section {text} holds {len(table)} rows, the "
                                      f"header says {count} {count_key}")
@@ -99,12 +101,12 @@ def read_data(path):
     ids = atoms[:, 0].astype(np.int64)
     by_id = {name: table[np.argsort(table[:, 0], kind="stable"), 1:] for name, table in
              tables.items() if name in ("Bond Reference Positions", "Velocities")}
-    bonds = tables.get("Bonds", np.zeros((0, 4)))
+    bonds = tables.get("Bonds", np.zeros((0, 2), dtype=np.int64))
     step = re.search(r"timestep = (\d+)", title)
     return DataFile(step=int(step.group(1)) if step else 0,
                     box=(np.array(box[0]), np.array(box[1])), ids=ids,
                     positions=atoms[:, 2:5], diameters=atoms[:, 5], densities=atoms[:, 6],
-                    bonds=bonds[:, 2:].astype(np.int64),
+                    bonds=bonds,
                     reference=by_id.get("Bond Reference Positions"),
                     types=atoms[:, 1].astype(np.int64), molecules=atoms[:, 7].astype(np.int64),
                     velocities=by_id.get("Velocities"))
@@ -154,7 +156,9 @@ def _read_frame(f, path, names=None):
         raise ValueError(f"{path}: step {step} holds {values.shape[0]} rows of "
                          f"{values.shape[1]} values, not {count} of {len(names)}")
     if "id" in names:
-        values = values[np.argsort(values[:, names.index("id")], kind="stable")]
+        ids = values[:, names.index("id")]
+        if np.any(ids[1:] < ids[:-1]):      # sorted already, as on 1 rank: no copy (0.1 GB)
+            values = values[np.argsort(ids, kind="stable")]
     return DumpFrame(step, bounds[:, 0], bounds[:, 1],
                      {name: values[:, i] for i, name in enumerate(names)})
 
@@ -199,12 +203,12 @@ class DumpFrames(Sequence):
 IN_MEMORY_BYTES = 2 ** 28
 
 
-def universe(path, dump=None, bond_frames=None, dt=None, frames=None, data=None, bonds=True):
+def universe(path, dump=None, bond_frames=None, dt=None, frames=None, bonds=True):
     """An MDAnalysis Universe of a data file (atoms sorted by ID, positions, velocities, bonds;
     radii = diameter / 2 and masses = density x volume added); ts.data["step"] is the data
-    file's step, ts.time = step x dt (the time step in s; without it, the step). data:
-    read_data(path) if the caller has it already. bonds=False leaves the bonds out of the
-    topology: MDAnalysis holds each as Python objects (0.5 GB for 3 x 10^6 bonds).
+    file's step, ts.time = step x dt (the time step in s; without it, the step).
+    bonds=False leaves the bonds out of the topology: MDAnalysis holds each as Python objects
+    (0.5 GB for 3 x 10^6 bonds).
 
     dump: a snapshot dump of compress.in (inputs/compress.in) as the trajectory: positions in
     the run's coordinates (MDAnalysis shifts them by the box's lower corner: they are set from
@@ -217,7 +221,7 @@ def universe(path, dump=None, bond_frames=None, dt=None, frames=None, data=None,
     frame (0.5 s at 10^5 spheres) each time it is visited, and the positions are parsed again
     from the frame here.
     """
-    data = read_data(path) if data is None else data
+    data = read_data(path)
     lazy = False
     if dump is not None:
         frames = DumpFrames(dump) if frames is None else frames

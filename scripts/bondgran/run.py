@@ -89,11 +89,6 @@ class Run:
         return Path(self.info["variables"]["data"])
 
     @cached_property
-    def data(self):
-        """The data file the run started from (io.read_data)."""
-        return io.read_data(self.data_file)
-
-    @cached_property
     def dump_frames(self):
         """The frames of the snapshot dump (io.DumpFrame: step, box, columns id type x y z
         radius vx vy vz fx fy fz c_nbonds in double precision, sorted by id), each parsed
@@ -131,6 +126,5 @@ class Run:
             frames = self.bond_frames if bonds and (self.folder / BOND_DUMP).exists() else None
             self._universes[bonds] = io.universe(
                 self.data_file, self.folder / SNAPSHOTS, frames,
-                dt=float(self.info["variables"]["dt"]), frames=self.dump_frames,
-                data=self.data, bonds=bonds)
+                dt=float(self.info["variables"]["dt"]), frames=self.dump_frames, bonds=bonds)
         return self._universes[bonds]
