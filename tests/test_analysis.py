@@ -18,6 +18,7 @@ def test_fragments_of_a_hand_made_graph():
     # 1-2-3 chain, 4-5 pair, 6 alone, 7-8-9-7 triangle
     pairs = np.array([[1, 2], [2, 3], [4, 5], [7, 8], [8, 9], [9, 7]])
     np.testing.assert_array_equal(analysis.fragments(pairs, 9), [3, 3, 2, 1])
+    np.testing.assert_array_equal(analysis.fragments(pairs - 1, 9, first=0), [3, 3, 2, 1])
     np.testing.assert_array_equal(analysis.fragments(np.zeros((0, 2), int), 3), [1, 1, 1])
 
 

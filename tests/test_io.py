@@ -159,6 +159,18 @@ def test_a_run_opens_as_a_universe_frame_by_frame(movie_run):
     np.testing.assert_array_equal(ours.atoms.radii, final[:, 4])
 
 
+def test_a_data_file_read_in_part_gives_the_sections_asked_for(data_files):
+    """read_data(path, sections): those sections as a full read gives them, the others as if
+    the file had none."""
+    whole = io.read_data(data_files["midrun"])
+    bonds = io.read_data(data_files["midrun"], ("Bonds",))
+    np.testing.assert_array_equal(bonds.bonds, whole.bonds)
+    assert len(whole.bonds) > 900 and len(bonds.ids) == 0 and bonds.reference is None
+    atoms = io.read_data(data_files["midrun"], ("Atoms",))
+    np.testing.assert_array_equal(atoms.positions, whole.positions)
+    assert len(atoms.bonds) == 0 and atoms.velocities is None and atoms.step == whole.step
+
+
 def test_frames_parsed_when_used_are_the_frames_of_the_dump(movie_run):
     """io.DumpFrames (a frame parsed when it is asked for, in any order) holds the frames
     read_dump reads one after the other."""

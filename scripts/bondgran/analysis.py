@@ -9,14 +9,16 @@ class AnalysisError(ValueError):
     """The run cannot give what was asked, e.g. a fit range outside its strain."""
 
 
-def fragments(pairs, natoms):
+def fragments(pairs, natoms, first=1):
     """Sizes (descending) of the connected components of the intact-bond graph over all atoms;
-    unbonded atoms are fragments of size 1."""
+    unbonded atoms are fragments of size 1. pairs: atom numbers counted from `first` (atom
+    IDs from 1; indices from 0, passed on as they are: 3 x 10^6 pairs are 48 MB)."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
     if len(pairs) == 0:
         return np.ones(natoms, dtype=int)
-    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0] - 1, pairs[:, 1] - 1)),
+    rows, cols = (pairs[:, 0] - first, pairs[:, 1] - first) if first else pairs.T
+    graph = coo_matrix((np.ones(len(pairs), dtype=bool), (rows, cols)),
                        shape=(natoms, natoms))
     _, labels = connected_components(graph, directed=False)
     return np.sort(np.bincount(labels))[::-1]

@@ -148,9 +148,8 @@ class Fragments(RunAnalysis):
         natoms = len(self.universe.atoms)
         key = lambda pairs: np.minimum(pairs[:, 0], pairs[:, 1]) * (natoms + 1) + \
             np.maximum(pairs[:, 0], pairs[:, 1])
-        # a Run's Universe has no bonds (Run.universe): they come from its data file, read
-        # again rather than kept from the Universe's making (0.2 GB of arrays at 10^6 spheres)
-        self._initial = self._atom_index(read_data(self.source_run.data_file).bonds) \
+        # a Run's Universe has no bonds (Run.universe): they come from its data file
+        self._initial = self._atom_index(read_data(self.source_run.data_file, ("Bonds",)).bonds) \
             if self.source_run else self.universe.bonds.indices.reshape(-1, 2)
         self._initial_keys = key(self._initial)
         self._broken_keys = key(self._atom_index(self._breaks[:, 1:3].astype(np.int64)))
@@ -161,7 +160,7 @@ class Fragments(RunAnalysis):
         """Fragment sizes (descending) at `step`."""
         gone = self._broken_keys[self._broken_steps <= step]
         intact = self._initial[~np.isin(self._initial_keys, gone)]
-        return fragments(intact + 1, len(self.universe.atoms))     # it numbers atoms from 1
+        return fragments(intact, len(self.universe.atoms), first=0)
 
     def _single_frame(self):
         self.results.steps.append(self._step())

@@ -59,11 +59,12 @@ SECTIONS = {"Masses": ("atom types", (0,), float),
             "Bond Reference Positions": ("atoms", range(4), float)}
 
 
-def read_data(path):
+def read_data(path, sections=None):
     """The atoms, bonds and reference positions (section 'Bond Reference Positions') of a data
     file in atom_style hybrid sphere bond, as bondgran and LAMMPS's write_data write them.
     Each section is read by numpy as the header's count of rows, so a 10^6-sphere file takes no
-    more memory than its arrays."""
+    more memory than its arrays. sections: the sections to read (default: all); the rows of
+    the others are passed over unread, as if the file had none."""
     path = Path(path)
     counts, box, tables = {}, [[0.0] * 3, [0.0] * 3], {}
     with open(path) as f:
@@ -84,6 +85,10 @@ def read_data(path):
                 count = counts.get(count_key, 0)
                 if f.readline().strip():
                     raise ValueError(f"{path}: the line after {text!r} must be blank")
+                if sections is not None and text not in sections:
+                    for _ in range(count):
+                        f.readline()
+                    continue
                 table = np.loadtxt(f, max_rows=count, ndmin=2, usecols=columns, dtype=dtype)
                 if len(table) != count:
                     raise ValueError(f"{path}: section {text} holds {len(table)} rows, the "
@@ -96,8 +101,8 @@ def read_data(path):
                 counts[" ".join(fields[1:])] = int(fields[0])
 
     atoms = tables.get("Atoms", np.zeros((0, 8)))
-    order = np.argsort(atoms[:, 0], kind="stable")
-    atoms = atoms[order]
+    if np.any(atoms[1:, 0] < atoms[:-1, 0]):       # sorted already: no copy
+        atoms = atoms[np.argsort(atoms[:, 0], kind="stable")]
     ids = atoms[:, 0].astype(np.int64)
     by_id = {name: table[np.argsort(table[:, 0], kind="stable"), 1:] for name, table in
              tables.items() if name in ("Bond Reference Positions", "Velocities")}
@@ -221,7 +226,9 @@ def universe(path, dump=None, bond_frames=None, dt=None, frames=None, bonds=True
     frame (0.5 s at 10^5 spheres) each time it is visited, and the positions are parsed again
     from the frame here.
     """
-    data = read_data(path)
+    # what the Universe takes: a dump's frames give the coordinates
+    data = read_data(path, sections=None if dump is None else
+                     ("Atoms", "Bonds") if bonds else ("Atoms",))
     lazy = False
     if dump is not None:
         frames = DumpFrames(dump) if frames is None else frames
