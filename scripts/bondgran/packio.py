@@ -125,7 +125,7 @@ def _read_plain_csv(text, lines):
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("error")      # a short row is an error, not a warning
-            # the lines there are: a StringIO of the text held it again, 4 bytes a character
+            # the lines read already: a StringIO would hold the text again, 4 bytes a character
             table = np.loadtxt(lines[1:], delimiter=",", ndmin=2)
     except (ValueError, UserWarning):
         return None
