@@ -84,6 +84,23 @@ def test_every_data_file_opens_in_mdanalysis(data_files, kind):
     np.testing.assert_array_equal(u.atoms.radii, atoms[:, 5] / 2)
     np.testing.assert_allclose(u.atoms.masses, atoms[:, 6] * np.pi / 6 * atoms[:, 5] ** 3,
                                rtol=1e-6)
+    # io.universe makes the topology from numpy: the same as MDAnalysis's parser makes
+    for attribute in ("types", "resids", "resnums", "segids"):
+        np.testing.assert_array_equal(getattr(u.atoms, attribute),
+                                      getattr(plain.atoms, attribute))
+    np.testing.assert_array_equal(u.dimensions, plain.dimensions)
+    # velocities in m/s as in the file (MDAnalysis's DATA reader converts them as if in A/fs,
+    # which leaves them 1000 times smaller)
+    velocities = section(path, "Velocities", 4)
+    velocities = velocities[np.argsort(velocities[:, 0]), 1:]
+    assert u.trajectory.ts.has_velocities == plain.trajectory.ts.has_velocities == \
+        (len(velocities) > 0)
+    if len(velocities):
+        np.testing.assert_allclose(u.atoms.velocities, velocities, rtol=1e-6, atol=1e-30)
+        np.testing.assert_allclose(plain.atoms.velocities, velocities / 1000, rtol=1e-5,
+                                   atol=1e-30)
+    without = io.universe(path, bonds=False)
+    assert not hasattr(without, "bonds") and len(without.atoms) == 417
     if kind in ("bonded", "geo", "midrun"):
         assert len(bonds) > 900 and len(u.atoms.fragments) < 10
 
@@ -140,6 +157,66 @@ def test_a_run_opens_as_a_universe_frame_by_frame(movie_run):
     final = np.loadtxt(movie_run / "spheres.csv", delimiter=",", skiprows=1)
     np.testing.assert_allclose(ours.atoms.positions, final[:, 1:4], rtol=0, atol=4e-9)
     np.testing.assert_array_equal(ours.atoms.radii, final[:, 4])
+
+
+def test_a_data_file_read_in_part_gives_the_sections_asked_for(data_files):
+    """read_data(path, sections): those sections as a full read gives them, the others as if
+    the file had none."""
+    whole = io.read_data(data_files["midrun"])
+    bonds = io.read_data(data_files["midrun"], ("Bonds",))
+    np.testing.assert_array_equal(bonds.bonds, whole.bonds)
+    assert len(whole.bonds) > 900 and len(bonds.ids) == 0 and bonds.reference is None
+    atoms = io.read_data(data_files["midrun"], ("Atoms",))
+    np.testing.assert_array_equal(atoms.positions, whole.positions)
+    assert len(atoms.bonds) == 0 and atoms.velocities is None and atoms.step == whole.step
+
+
+def test_frames_parsed_when_used_are_the_frames_of_the_dump(movie_run):
+    """io.DumpFrames (a frame parsed when it is asked for, in any order) holds the frames
+    read_dump reads one after the other."""
+    path = movie_run / "snap.lammpstrj"
+    frames, lazy = io.read_dump(path), io.DumpFrames(path)
+    assert len(lazy) == len(frames) == 12 and lazy.steps == [f.step for f in frames]
+    for i in (11, 0, 5, 5, -1):
+        mine, theirs = lazy[i], frames[i]
+        assert mine.step == theirs.step and mine.columns.keys() == theirs.columns.keys()
+        np.testing.assert_array_equal(mine.lo, theirs.lo)
+        for name, column in theirs.columns.items():
+            np.testing.assert_array_equal(mine.columns[name], column)
+    with pytest.raises(IndexError):
+        lazy[12]
+    some = lazy.read(3, ("id", "z", "x"))               # only these columns, sorted by id
+    assert list(some.columns) == ["id", "z", "x"]
+    np.testing.assert_array_equal(some.vectors("x", "z"), frames[3].vectors("x", "z"))
+
+
+def test_the_rows_of_a_dump_come_sorted_by_id(tmp_path):
+    """A dump of several ranks holds each rank's atoms in turn; its frames come sorted by id
+    (the columns of a row stay together), as do those of one rank."""
+    head = "ITEM: TIMESTEP\n7\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS ff ff ff\n" + \
+        "0 1\n0 1\n0 1\nITEM: ATOMS id x c_nbonds\n"
+    (tmp_path / "dump").write_text(head + "2 0.2 5\n3 0.3 6\n1 0.1 4\n" +
+                                   head.replace("\n7\n", "\n8\n") + "1 0.1 4\n2 0.2 5\n3 0.3 6\n")
+    for frame in io.DumpFrames(tmp_path / "dump"):
+        np.testing.assert_array_equal(frame.vectors("id", "x", "c_nbonds"),
+                                      [[1, 0.1, 4], [2, 0.2, 5], [3, 0.3, 6]])
+
+
+def test_a_large_run_read_frame_by_frame_gives_the_same_universe(movie_run, monkeypatch):
+    """A trajectory above io.IN_MEMORY_BYTES is read by MDAnalysis's dump reader, a frame each
+    visit; its frames are those of the one read into memory."""
+    run = Run(movie_run)
+    in_memory = io.universe(run.data_file, movie_run / "snap.lammpstrj", run.bond_frames)
+    monkeypatch.setattr(io, "IN_MEMORY_BYTES", 0)
+    from_file = io.universe(run.data_file, movie_run / "snap.lammpstrj", run.bond_frames)
+    assert type(from_file.trajectory) is not type(in_memory.trajectory)
+    assert from_file.trajectory.n_frames == in_memory.trajectory.n_frames == 12
+    for mine, theirs in zip(from_file.trajectory, in_memory.trajectory):
+        assert mine.data["step"] == theirs.data["step"] and mine.time == theirs.time
+        np.testing.assert_array_equal(mine.positions, theirs.positions)
+        np.testing.assert_allclose(mine.velocities, theirs.velocities, rtol=1e-6)
+        np.testing.assert_array_equal(mine.data["nbonds"], theirs.data["nbonds"])
+        np.testing.assert_array_equal(mine.data["bonds"], theirs.data["bonds"])
 
 
 def test_mdanalysis_is_imported_without_its_deprecation_warning():

@@ -3,7 +3,8 @@
 inputs/compress.in writes steps.dat, breaks.txt, snap.lammpstrj and bonds.dump into the folder;
 the driver adds run.json (scene, parameters, -var values, pack bounds, box) and spheres.csv
 (final positions and radii). Each file is read once, when first used, with numpy (the dumps
-by io.read_dump, at full precision); Run.universe() opens the run in MDAnalysis.
+at full precision, the snapshot dump a frame at a time: io.DumpFrames); Run.universe() opens
+the run in MDAnalysis.
 """
 
 import json
@@ -90,13 +91,16 @@ class Run:
     @cached_property
     def dump_frames(self):
         """The frames of the snapshot dump (io.DumpFrame: step, box, columns id type x y z
-        radius vx vy vz fx fy fz c_nbonds in double precision, sorted by id)."""
-        return io.read_dump(self.folder / SNAPSHOTS)
+        radius vx vy vz fx fy fz c_nbonds in double precision, sorted by id), each parsed
+        when used (io.DumpFrames; .steps without parsing)."""
+        return io.DumpFrames(self.folder / SNAPSHOTS)
 
-    @property
-    def snapshots(self):
-        """[(step, positions)]: positions (N, 3) in m, ordered by atom ID."""
-        return [(frame.step, frame.vectors("x", "y", "z")) for frame in self.dump_frames]
+    def snapshots(self, steps=None):
+        """[(step, positions)] of the frames at `steps` (default: all): positions (N, 3) in m,
+        ordered by atom ID."""
+        frames = self.dump_frames
+        return [(step, frames.read(i, ("id", "x", "y", "z")).vectors("x", "y", "z"))
+                for i, step in enumerate(frames.steps) if steps is None or step in steps]
 
     @cached_property
     def bond_states(self):
@@ -112,14 +116,15 @@ class Run:
 
     def universe(self, bonds=True):
         """The run as an MDAnalysis Universe (io.universe): topology from the data file it
-        started from (atoms, radii, masses, bonds), trajectory = the snapshot dump, each frame
-        with ts.time [s], ts.data["step"], ["nbonds"] (intact bonds per sphere) and, with
-        bonds, ["bonds"] (the intact bonds, from bonds.dump: 3 x 10^6 rows for 10^6 spheres,
-        left out by the analyses, which take them from the break log). Made once per value of
-        bonds; every call returns the same Universe."""
+        started from (atoms, radii, masses and, with bonds, its bonds), trajectory = the
+        snapshot dump, each frame with ts.time [s], ts.data["step"], ["nbonds"] (intact bonds
+        per sphere) and, with bonds, ["bonds"] (the intact bonds, from bonds.dump). The
+        analyses leave the bonds out (3 x 10^6 for 10^6 spheres, each way): they take them
+        from the data file and the break log. Made once per value of bonds; every call
+        returns the same Universe."""
         if bonds not in self._universes:
             frames = self.bond_frames if bonds and (self.folder / BOND_DUMP).exists() else None
             self._universes[bonds] = io.universe(
                 self.data_file, self.folder / SNAPSHOTS, frames,
-                dt=float(self.info["variables"]["dt"]), frames=self.dump_frames)
+                dt=float(self.info["variables"]["dt"]), frames=self.dump_frames, bonds=bonds)
         return self._universes[bonds]
