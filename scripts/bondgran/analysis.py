@@ -13,15 +13,19 @@ def fragments(pairs, natoms, first=1):
     """Sizes (descending) of the connected components of the intact-bond graph over all atoms;
     unbonded atoms are fragments of size 1. pairs: atom numbers counted from `first` (atom
     IDs from 1; indices from 0, passed on as they are: 3 x 10^6 pairs are 48 MB)."""
+    return np.sort(np.bincount(fragment_labels(pairs, natoms, first)))[::-1]
+
+
+def fragment_labels(pairs, natoms, first=1):
+    """The fragment (connected component, numbered from 0) of each atom; pairs as fragments'."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
     if len(pairs) == 0:
-        return np.ones(natoms, dtype=int)
+        return np.arange(natoms)
     rows, cols = (pairs[:, 0] - first, pairs[:, 1] - first) if first else pairs.T
     graph = coo_matrix((np.ones(len(pairs), dtype=bool), (rows, cols)),
                        shape=(natoms, natoms))
-    _, labels = connected_components(graph, directed=False)
-    return np.sort(np.bincount(labels))[::-1]
+    return connected_components(graph, directed=False)[1]
 
 
 def first_break(table):

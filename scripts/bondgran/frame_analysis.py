@@ -15,9 +15,11 @@ what a Universe lacks given explicitly (the break log, the steps table):
 the commands that use it.)
 """
 
+from collections import Counter
+
 import numpy as np
 
-from .analysis import AnalysisError, first_break, fragments
+from .analysis import AnalysisError, first_break, fragment_labels
 from .io import mdanalysis, read_data
 from .run import Run
 
@@ -152,30 +154,78 @@ class Fragments(RunAnalysis):
         self._initial = self._atom_index(read_data(self.source_run.data_file, ("Bonds",)).bonds) \
             if self.source_run else self.universe.bonds.indices.reshape(-1, 2)
         self._initial_keys = key(self._initial)
-        self._broken_keys = key(self._atom_index(self._breaks[:, 1:3].astype(np.int64)))
+        broken = self._atom_index(self._breaks[:, 1:3].astype(np.int64))
+        self._broken_keys = key(broken)
         self._broken_steps = self._breaks[:, 0]
+        # the bonds of the graph that break, each at its first break (latest first): adding
+        # them back one by one rebuilds the graph of every earlier step
+        known = np.isin(self._broken_keys, self._initial_keys)
+        order = np.lexsort((self._broken_steps[known], self._broken_keys[known]))
+        keys = self._broken_keys[known][order]
+        first = np.ones(len(keys), dtype=bool)
+        first[1:] = keys[1:] != keys[:-1]
+        kept = np.nonzero(known)[0][order][first]
+        latest_first = kept[np.argsort(-self._broken_steps[kept], kind="stable")]
+        self._readded = broken[latest_first]
+        self._readded_steps = self._broken_steps[latest_first]
         self.results.steps, self.results.sizes = [], []
 
     def sizes_at(self, step):
         """Fragment sizes (descending) at `step`."""
-        gone = self._broken_keys[self._broken_steps <= step]
+        return self._sizes_at_steps([step])[step]
+
+    def _sizes_at_steps(self, steps):
+        """{step: fragment sizes (descending)} for each of `steps`, from one component search,
+        that of the graph at the latest of them: the graph at an earlier step is that graph
+        plus the bonds broken after it (bonds never reform), added back latest first by a
+        union-find over the fragments (one search, not one per step: 105 searches over 3 x 10^6
+        bonds took 47 s at 10^6 spheres)."""
+        steps = sorted({int(step) for step in steps}, reverse=True)
+        gone = self._broken_keys[self._broken_steps <= steps[0]]
         intact = self._initial[~np.isin(self._initial_keys, gone)]
-        return fragments(intact, len(self.universe.atoms), first=0)
+        labels = fragment_labels(intact, len(self.universe.atoms), first=0)
+        size = np.bincount(labels)
+        parent = np.arange(len(size))
+        count = Counter(size.tolist())
+
+        def root(f):
+            while parent[f] != f:
+                parent[f] = parent[parent[f]]
+                f = parent[f]
+            return f
+
+        sizes, k = {}, 0
+        for step in steps:
+            while k < len(self._readded_steps) and self._readded_steps[k] > step:
+                a, b = root(labels[self._readded[k, 0]]), root(labels[self._readded[k, 1]])
+                if a != b:
+                    for f in (a, b):
+                        count[size[f]] -= 1
+                    a, b = (a, b) if size[a] >= size[b] else (b, a)
+                    parent[b] = a
+                    size[a] += size[b]
+                    count[size[a]] += 1
+                k += 1
+            present = sorted((s for s, n in count.items() if n > 0), reverse=True)
+            sizes[step] = np.repeat(np.array(present, dtype=np.int64),
+                                    [count[s] for s in present])
+        return sizes
 
     def _single_frame(self):
         self.results.steps.append(self._step())
-        self.results.sizes.append(self.sizes_at(self._step()))
 
     def _conclude(self):
         r = self.results
         r.steps = np.array(r.steps, dtype=int)
-        r.fragments = np.array([len(s) for s in r.sizes])
-        r.fragments_2_or_more = np.array([int((s > 1).sum()) for s in r.sizes])
-        r.largest = np.array([int(s[0]) for s in r.sizes])
         steps = self._steps
         if steps is None:
             steps = np.unique(np.linspace(0, r.steps[-1], 101).astype(int))
-        r.curve = {int(step): self.sizes_at(step) for step in steps}
+        at = self._sizes_at_steps([*r.steps, *steps])
+        r.sizes = [at[int(step)] for step in r.steps]
+        r.fragments = np.array([len(s) for s in r.sizes])
+        r.fragments_2_or_more = np.array([int((s > 1).sum()) for s in r.sizes])
+        r.largest = np.array([int(s[0]) for s in r.sizes])
+        r.curve = {int(step): at[int(step)] for step in steps}
 
 
 class BreakMap(RunAnalysis):
