@@ -38,6 +38,8 @@ add_library(bondgran SHARED
   lammps_src/compute_bondgran_bond_local.cpp
   lammps_src/compute_bondgran_bonds_atom.cpp
   lammps_src/compute_bondgran_dt.cpp
+  lammps_src/dump_bondgran_custom.cpp
+  lammps_src/dump_bondgran_local.cpp
   lammps_src/fix_bondgran_bonds.cpp
   lammps_src/fix_wall_bondgran.cpp
   lammps_src/pair_bondgran_contact.cpp

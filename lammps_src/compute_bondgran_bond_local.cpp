@@ -21,7 +21,7 @@
 using namespace LAMMPS_NS;
 
 ComputeBondgranBondLocal::ComputeBondgranBondLocal(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), values(nullptr), bond(nullptr)
+    Compute(lmp, narg, arg), nmax(0), values(nullptr), bond(nullptr), next_atom(0), next_slot(0)
 {
   if (narg != 3) error->all(FLERR, "compute bondgran/bond/local takes no arguments");
   if (!atom->avec->bonds_allow)
@@ -44,28 +44,60 @@ void ComputeBondgranBondLocal::init()
 void ComputeBondgranBondLocal::compute_local()
 {
   invoked_local = update->ntimestep;
-  size_local_rows = count_bonds(false);
-  if (size_local_rows > nmax) {
-    nmax = size_local_rows;
+  size_local_rows = count_rows();
+  grow(size_local_rows);
+  int i = 0, m = 0;
+  scan(i, m, size_local_rows, true);
+}
+
+void ComputeBondgranBondLocal::grow(int n)
+{
+  if (n > nmax || !values) {
+    nmax = MAX(n, 1);
     memory->destroy(values);
     memory->create(values, nmax, NVALUES, "bondgran/bond/local:values");
-    array_local = values;
   }
-  count_bonds(true);
+  array_local = values;
+}
+
+int ComputeBondgranBondLocal::count_rows()
+{
+  int i = 0, m = 0;
+  return scan(i, m, MAXSMALLINT, false);
+}
+
+void ComputeBondgranBondLocal::rows_begin()
+{
+  next_atom = next_slot = 0;
+}
+
+/* the next rows into array_local; its values are a chunk, not the whole array: a later
+   consumer of this compute on the same step computes it anew (invoked_local reset) */
+
+int ComputeBondgranBondLocal::rows_next(int maxrows)
+{
+  invoked_local = -1;
+  invoked_flag &= ~INVOKED_LOCAL;
+  grow(maxrows);
+  size_local_rows = scan(next_atom, next_slot, maxrows, true);
+  return size_local_rows;
 }
 
 /* each bond once: on its storing atom with newton_bond on, on the atom of smaller ID with it
-   off (then both store it) */
+   off (then both store it); from bond slot m of local atom i on, at most maxrows rows (into
+   values if fill); i and m are left at the first slot not yet looked at */
 
-int ComputeBondgranBondLocal::count_bonds(bool fill)
+int ComputeBondgranBondLocal::scan(int &i, int &m, int maxrows, bool fill)
 {
   double **x = atom->x;
   tagint *tag = atom->tag;
   int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
   int n = 0;
-  for (int i = 0; i < atom->nlocal; i++) {
+  for (; i < nlocal; i++, m = 0) {
     if (!(mask[i] & groupbit)) continue;
-    for (int m = 0; m < atom->num_bond[i]; m++) {
+    for (; m < atom->num_bond[i]; m++) {
+      if (n == maxrows) return n;
       const int type = atom->bond_type[i][m];
       int j = atom->map(atom->bond_atom[i][m]);
       if (type <= 0 || j < 0 || !(mask[j] & groupbit)) continue;

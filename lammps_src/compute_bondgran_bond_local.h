@@ -23,12 +23,21 @@ class ComputeBondgranBondLocal : public Compute {
   void compute_local() override;
   double memory_usage() override;
 
+  // chunk by chunk, for dump bondgran/local: the rows this rank holds, then from the first of
+  // them up to maxrows rows at a time into array_local (size_local_rows of them, 0 at the end),
+  // in the order of compute_local()
+  int count_rows();
+  void rows_begin();
+  int rows_next(int maxrows);
+
  protected:
   int nmax;
   double **values;
   class BondBondgran *bond;
+  int next_atom, next_slot;    // where rows_next() continues
 
-  int count_bonds(bool fill);
+  int scan(int &i, int &m, int maxrows, bool fill);
+  void grow(int n);
 };
 
 }    // namespace LAMMPS_NS

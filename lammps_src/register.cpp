@@ -1,5 +1,6 @@
 /* bondgran: the one place that inserts the styles into LAMMPS's style maps. In this LAMMPS
-   version Force::bond_map / pair_map, Modify::fix_map / compute_map and Input::command_map are public maps from
+   version Force::bond_map / pair_map, Modify::fix_map / compute_map, Output::dump_map and
+   Input::command_map are public maps from
    style name to creator, consulted whenever an input line names a style. */
 
 #include "register.h"
@@ -11,6 +12,8 @@
 #include "compute_bondgran_bond_local.h"
 #include "compute_bondgran_bonds_atom.h"
 #include "compute_bondgran_dt.h"
+#include "dump_bondgran_custom.h"
+#include "dump_bondgran_local.h"
 #include "fix_bondgran_bonds.h"
 #include "fix_wall_bondgran.h"
 #include "pair_bondgran_contact.h"
@@ -19,6 +22,7 @@
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
+#include "output.h"
 
 using namespace LAMMPS_NS;
 
@@ -38,6 +42,10 @@ template <typename T> static Compute *compute_creator(LAMMPS *lmp, int narg, cha
 {
   return new T(lmp, narg, arg);
 }
+template <typename T> static Dump *dump_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
 template <typename T> static Command *command_creator(LAMMPS *lmp)
 {
   return new T(lmp);
@@ -47,7 +55,8 @@ const BondgranStyleName BONDGRAN_STYLES[] = {
     {"Pair styles", "bondgran/contact"},    {"Bond styles", "bondgran"},
     {"Fix styles", "bondgran/bonds"},       {"Fix styles", "wall/bondgran"},
     {"Compute styles", "bondgran/dt"},      {"Compute styles", "bondgran/bond/local"},
-    {"Compute styles", "bondgran/bonds/atom"}, {"Command styles", "bondgran/create"},
+    {"Compute styles", "bondgran/bonds/atom"}, {"Dump styles", "bondgran/custom"},
+    {"Dump styles", "bondgran/local"},      {"Command styles", "bondgran/create"},
     {"Command styles", "bondgran/pack"},    {"Command styles", "bondgran/read_data"},
     {"Command styles", "bondgran/write_data"}};
 const int BONDGRAN_NSTYLES = sizeof(BONDGRAN_STYLES) / sizeof(BONDGRAN_STYLES[0]);
@@ -62,6 +71,8 @@ void bondgran_register(void *ptr)
   (*lmp->modify->compute_map)["bondgran/dt"] = &compute_creator<ComputeBondgranDt>;
   (*lmp->modify->compute_map)["bondgran/bond/local"] = &compute_creator<ComputeBondgranBondLocal>;
   (*lmp->modify->compute_map)["bondgran/bonds/atom"] = &compute_creator<ComputeBondgranBondsAtom>;
+  (*lmp->output->dump_map)["bondgran/custom"] = &dump_creator<DumpBondgranCustom>;
+  (*lmp->output->dump_map)["bondgran/local"] = &dump_creator<DumpBondgranLocal>;
   (*lmp->input->command_map)["bondgran/create"] = &command_creator<BondgranCreate>;
   (*lmp->input->command_map)["bondgran/pack"] = &command_creator<BondgranPack>;
   (*lmp->input->command_map)["bondgran/read_data"] = &command_creator<BondgranReadData>;
