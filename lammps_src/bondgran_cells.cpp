@@ -134,7 +134,6 @@ void PairSearch::bin(int npoints, int nsearch_, const double *xin, const double 
     r[s] = rin[i];
     index[s] = i;
     slot[i] = s;
-    key[s] = input_key[i];
   }
 }
 

@@ -50,8 +50,8 @@ namespace BondgranCells {
     void build(int npoints, int nsearch, const double *x, const double *r, const Key *key,
                double margin)
     {
-      input_key.assign(key, key + npoints);
       bin(npoints, nsearch, x, r, margin);
+      for (int s = 0; s < npoints; s++) this->key[s] = key[index[s]];
       listed = 0;
       partner_start.assign(1, 0);
       partner_key.clear();
@@ -118,7 +118,6 @@ namespace BondgranCells {
     std::vector<int> index;              // index given to build of each binned point
     std::vector<int> slot;               // binned position of each index given to build
     std::vector<long long> key;          // key of each binned point
-    std::vector<long long> input_key;    // keys by the index given to build
     std::vector<int> cell_start;         // first binned point of each cell, all levels
     int listed = 0;                      // points with partner lists: indices below this
     std::vector<int> partner_start;      // by binned point: its first key in partner_key

@@ -78,41 +78,43 @@ void PairBondgranContact::compute(int eflag, int vflag)
   int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const int *pair = contacts.data();
-  const int npairs = (int) contacts.size() / 2;
+  const int nall = (int) first.size() - 1;
 
   double evdwl = 0.0;
-  for (int n = 0; n < npairs; n++) {
-    const int i = pair[2 * n], j = pair[2 * n + 1];
-    const double delx = x[i][0] - x[j][0];
-    const double dely = x[i][1] - x[j][1];
-    const double delz = x[i][2] - x[j][2];
-    const double rsq = delx * delx + dely * dely + delz * delz;
-    const double radsum = radius[i] + radius[j];
-    if (rsq >= radsum * radsum) continue;    // no overlap, no force: never attractive
+  for (int i = 0; i < nall; i++) {
+    for (int m = first[i]; m < first[i + 1]; m++) {
+      const int j = partner[m];
+      const double delx = x[i][0] - x[j][0];
+      const double dely = x[i][1] - x[j][1];
+      const double delz = x[i][2] - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum) continue;    // no overlap, no force: never attractive
 
-    const double r = sqrt(rsq);
-    if (r == 0.0)
-      error->one(FLERR, "pair bondgran/contact: atoms {} {} have coincident centres at step {}",
-                 MIN(atom->tag[i], atom->tag[j]), MAX(atom->tag[i], atom->tag[j]),
-                 update->ntimestep);
-    const double ka = BondgranLaw::stiffness(kc[type[i]][type[j]], radius[i], radius[j]);
-    double fpair;
-    const double e = contact_law(ka, radsum, r, fpair);
+      const double r = sqrt(rsq);
+      if (r == 0.0)
+        error->one(FLERR,
+                   "pair bondgran/contact: atoms {} {} have coincident centres at step {}",
+                   MIN(atom->tag[i], atom->tag[j]), MAX(atom->tag[i], atom->tag[j]),
+                   update->ntimestep);
+      const double ka = BondgranLaw::stiffness(kc[type[i]][type[j]], radius[i], radius[j]);
+      double fpair;
+      const double e = contact_law(ka, radsum, r, fpair);
 
-    if (newton_pair || i < nlocal) {
-      f[i][0] += delx * fpair;
-      f[i][1] += dely * fpair;
-      f[i][2] += delz * fpair;
-    }
-    if (newton_pair || j < nlocal) {
-      f[j][0] -= delx * fpair;
-      f[j][1] -= dely * fpair;
-      f[j][2] -= delz * fpair;
-    }
-    if (evflag) {
-      if (eflag) evdwl = e;
-      ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
+      if (newton_pair || i < nlocal) {
+        f[i][0] += delx * fpair;
+        f[i][1] += dely * fpair;
+        f[i][2] += delz * fpair;
+      }
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= delx * fpair;
+        f[j][1] -= dely * fpair;
+        f[j][2] -= delz * fpair;
+      }
+      if (evflag) {
+        if (eflag) evdwl = e;
+        ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
+      }
     }
   }
   if (vflag_fdotr) virial_fdotr_compute();
@@ -147,17 +149,17 @@ void PairBondgranContact::build_contacts()
   });
 
   // The search visits its spheres cell by cell; the contacts are sorted by i (a stable
-  // counting sort), so that the force loop walks the atoms in order.
+  // counting sort), so that the force loop walks the atoms in order, and kept as each atom's
+  // partners (4 bytes a contact, not 8 for the pair).
   first.assign(nall + 1, 0);
   const int npairs = (int) found.size() / 2;
   for (int n = 0; n < npairs; n++) first[found[2 * n] + 1]++;
   for (int i = 0; i < nall; i++) first[i + 1] += first[i];
-  contacts.resize(found.size());
-  for (int n = 0; n < npairs; n++) {
-    const int slot = first[found[2 * n]]++;
-    contacts[2 * slot] = found[2 * n];
-    contacts[2 * slot + 1] = found[2 * n + 1];
-  }
+  partner.resize(npairs);
+  for (int n = 0; n < npairs; n++) partner[first[found[2 * n]]++] = found[2 * n + 1];
+  // the fill moved each atom's start to the next atom's: move them back
+  for (int i = nall; i > 0; i--) first[i] = first[i - 1];
+  first[0] = 0;
   built = 1;
 }
 
@@ -244,16 +246,18 @@ void PairBondgranContact::add_springs(BondgranRows &rows)
   double **x = atom->x;
   double *radius = atom->radius;
   const int nlocal = atom->nlocal;
-  for (size_t n = 0; n < contacts.size(); n += 2) {
-    const int i = contacts[n], j = contacts[n + 1];
-    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-    const double radsum = radius[i] + radius[j];
-    if (dx * dx + dy * dy + dz * dz >= radsum * radsum) continue;
-    if (force->newton_pair || i < nlocal)
-      rows.add_pair(i, j, spring_constant(i, j), force->newton_pair || j < nlocal);
-    else
-      rows.add_pair(j, i, spring_constant(i, j), false);
-  }
+  const int nall = (int) first.size() - 1;
+  for (int i = 0; i < nall; i++)
+    for (int m = first[i]; m < first[i + 1]; m++) {
+      const int j = partner[m];
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double radsum = radius[i] + radius[j];
+      if (dx * dx + dy * dy + dz * dz >= radsum * radsum) continue;
+      if (force->newton_pair || i < nlocal)
+        rows.add_pair(i, j, spring_constant(i, j), force->newton_pair || j < nlocal);
+      else
+        rows.add_pair(j, i, spring_constant(i, j), false);
+    }
 }
 
 double PairBondgranContact::spring_constant(int i, int j) const

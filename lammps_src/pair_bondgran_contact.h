@@ -47,9 +47,9 @@ class PairBondgranContact : public Pair, public BondgranSprings {
   // bond, each pair once on this rank, found by a size-aware cell search whenever LAMMPS
   // builds its neighbour lists.
   BondgranCells::PairSearch search;
-  std::vector<int> contacts;    // i j i j ..., grouped by i in local order
-  std::vector<int> found;       // the same pairs as the search finds them (in its order)
-  std::vector<int> first;       // the counting sort's next slot of each atom
+  // the contacts of atom i are (i, partner[m]) for m in first[i] .. first[i + 1] - 1
+  std::vector<int> first, partner;
+  std::vector<int> found;       // the pairs as the search finds them (i j i j ..., its order)
   int built;                    // contacts belong to the current ghosts and positions
   int exclude_bonded;           // special 1-2 partners (bonds) get no contact force
 
