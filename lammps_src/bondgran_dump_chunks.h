@@ -7,6 +7,9 @@
 #ifndef LMP_BONDGRAN_DUMP_CHUNKS_H
 #define LMP_BONDGRAN_DUMP_CHUNKS_H
 
+#include "domain.h"
+
+#include <cstdio>
 #include <mpi.h>
 
 namespace LAMMPS_NS {
@@ -41,6 +44,42 @@ namespace BondgranDump {
       int n;
       while ((n = pack(chunk)) > 0) MPI_Send(buf, n * size_one, MPI_DOUBLE, 0, tag, world);
       MPI_Send(buf, 0, MPI_DOUBLE, 0, tag, world);
+    }
+  }
+
+  // The box a dump header shows, as Dump::write sets it (into the Dump's protected members,
+  // passed here): the box bounds, or for a triclinic box its bounding box and tilts.
+  inline void set_header_box(const Domain *domain, double &xlo, double &xhi, double &ylo,
+                             double &yhi, double &zlo, double &zhi, double &xy, double &xz,
+                             double &yz)
+  {
+    const double *lo = domain->triclinic ? domain->boxlo_bound : domain->boxlo;
+    const double *hi = domain->triclinic ? domain->boxhi_bound : domain->boxhi;
+    xlo = lo[0];
+    xhi = hi[0];
+    ylo = lo[1];
+    yhi = hi[1];
+    zlo = lo[2];
+    zhi = hi[2];
+    if (domain->triclinic) {
+      xy = domain->xy;
+      xz = domain->xz;
+      yz = domain->yz;
+    }
+  }
+
+  // The end of a frame, as Dump::write ends it: flushed if asked, a file per frame closed.
+  inline void finish_frame(int me, int flush_flag, int multifile, int compressed, FILE *&fp)
+  {
+    if (me == 0 && flush_flag && fp) fflush(fp);
+    if (multifile) {
+      if (me == 0 && fp) {
+        if (compressed)
+          pclose(fp);
+        else
+          fclose(fp);
+      }
+      fp = nullptr;
     }
   }
 

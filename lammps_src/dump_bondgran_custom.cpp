@@ -141,24 +141,8 @@ void DumpBondgranCustom::write()
   if (delay_flag && update->ntimestep < delaystep) return;
   if (multifile) openfile();
 
-  if (domain->triclinic == 0) {
-    boxxlo = domain->boxlo[0];
-    boxxhi = domain->boxhi[0];
-    boxylo = domain->boxlo[1];
-    boxyhi = domain->boxhi[1];
-    boxzlo = domain->boxlo[2];
-    boxzhi = domain->boxhi[2];
-  } else {
-    boxxlo = domain->boxlo_bound[0];
-    boxxhi = domain->boxhi_bound[0];
-    boxylo = domain->boxlo_bound[1];
-    boxyhi = domain->boxhi_bound[1];
-    boxzlo = domain->boxlo_bound[2];
-    boxzhi = domain->boxhi_bound[2];
-    boxxy = domain->xy;
-    boxxz = domain->xz;
-    boxyz = domain->yz;
-  }
+  BondgranDump::set_header_box(domain, boxxlo, boxxhi, boxylo, boxyhi, boxzlo, boxzhi, boxxy,
+                               boxxz, boxyz);
 
   nme = count();    // the chosen atoms: clist[0..nchoose)
   bigint bnme = nme;
@@ -192,16 +176,7 @@ void DumpBondgranCustom::write()
   clist = own;
   nchoose = nall;
 
-  if (me == 0 && flush_flag && fp) fflush(fp);
-  if (multifile) {
-    if (me == 0 && fp) {
-      if (compressed)
-        pclose(fp);
-      else
-        fclose(fp);
-    }
-    fp = nullptr;
-  }
+  BondgranDump::finish_frame(me, flush_flag, multifile, compressed, fp);
 }
 
 /* sorted on several ranks: window after window of `chunk` IDs, every rank sends rank 0 its

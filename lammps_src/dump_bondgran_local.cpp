@@ -95,24 +95,8 @@ void DumpBondgranLocal::write()
   if (delay_flag && update->ntimestep < delaystep) return;
   if (multifile) openfile();
 
-  if (domain->triclinic == 0) {
-    boxxlo = domain->boxlo[0];
-    boxxhi = domain->boxhi[0];
-    boxylo = domain->boxlo[1];
-    boxyhi = domain->boxhi[1];
-    boxzlo = domain->boxlo[2];
-    boxzhi = domain->boxhi[2];
-  } else {
-    boxxlo = domain->boxlo_bound[0];
-    boxxhi = domain->boxhi_bound[0];
-    boxylo = domain->boxlo_bound[1];
-    boxyhi = domain->boxhi_bound[1];
-    boxzlo = domain->boxlo_bound[2];
-    boxzhi = domain->boxhi_bound[2];
-    boxxy = domain->xy;
-    boxxz = domain->xz;
-    boxyz = domain->yz;
-  }
+  BondgranDump::set_header_box(domain, boxxlo, boxxhi, boxylo, boxyhi, boxzlo, boxzhi, boxxy,
+                               boxxz, boxyz);
 
   nme = bondcompute[0]->count_rows();
   for (int i = 1; i < ncompute; i++)
@@ -133,14 +117,5 @@ void DumpBondgranLocal::write()
   auto write_rows = [this](int n) { write_data(n, buf); };
   BondgranDump::write_rank_order(world, me, nprocs, size_one, maxchunk, buf, pack_next, write_rows);
 
-  if (me == 0 && flush_flag && fp) fflush(fp);
-  if (multifile) {
-    if (me == 0 && fp) {
-      if (compressed)
-        pclose(fp);
-      else
-        fclose(fp);
-    }
-    fp = nullptr;
-  }
+  BondgranDump::finish_frame(me, flush_flag, multifile, compressed, fp);
 }
