@@ -168,6 +168,40 @@ def _read_frame(f, path, names=None):
                      {name: values[:, i] for i, name in enumerate(names)})
 
 
+def frame_ranges(path, keep=None, check=True):
+    """(step, start, end) byte ranges of the frames of a LAMMPS dump whose step passes
+    keep(step) (default: all). check: read every row and stop at the first frame a kill cut
+    short; without it the rows are only counted, and a frame that does not start with
+    'ITEM: TIMESTEP' is an error. Read line by line: a snapshot dump of 10^6 spheres is ~1 GB
+    of text."""
+    frames = []
+    with open(path, "rb") as handle:
+        start = 0
+        while True:
+            head = [handle.readline() for _ in range(9)]
+            if not head[0]:
+                break
+            if not head[0].startswith(b"ITEM: TIMESTEP") or not head[8].endswith(b"\n"):
+                if check:
+                    break
+                raise ValueError(f"{path}: expected 'ITEM: TIMESTEP', got "
+                                 f"{head[0].strip()[:40].decode(errors='replace')!r}")
+            step, count = int(head[1]), int(head[3])
+            if check:
+                columns = len(head[8].split()) - 2          # ITEM: ATOMS|ENTRIES name ...
+                rows = (handle.readline() for _ in range(count))
+                if not all(row.endswith(b"\n") and len(row.split()) == columns for row in rows):
+                    break
+            else:
+                for _ in range(count):
+                    handle.readline()
+            end = handle.tell()
+            if keep is None or keep(step):
+                frames.append((step, start, end))
+            start = end
+    return frames
+
+
 class DumpFrames(Sequence):
     """The frames of a dump as read_dump reads them, each parsed each time it is asked for,
     and their steps: a 10^6-sphere run then holds the frame in use (0.1 GB) instead of all. A
@@ -175,20 +209,9 @@ class DumpFrames(Sequence):
 
     def __init__(self, path):
         self.path = Path(path)
-        self.steps, self._starts = [], []
-        with open(self.path, "rb") as f:
-            while True:
-                start = f.tell()
-                head = [f.readline() for _ in range(4)]     # TIMESTEP, step, NUMBER, count
-                if not head[0]:
-                    break
-                if head[0].strip() != b"ITEM: TIMESTEP":
-                    raise ValueError(f"{path}: expected 'ITEM: TIMESTEP', got "
-                                     f"{head[0].strip()[:40].decode(errors='replace')!r}")
-                self.steps.append(int(head[1]))
-                self._starts.append(start)
-                for _ in range(5 + int(head[3])):            # box, column names, rows
-                    f.readline()
+        ranges = frame_ranges(self.path, check=False)
+        self.steps = [step for step, _, _ in ranges]
+        self._starts = [start for _, start, _ in ranges]
 
     def __len__(self):
         return len(self._starts)

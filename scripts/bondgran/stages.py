@@ -12,6 +12,7 @@ import numpy as np
 
 from . import packio, scene as scn
 from .engine import PREAMBLE, Runner, add_np_argument
+from .io import frame_ranges
 from .packio import write_sphere_csv
 from .results import output_folder, replacing, write_json, write_text
 from .run import BOND_DUMP, BREAKS, INFO, SNAPSHOTS, SPHERES, STEPS, Run
@@ -345,33 +346,10 @@ def _rows(path, fields, keep):
     return head, rows
 
 
-def _frames(path, keep):
-    """(step, start, end) byte ranges of the frames of a LAMMPS dump whose step passes
-    keep(step), up to the first frame a kill cut short. Read line by line: a snapshot dump of
-    10^6 spheres is ~1 GB of text."""
-    frames = []
-    with open(path, "rb") as handle:
-        start = 0
-        while True:
-            head = [handle.readline() for _ in range(9)]
-            if not head[0].startswith(b"ITEM: TIMESTEP") or not head[8].endswith(b"\n"):
-                break
-            step, count = int(head[1]), int(head[3])
-            columns = len(head[8].split()) - 2          # ITEM: ATOMS|ENTRIES name ...
-            rows = (handle.readline() for _ in range(count))
-            if not all(row.endswith(b"\n") and len(row.split()) == columns for row in rows):
-                break
-            end = handle.tell()
-            if keep(step):
-                frames.append((step, start, end))
-            start = end
-    return frames
-
-
 def _keep_frames(path, keep):
     """Cuts a dump down to its complete frames that pass keep(step), replacing it whole (it is
     left alone when that is all of it); returns the steps of the frames kept."""
-    frames = _frames(path, keep)
+    frames = frame_ranges(path, keep)
     steps = [step for step, _, _ in frames]
     contiguous = all(a[2] == b[1] for a, b in zip(frames, frames[1:]))
     if contiguous and (frames[0][1] if frames else 0) == 0 and \
