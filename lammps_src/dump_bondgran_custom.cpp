@@ -32,7 +32,8 @@ DumpBondgranCustom::DumpBondgranCustom(LAMMPS *lmp, int narg, char **arg) :
     tagbuf(nullptr), tagall(nullptr), counts(nullptr), displs(nullptr), present(nullptr),
     maxlist(0), list(nullptr), selected(nullptr)
 {
-  if (binary) error->all(FLERR, "Dump bondgran/custom writes text only: name the file without .bin");
+  if (binary)
+    error->all(FLERR, "Dump bondgran/custom writes text only: name the file without .bin");
   // the rows are printed chunk by chunk, never formatted into one text of the frame
   buffer_allow = 0;
   buffer_flag = 0;
@@ -54,11 +55,13 @@ DumpBondgranCustom::~DumpBondgranCustom()
 void DumpBondgranCustom::init_style()
 {
   if (multiproc)
-    error->all(FLERR, "Dump bondgran/custom writes one file from rank 0: remove the % from the file name "
-                      "or dump_modify nfile/fileper");
-  if (pbcflag) error->all(FLERR, "Dump bondgran/custom does not remap atoms: use dump_modify pbc no");
+    error->all(FLERR, "Dump bondgran/custom writes one file from rank 0: remove the % from the "
+                      "file name or dump_modify nfile/fileper");
+  if (pbcflag)
+    error->all(FLERR, "Dump bondgran/custom does not remap atoms: use dump_modify pbc no");
   if (sort_flag && sortcol != 0)
-    error->all(FLERR, "Dump bondgran/custom sorts on atom IDs only: use dump_modify sort id or off");
+    error->all(FLERR,
+               "Dump bondgran/custom sorts on atom IDs only: use dump_modify sort id or off");
   if (refreshflag) error->all(FLERR, "Dump bondgran/custom does not support dump_modify refresh");
   DumpCustom::init_style();
 }
@@ -225,7 +228,8 @@ void DumpBondgranCustom::write_sorted_windows(int nall, int *all)
     for (int k = 0; k < nsum; k++) {
       const int slot = (int) (tagall[k] - lo);
       present[slot] = 1;
-      memcpy(&buf[(bigint) slot * size_one], &rowbuf[(bigint) k * size_one], size_one * sizeof(double));
+      memcpy(&buf[(bigint) slot * size_one], &rowbuf[(bigint) k * size_one],
+             size_one * sizeof(double));
     }
     int slot = 0;
     while (slot < maxchunk) {
@@ -246,6 +250,7 @@ double DumpBondgranCustom::memory_usage()
   double bytes = DumpCustom::memory_usage();
   bytes += (double) maxlist * sizeof(int);
   bytes += (double) maxchunk * size_one * sizeof(double) * (rowbuf ? 1 : 0);
-  bytes += (double) maxchunk * (sizeof(tagint) * ((tagbuf ? 1 : 0) + (tagall ? 1 : 0)) + (present ? 1 : 0));
+  bytes += (double) maxchunk *
+      (sizeof(tagint) * ((tagbuf ? 1 : 0) + (tagall ? 1 : 0)) + (present ? 1 : 0));
   return bytes;
 }

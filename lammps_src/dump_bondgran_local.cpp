@@ -46,7 +46,8 @@ DumpBondgranLocal::~DumpBondgranLocal()
 void DumpBondgranLocal::init_style()
 {
   if (multiproc)
-    error->all(FLERR, "Dump bondgran/local writes one file from rank 0: remove the % from the file name");
+    error->all(FLERR, "Dump bondgran/local writes one file from rank 0: remove the % from the "
+                      "file name");
   if (refreshflag) error->all(FLERR, "Dump bondgran/local does not support dump_modify refresh");
   DumpLocal::init_style();
   delete[] bondcompute;
@@ -80,7 +81,8 @@ int DumpBondgranLocal::next_rows(int maxrows)
   for (int i = 0; i < ncompute; i++) {
     const int ni = bondcompute[i]->rows_next(maxrows);
     if (n >= 0 && ni != n)
-      error->one(FLERR, "Dump bondgran/local computes give different rows: give them the same group");
+      error->one(FLERR, "Dump bondgran/local computes give different rows: give them the same "
+                        "group");
     n = ni;
   }
   nmine = n;
@@ -101,7 +103,8 @@ void DumpBondgranLocal::write()
   nme = bondcompute[0]->count_rows();
   for (int i = 1; i < ncompute; i++)
     if (bondcompute[i]->count_rows() != nme)
-      error->one(FLERR, "Dump bondgran/local computes give different rows: give them the same group");
+      error->one(FLERR, "Dump bondgran/local computes give different rows: give them the same "
+                        "group");
   bigint bnme = nme;
   MPI_Allreduce(&bnme, &ntotal, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (chunk != maxchunk) {

@@ -89,8 +89,8 @@ def run(driver, cells, x, r, key, nsearch, nlisted, margin, lists):
     lines = [f"{len(r)} {nsearch} {nlisted} {margin!r}"]
     lines += [f"{p[0]!r} {p[1]!r} {p[2]!r} {ri!r} {k}" for p, ri, k in zip(x, r, key)]
     lines += [" ".join(map(str, [len(keys), *keys])) for keys in lists]
-    out = subprocess.run([str(driver), *map(str, cells)], input="\n".join(lines) + "\n", capture_output=True,
-                         text=True, check=True).stdout.split("\n")
+    out = subprocess.run([str(driver), *map(str, cells)], input="\n".join(lines) + "\n",
+                         capture_output=True, text=True, check=True).stdout.split("\n")
     rows = [line.split() for line in out if line and not line.startswith("levels")]
     levels = int(out[-2].split()[1])
     return [(int(i), int(j), float(rsq), int(kj)) for i, j, rsq, kj in rows], levels
