@@ -339,6 +339,13 @@ void BondBondgran::init_style()
   validate_pending = 1;
 }
 
+/* the per-bond constants, in LAMMPS's memory report */
+
+double BondBondgran::memory_usage()
+{
+  return Bond::memory_usage() + (double) springs.capacity() * sizeof(Spring);
+}
+
 /* rest lengths are per bond (see the file comment), not per type */
 
 double BondBondgran::equilibrium_distance(int /*type*/)

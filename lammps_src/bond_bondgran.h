@@ -29,6 +29,7 @@ class BondBondgran : public Bond, public BondgranSprings {
   void read_restart(FILE *) override;
   void write_data(FILE *) override;
   double single(int, double, int, int, double &) override;
+  double memory_usage() override;
 
   void add_springs(BondgranRows &) override;
   // rest length of a bond between local atoms i and j (compute bondgran/bond/local)

@@ -165,6 +165,7 @@ long long PairSearch::own_pairs(const Level &g) const
         pair[2 * nkeep + 1] = other;
         nkeep += (a_larger | larger(b, a)) & (index[big] < nsearch) & !listed_pair;
       }
+      reserve_gently(own_found, own_found.size() + 2 * nkeep);
       own_found.insert(own_found.end(), pair, pair + 2 * nkeep);
     });
   }
@@ -173,9 +174,22 @@ long long PairSearch::own_pairs(const Level &g) const
   const int npairs = (int) own_found.size() / 2;
   for (int m = 0; m < npairs; m++) own_first[own_found[2 * m] - g.first_point + 1]++;
   for (int a = 0; a < n; a++) own_first[a + 1] += own_first[a];
+  reserve_gently(own_partner, npairs);
   own_partner.resize(npairs);
   std::vector<int> fill(own_first.begin(), own_first.end() - 1);
   for (int m = 0; m < npairs; m++)
     own_partner[fill[own_found[2 * m] - g.first_point]++] = own_found[2 * m + 1];
   return tested;
+}
+
+template <typename T> static double bytes(const std::vector<T> &v)
+{
+  return (double) v.capacity() * sizeof(T);
+}
+
+double PairSearch::memory_usage() const
+{
+  return bytes(level) + bytes(x) + bytes(y) + bytes(z) + bytes(r) + bytes(index) + bytes(slot) +
+      bytes(key) + bytes(cell_start) + bytes(partner_start) + bytes(partner_key) +
+      bytes(own_found) + bytes(own_first) + bytes(own_partner);
 }

@@ -33,6 +33,13 @@
 namespace LAMMPS_NS {
 namespace BondgranCells {
 
+  // Makes room in v for n elements, with 1/8 to spare: the lists of a search grow to tens of MB
+  // at 10^6 spheres, where doubling would hold up to twice what they need.
+  template <typename T> void reserve_gently(std::vector<T> &v, size_t n)
+  {
+    if (n > v.capacity()) v.reserve(n + n / 8 + 1024);
+  }
+
   class PairSearch {
    public:
     // level_ratio: largest over smallest radius allowed within one size level (> 1);
@@ -96,6 +103,9 @@ namespace BondgranCells {
     template <typename Visit> long long for_each_pair(Visit visit) const;
 
     int levels() const { return (int) level.size(); }
+
+    // bytes held by the search's arrays (their capacity)
+    double memory_usage() const;
 
    private:
     // one size level: a grid over the bounding box of its points

@@ -78,11 +78,11 @@ void PairBondgranContact::compute(int eflag, int vflag)
   int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const int nall = (int) first.size() - 1;
+  const int nall = (int) begin.size();
 
   double evdwl = 0.0;
   for (int i = 0; i < nall; i++) {
-    for (int m = first[i]; m < first[i + 1]; m++) {
+    for (int m = begin[i]; m < end[i]; m++) {
       const int j = partner[m];
       const double delx = x[i][0] - x[j][0];
       const double dely = x[i][1] - x[j][1];
@@ -140,26 +140,25 @@ void PairBondgranContact::build_contacts()
                  });
   else
     search.build(nall, nsearch, atom->x[0], atom->radius, atom->tag, neighbor->skin);
-  found.clear();
+  // Each searcher's pairs come one after the other, so they are kept as the search gives them,
+  // 4 bytes a contact, and the force loop reads atom i's run begin[i] .. end[i] - 1, in atom
+  // order, without a sort by i, which needed them twice (12 bytes a contact and more).
+  begin.assign(nall, 0);
+  end.assign(nall, 0);
+  partner.clear();    // keeps its capacity: the count changes little from build to build
+  int searcher = -1;
   search.for_each_pair([&](int i, int j, double, long long) {
     if (i < nlocal || j < nlocal) {    // not two ghosts (newton off)
-      found.push_back(i);
-      found.push_back(j);
+      if (i != searcher) begin[i] = (int) partner.size();
+      searcher = i;
+      if (partner.size() == partner.capacity())
+        BondgranCells::reserve_gently(partner, partner.size() + 1);
+      partner.push_back(j);
+      end[i] = (int) partner.size();
     }
   });
-
-  // The search visits its spheres cell by cell; the contacts are sorted by i (a stable
-  // counting sort), so that the force loop walks the atoms in order, and kept as each atom's
-  // partners (4 bytes a contact, not 8 for the pair).
-  first.assign(nall + 1, 0);
-  const int npairs = (int) found.size() / 2;
-  for (int n = 0; n < npairs; n++) first[found[2 * n] + 1]++;
-  for (int i = 0; i < nall; i++) first[i + 1] += first[i];
-  partner.resize(npairs);
-  for (int n = 0; n < npairs; n++) partner[first[found[2 * n]]++] = found[2 * n + 1];
-  // the fill moved each atom's start to the next atom's: move them back
-  for (int i = nall; i > 0; i--) first[i] = first[i - 1];
-  first[0] = 0;
+  // a list that shrank by more than a quarter gives the memory back
+  if (partner.capacity() > partner.size() + partner.size() / 4 + 1024) partner.shrink_to_fit();
   built = 1;
 }
 
@@ -246,9 +245,9 @@ void PairBondgranContact::add_springs(BondgranRows &rows)
   double **x = atom->x;
   double *radius = atom->radius;
   const int nlocal = atom->nlocal;
-  const int nall = (int) first.size() - 1;
+  const int nall = (int) begin.size();
   for (int i = 0; i < nall; i++)
-    for (int m = first[i]; m < first[i + 1]; m++) {
+    for (int m = begin[i]; m < end[i]; m++) {
       const int j = partner[m];
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double radsum = radius[i] + radius[j];
@@ -313,6 +312,14 @@ double PairBondgranContact::single(int i, int j, int itype, int jtype, double rs
   if (r == 0.0) return 0.0;
   const double ka = BondgranLaw::stiffness(kc[itype][jtype], atom->radius[i], atom->radius[j]);
   return contact_law(ka, radsum, r, fforce);
+}
+
+/* the contact list and the search's arrays, in LAMMPS's memory report */
+
+double PairBondgranContact::memory_usage()
+{
+  return Pair::memory_usage() + search.memory_usage() +
+      (double) (begin.capacity() + end.capacity() + partner.capacity()) * sizeof(int);
 }
 
 /* interaction range of one sphere with an equal one, and of two spheres: for neighbor multi */

@@ -33,6 +33,7 @@ class PairBondgranContact : public Pair, public BondgranSprings {
   double single(int, int, int, int, double, double, double, double &) override;
   double atom2cut(int) override;
   double radii2cut(double, double) override;
+  double memory_usage() override;
 
   void add_springs(BondgranRows &) override;
   // k_c * A of local atoms i and j (bond_style bondgran: the contact of a pair whose bond broke
@@ -47,9 +48,8 @@ class PairBondgranContact : public Pair, public BondgranSprings {
   // bond, each pair once on this rank, found by a size-aware cell search whenever LAMMPS
   // builds its neighbour lists.
   BondgranCells::PairSearch search;
-  // the contacts of atom i are (i, partner[m]) for m in first[i] .. first[i + 1] - 1
-  std::vector<int> first, partner;
-  std::vector<int> found;       // the pairs as the search finds them (i j i j ..., its order)
+  // the contacts of atom i are (i, partner[m]) for m in begin[i] .. end[i] - 1
+  std::vector<int> begin, end, partner;
   int built;                    // contacts belong to the current ghosts and positions
   int exclude_bonded;           // special 1-2 partners (bonds) get no contact force
 
