@@ -63,6 +63,24 @@ def lammps_args(variables=None, log=None, screen=None):
     return args
 
 
+# glibc's mallopt parameter, and the value: its default, made fixed
+M_MMAP_THRESHOLD, MMAP_THRESHOLD = -3, 128 * 1024
+
+
+def fix_mmap_threshold():
+    """Makes glibc allocate every block of 128 kB and more with mmap, so that freeing it gives
+    the memory back. By default the threshold rises to the largest block freed (up to 32 MB):
+    after the first lammps object of a run closes, the per-atom arrays of the next one come from
+    the heap, where the freed ones of the last one stay behind as holes. At 10^6 spheres the
+    crush stage, which follows two lammps objects that read the data file, peaked 65 MB higher
+    (976 MB) than with the fixed threshold (see README, Performance)."""
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+    except OSError:      # not glibc: its allocator has its own policy
+        return
+    libc.mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD)
+
+
 def new_lammps(variables=None, log=None, screen=True, comm=None):
     """A lammps object with the bondgran styles registered.
 
@@ -70,6 +88,7 @@ def new_lammps(variables=None, log=None, screen=True, comm=None):
     (serially when started without mpirun).
     """
     _require_build()
+    fix_mmap_threshold()
     try:
         from lammps import lammps
     except ImportError as exc:

@@ -22,10 +22,13 @@ GAP_CLASS_RATIO = 1.5         # size classes of gap_curve: radii within this fac
 
 
 def gather_spheres(lmp):
-    """Positions (N,3) and radii (N,) of all atoms, ordered by atom ID, on every rank."""
+    """Positions (N,3) and radii (N,) of all atoms, ordered by atom ID, on every rank. The arrays
+    are views of the ctypes buffers gather_atoms fills (owned by Python, valid after the lammps
+    object closes): a copy would add 32 MB at 10^6 spheres to the peak of the crush stage,
+    which gathers while its LAMMPS still holds everything."""
     n = int(lmp.get_natoms())
-    x = np.ctypeslib.as_array(lmp.gather_atoms("x", 1, 3), shape=(n * 3,)).reshape(n, 3).copy()
-    r = np.ctypeslib.as_array(lmp.gather_atoms("radius", 1, 1), shape=(n,)).copy()
+    x = np.ctypeslib.as_array(lmp.gather_atoms("x", 1, 3), shape=(n * 3,)).reshape(n, 3)
+    r = np.ctypeslib.as_array(lmp.gather_atoms("radius", 1, 1), shape=(n,))
     return x, r
 
 
@@ -283,6 +286,10 @@ def finish_compress(runner, out, info, variables, log):
     spheres.csv."""
     lmp, wall = runner.script("compress.in", variables, out / log)
     box = lmp.extract_box()
+    # the run is over: the contact style's list and search arrays (135 MB at 10^6 spheres) go
+    # before the gather, which holds the positions twice for a moment and would add that to the
+    # stage's peak memory
+    lmp.command("pair_style none")
     x, r = gather_spheres(lmp)
     lmp.close()
     info.update({"wall_time_s": info.get("wall_time_s", 0.0) + wall, "ranks": runner.size,
