@@ -72,8 +72,8 @@ def fix_mmap_threshold():
     the memory back. By default the threshold rises to the largest block freed (up to 32 MB):
     after the first lammps object of a run closes, the per-atom arrays of the next one come from
     the heap, where the freed ones of the last one stay behind as holes. At 10^6 spheres the
-    crush stage, which follows two lammps objects that read the data file, peaked 65 MB higher
-    (976 MB) than with the fixed threshold (see README, Performance)."""
+    crush stage follows two lammps objects that read the data file: 'run' peaked at 976 MiB,
+    944 MiB with the fixed threshold (one run each), and took as long."""
     try:
         libc = ctypes.CDLL("libc.so.6")
     except OSError:      # not glibc: its allocator has its own policy
