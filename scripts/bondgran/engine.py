@@ -72,8 +72,9 @@ def fix_mmap_threshold():
     the memory back. By default the threshold rises to the largest block freed (up to 32 MB):
     after the first lammps object of a run closes, the per-atom arrays of the next one come from
     the heap, where the freed ones of the last one stay behind as holes. At 10^6 spheres the
-    crush stage follows two lammps objects that read the data file: 'run' peaked at 976 MiB,
-    944 MiB with the fixed threshold (one run each), and took as long."""
+    crush stage comes after the bond stage's lammps objects and one that reads the bonded data
+    file for the pack's bounds: 'run' peaked at 976 MiB, 944 MiB with the fixed threshold (one
+    run each), in the same time."""
     try:
         libc = ctypes.CDLL("libc.so.6")
     except OSError:      # not glibc: its allocator has its own policy
