@@ -13,7 +13,7 @@ from bondgran import io
 from bondgran.analysis import fragments
 from bondgran.engine import REFERENCE_SECTION, ROOT
 from bondgran.run import Run
-from helpers import bondgran, small_pack, write_geo
+from helpers import SMALL_PACK, bondgran, small_pack, write_geo
 from lmpscripts import preamble, run as run_steps, runs_ok, styles
 
 MDA = io.mdanalysis()
@@ -224,3 +224,16 @@ def test_mdanalysis_is_imported_without_its_deprecation_warning():
     proc = subprocess.run([sys.executable, "-W", "default", "-c", code], capture_output=True,
                           text=True, cwd=ROOT, env={"PYTHONPATH": str(ROOT / "scripts")})
     assert proc.returncode == 0 and proc.stderr == "", proc.stderr
+
+
+def test_gathered_spheres_outlive_their_lammps_object():
+    """stages.pack_spheres hands back views of the buffers gather_atoms filled, not of LAMMPS's
+    own arrays: after its lammps object has closed and another has taken the freed memory, they
+    still hold the data file's positions and radii, in atom-ID order."""
+    from bondgran import stages
+    from bondgran.engine import Runner
+    x, r = stages.pack_spheres(Runner(screen=False), SMALL_PACK)
+    stages.open_data(Runner(screen=False), SMALL_PACK).close()
+    pack = io.read_data(SMALL_PACK)       # sorted by ID
+    np.testing.assert_array_equal(x, pack.positions)
+    np.testing.assert_array_equal(2 * r, pack.diameters)
