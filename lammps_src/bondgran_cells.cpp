@@ -142,7 +142,9 @@ void PairSearch::bin(int npoints, int nsearch_, const double *xin, const double 
    the search of scanning all and keeping the smaller ones. Each pair is kept for its larger
    sphere if that is a searcher, less partners, and sorted by it, stably: its partners from the
    scans of the points before it, in their order, then those of its own scan, in binned order,
-   so each sphere's partners come in binned order, as a full scan of its own would give them. */
+   so each sphere's partners come in binned order, as a full scan of its own would give them.
+   They are appended to own_partner, and own_first of the level's points set; the levels are
+   done in binned order, so own_first is one index over all binned points. */
 
 long long PairSearch::own_pairs(const Level &g) const
 {
@@ -169,16 +171,24 @@ long long PairSearch::own_pairs(const Level &g) const
       own_found.insert(own_found.end(), pair, pair + 2 * nkeep);
     });
   }
-  const int n = g.end_point - g.first_point;
-  own_first.assign(n + 1, 0);
-  const int npairs = (int) own_found.size() / 2;
-  for (int m = 0; m < npairs; m++) own_first[own_found[2 * m] - g.first_point + 1]++;
-  for (int a = 0; a < n; a++) own_first[a + 1] += own_first[a];
-  reserve_gently(own_partner, npairs);
-  own_partner.resize(npairs);
-  std::vector<int> fill(own_first.begin(), own_first.end() - 1);
+  const int npairs = (int) own_found.size() / 2, before = (int) own_partner.size();
+  for (int m = 0; m < npairs; m++) own_first[own_found[2 * m] + 1]++;
+  own_first[g.first_point] = before;
+  for (int a = g.first_point; a < g.end_point; a++) own_first[a + 1] += own_first[a];
+  reserve_gently(own_partner, before + npairs);
+  own_partner.resize(before + npairs);
+  std::vector<int> fill(own_first.begin() + g.first_point, own_first.begin() + g.end_point);
   for (int m = 0; m < npairs; m++)
     own_partner[fill[own_found[2 * m] - g.first_point]++] = own_found[2 * m + 1];
+  return tested;
+}
+
+long long PairSearch::all_own_pairs() const
+{
+  own_first.assign(index.size() + 1, 0);
+  own_partner.clear();
+  long long tested = 0;
+  for (const Level &g : level) tested += own_pairs(g);
   return tested;
 }
 

@@ -98,9 +98,13 @@ namespace BondgranCells {
     // a searcher (i, j: indices given to
     // build; rsq = dx*dx + dy*dy + dz*dz with dx = x_i - x_j; key_j: j's key, at hand here
     // where reading it by j would cost a cache miss). The pairs of one searcher are visited one
-    // after the other. Returns the number of candidates tested (points in the rows of cells
-    // searched).
+    // after the other, searcher by searcher in binned order. Returns the number of candidates
+    // tested (points in the rows of cells searched).
     template <typename Visit> long long for_each_pair(Visit visit) const;
+
+    // for_each_pair with the searchers in the order of their indices: the pairs come sorted by
+    // the reporting index, each searcher's in the same order as for_each_pair gives them
+    template <typename Visit> long long for_each_pair_by_index(Visit visit) const;
 
     int levels() const { return (int) level.size(); }
 
@@ -142,12 +146,14 @@ namespace BondgranCells {
       return found;
     }
 
-    // a level's own pairs, by reporting point: the partners of binned point a are
-    // own_partner[own_first[a - first_point] .. own_first[a - first_point + 1] - 1]
+    // the pairs within each level, by reporting point: the partners of binned point a are
+    // own_partner[own_first[a] .. own_first[a + 1] - 1]
     mutable std::vector<int> own_found, own_first, own_partner;
 
     void bin(int npoints, int nsearch, const double *x, const double *r, double margin);
     long long own_pairs(const Level &g) const;
+    long long all_own_pairs() const;
+    template <typename Visit> long long visit_searcher(int a, int big, Visit &visit) const;
     template <bool half, typename Hits>
     long long scan(int a, const Level &g, double reach, Hits hits) const;
 
@@ -172,40 +178,54 @@ namespace BondgranCells {
     }
   };
 
-  template <typename Visit> long long PairSearch::for_each_pair(Visit visit) const
+  // the pairs of binned point a of level big: its own level's, then those with each smaller
+  // level, less its partners
+  template <typename Visit>
+  long long PairSearch::visit_searcher(int a, int big, Visit &visit) const
   {
     long long tested = 0;
-    const int nlevel = (int) level.size();
-    for (int big = 0; big < nlevel; big++) {
-      const Level &g = level[big];
-      tested += own_pairs(g);
-      for (int a = g.first_point; a < g.end_point; a++) {
-        if (index[a] >= nsearch) continue;
-        const double px = x[a], py = y[a], pz = z[a];
-        auto emit = [&](int b) {
-          const double dx = px - x[b], dy = py - y[b], dz = pz - z[b];
-          visit(index[a], index[b], dx * dx + dy * dy + dz * dz, key[b]);
-        };
-        for (int m = own_first[a - g.first_point]; m < own_first[a - g.first_point + 1]; m++)
-          emit(own_partner[m]);
-        // the smaller levels: a reports all its pairs there, less its partners
-        for (int l = big - 1; l >= 0; l--) {
-          const Level &small = level[l];
-          if (small.end_point == small.first_point) continue;
-          // a sphere of level l that touches is at most R_l big
-          const double reach = (r[a] + small.rmax + margin) * (1.0 + 1e-12) + slack;
-          const bool has_list = index[a] < listed;
-          tested += scan<false>(a, small, reach, [&](int *hit, int nhit) {
-            // the partners dropped without a branch each, then the rest visited
-            int nkeep = 0;
-            for (int k = 0; k < nhit; k++) {
-              hit[nkeep] = hit[k];
-              nkeep += !(listed > 0 && (has_list ? partner(a, hit[k]) : partner(hit[k], a)));
-            }
-            for (int k = 0; k < nkeep; k++) emit(hit[k]);
-          });
+    const double px = x[a], py = y[a], pz = z[a];
+    auto emit = [&](int b) {
+      const double dx = px - x[b], dy = py - y[b], dz = pz - z[b];
+      visit(index[a], index[b], dx * dx + dy * dy + dz * dz, key[b]);
+    };
+    for (int m = own_first[a]; m < own_first[a + 1]; m++) emit(own_partner[m]);
+    for (int l = big - 1; l >= 0; l--) {
+      const Level &small = level[l];
+      if (small.end_point == small.first_point) continue;
+      // a sphere of level l that touches is at most R_l big
+      const double reach = (r[a] + small.rmax + margin) * (1.0 + 1e-12) + slack;
+      const bool has_list = index[a] < listed;
+      tested += scan<false>(a, small, reach, [&](int *hit, int nhit) {
+        // the partners dropped without a branch each, then the rest visited
+        int nkeep = 0;
+        for (int k = 0; k < nhit; k++) {
+          hit[nkeep] = hit[k];
+          nkeep += !(listed > 0 && (has_list ? partner(a, hit[k]) : partner(hit[k], a)));
         }
-      }
+        for (int k = 0; k < nkeep; k++) emit(hit[k]);
+      });
+    }
+    return tested;
+  }
+
+  template <typename Visit> long long PairSearch::for_each_pair(Visit visit) const
+  {
+    long long tested = all_own_pairs();
+    for (int big = 0; big < (int) level.size(); big++)
+      for (int a = level[big].first_point; a < level[big].end_point; a++)
+        if (index[a] < nsearch) tested += visit_searcher(a, big, visit);
+    return tested;
+  }
+
+  template <typename Visit> long long PairSearch::for_each_pair_by_index(Visit visit) const
+  {
+    long long tested = all_own_pairs();
+    for (int i = 0; i < nsearch; i++) {
+      const int a = slot[i];
+      int big = 0;
+      while (a >= level[big].end_point) big++;
+      tested += visit_searcher(a, big, visit);
     }
     return tested;
   }

@@ -78,43 +78,42 @@ void PairBondgranContact::compute(int eflag, int vflag)
   int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const int nall = (int) begin.size();
+  const int *pair = contacts.data();
+  const int npairs = (int) contacts.size() / 2;
 
   double evdwl = 0.0;
-  for (int i = 0; i < nall; i++) {
-    for (int m = begin[i]; m < end[i]; m++) {
-      const int j = partner[m];
-      const double delx = x[i][0] - x[j][0];
-      const double dely = x[i][1] - x[j][1];
-      const double delz = x[i][2] - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radsum = radius[i] + radius[j];
-      if (rsq >= radsum * radsum) continue;    // no overlap, no force: never attractive
+  for (int n = 0; n < npairs; n++) {
+    const int i = pair[2 * n], j = pair[2 * n + 1];
+    const double delx = x[i][0] - x[j][0];
+    const double dely = x[i][1] - x[j][1];
+    const double delz = x[i][2] - x[j][2];
+    const double rsq = delx * delx + dely * dely + delz * delz;
+    const double radsum = radius[i] + radius[j];
+    if (rsq >= radsum * radsum) continue;    // no overlap, no force: never attractive
 
-      const double r = sqrt(rsq);
-      if (r == 0.0)
-        error->one(FLERR,
-                   "pair bondgran/contact: atoms {} {} have coincident centres at step {}",
-                   MIN(atom->tag[i], atom->tag[j]), MAX(atom->tag[i], atom->tag[j]),
-                   update->ntimestep);
-      const double ka = BondgranLaw::stiffness(kc[type[i]][type[j]], radius[i], radius[j]);
-      double fpair;
-      const double e = contact_law(ka, radsum, r, fpair);
+    const double r = sqrt(rsq);
+    if (r == 0.0)
+      error->one(FLERR,
+                 "pair bondgran/contact: atoms {} {} have coincident centres at step {}",
+                 MIN(atom->tag[i], atom->tag[j]), MAX(atom->tag[i], atom->tag[j]),
+                 update->ntimestep);
+    const double ka = BondgranLaw::stiffness(kc[type[i]][type[j]], radius[i], radius[j]);
+    double fpair;
+    const double e = contact_law(ka, radsum, r, fpair);
 
-      if (newton_pair || i < nlocal) {
-        f[i][0] += delx * fpair;
-        f[i][1] += dely * fpair;
-        f[i][2] += delz * fpair;
-      }
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= delx * fpair;
-        f[j][1] -= dely * fpair;
-        f[j][2] -= delz * fpair;
-      }
-      if (evflag) {
-        if (eflag) evdwl = e;
-        ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
-      }
+    if (newton_pair || i < nlocal) {
+      f[i][0] += delx * fpair;
+      f[i][1] += dely * fpair;
+      f[i][2] += delz * fpair;
+    }
+    if (newton_pair || j < nlocal) {
+      f[j][0] -= delx * fpair;
+      f[j][1] -= dely * fpair;
+      f[j][2] -= delz * fpair;
+    }
+    if (evflag) {
+      if (eflag) evdwl = e;
+      ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
     }
   }
   if (vflag_fdotr) virial_fdotr_compute();
@@ -140,25 +139,21 @@ void PairBondgranContact::build_contacts()
                  });
   else
     search.build(nall, nsearch, atom->x[0], atom->radius, atom->tag, neighbor->skin);
-  // Each searcher's pairs come one after the other, so they are kept as the search gives them,
-  // 4 bytes a contact, and the force loop reads atom i's run begin[i] .. end[i] - 1, in atom
-  // order, without a sort by i, which needed them twice (12 bytes a contact and more).
-  begin.assign(nall, 0);
-  end.assign(nall, 0);
-  partner.clear();    // keeps its capacity: the count changes little from build to build
-  int searcher = -1;
-  search.for_each_pair([&](int i, int j, double, long long) {
+  // The searchers are visited in atom order, so the pairs come sorted by their first atom, as
+  // the force loop walks them: kept as they come, (i, j), 8 bytes a contact, with no sort
+  // (which needed them twice). One flat loop over the pairs: a loop per atom over its few
+  // partners took 2.7x as long (10^5 spheres, bench.in, lists never rebuilt).
+  contacts.clear();    // keeps its capacity: the count changes little from build to build
+  search.for_each_pair_by_index([&](int i, int j, double, long long) {
     if (i < nlocal || j < nlocal) {    // not two ghosts (newton off)
-      if (i != searcher) begin[i] = (int) partner.size();
-      searcher = i;
-      if (partner.size() == partner.capacity())
-        BondgranCells::reserve_gently(partner, partner.size() + 1);
-      partner.push_back(j);
-      end[i] = (int) partner.size();
+      BondgranCells::reserve_gently(contacts, contacts.size() + 2);
+      contacts.push_back(i);
+      contacts.push_back(j);
     }
   });
   // a list that shrank by more than a quarter gives the memory back
-  if (partner.capacity() > partner.size() + partner.size() / 4 + 1024) partner.shrink_to_fit();
+  if (contacts.capacity() > contacts.size() + contacts.size() / 4 + 1024)
+    contacts.shrink_to_fit();
   built = 1;
 }
 
@@ -245,18 +240,16 @@ void PairBondgranContact::add_springs(BondgranRows &rows)
   double **x = atom->x;
   double *radius = atom->radius;
   const int nlocal = atom->nlocal;
-  const int nall = (int) begin.size();
-  for (int i = 0; i < nall; i++)
-    for (int m = begin[i]; m < end[i]; m++) {
-      const int j = partner[m];
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double radsum = radius[i] + radius[j];
-      if (dx * dx + dy * dy + dz * dz >= radsum * radsum) continue;
-      if (force->newton_pair || i < nlocal)
-        rows.add_pair(i, j, spring_constant(i, j), force->newton_pair || j < nlocal);
-      else
-        rows.add_pair(j, i, spring_constant(i, j), false);
-    }
+  for (size_t n = 0; n < contacts.size(); n += 2) {
+    const int i = contacts[n], j = contacts[n + 1];
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+    const double radsum = radius[i] + radius[j];
+    if (dx * dx + dy * dy + dz * dz >= radsum * radsum) continue;
+    if (force->newton_pair || i < nlocal)
+      rows.add_pair(i, j, spring_constant(i, j), force->newton_pair || j < nlocal);
+    else
+      rows.add_pair(j, i, spring_constant(i, j), false);
+  }
 }
 
 double PairBondgranContact::spring_constant(int i, int j) const
@@ -319,7 +312,7 @@ double PairBondgranContact::single(int i, int j, int itype, int jtype, double rs
 double PairBondgranContact::memory_usage()
 {
   return Pair::memory_usage() + search.memory_usage() +
-      (double) (begin.capacity() + end.capacity() + partner.capacity()) * sizeof(int);
+      (double) contacts.capacity() * sizeof(int);
 }
 
 /* interaction range of one sphere with an equal one, and of two spheres: for neighbor multi */

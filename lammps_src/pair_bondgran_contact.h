@@ -48,8 +48,7 @@ class PairBondgranContact : public Pair, public BondgranSprings {
   // bond, each pair once on this rank, found by a size-aware cell search whenever LAMMPS
   // builds its neighbour lists.
   BondgranCells::PairSearch search;
-  // the contacts of atom i are (i, partner[m]) for m in begin[i] .. end[i] - 1
-  std::vector<int> begin, end, partner;
+  std::vector<int> contacts;    // i j i j ..., sorted by i
   int built;                    // contacts belong to the current ghosts and positions
   int exclude_bonded;           // special 1-2 partners (bonds) get no contact force
 

@@ -18,7 +18,7 @@ DRIVER = r"""
 #include <vector>
 int main(int argc, char **argv) {
   int n, nsearch, nlisted; double margin;
-  if (argc != 4 || scanf("%d %d %d %lf", &n, &nsearch, &nlisted, &margin) != 4) return 1;
+  if (argc < 4 || scanf("%d %d %d %lf", &n, &nsearch, &nlisted, &margin) != 4) return 1;
   std::vector<double> x(3 * n), r(n); std::vector<long long> key(n);
   for (int i = 0; i < n; i++)
     if (scanf("%lf %lf %lf %lf %lld", &x[3*i], &x[3*i+1], &x[3*i+2], &r[i], &key[i]) != 5) return 1;
@@ -32,8 +32,10 @@ int main(int argc, char **argv) {
   search.build(n, nsearch, x.data(), r.data(), key.data(), margin, nlisted,
                [&](int i, const long long **keys) { *keys = lists[i].data();
                                                     return (int) lists[i].size(); });
-  search.for_each_pair([&](int i, int j, double rsq, long long kj) {
-    printf("%d %d %.17g %lld\n", i, j, rsq, kj); });
+  auto print = [&](int i, int j, double rsq, long long kj) {
+    printf("%d %d %.17g %lld\n", i, j, rsq, kj); };
+  if (argc == 5) search.for_each_pair_by_index(print);    // any fifth argument
+  else search.for_each_pair(print);
   printf("levels %d\n", search.levels());
 }
 """
@@ -85,11 +87,12 @@ def points(seed, newton):
     return x, r, key, nsearch, nlisted, margin, lists
 
 
-def run(driver, cells, x, r, key, nsearch, nlisted, margin, lists):
+def run(driver, cells, x, r, key, nsearch, nlisted, margin, lists, by_index=False):
     lines = [f"{len(r)} {nsearch} {nlisted} {margin!r}"]
     lines += [f"{p[0]!r} {p[1]!r} {p[2]!r} {ri!r} {k}" for p, ri, k in zip(x, r, key)]
     lines += [" ".join(map(str, [len(keys), *keys])) for keys in lists]
-    out = subprocess.run([str(driver), *map(str, cells)], input="\n".join(lines) + "\n",
+    args = [str(driver), *map(str, cells)] + (["by_index"] if by_index else [])
+    out = subprocess.run(args, input="\n".join(lines) + "\n",
                          capture_output=True, text=True, check=True).stdout.split("\n")
     rows = [line.split() for line in out if line and not line.startswith("levels")]
     levels = int(out[-2].split()[1])
@@ -145,3 +148,17 @@ def test_the_search_finds_exactly_the_pairs_of_a_brute_force_test(driver, seed, 
     for i, j, rsq, kj in found:
         d = x[i] - x[j]
         assert rsq == d[0] * d[0] + d[1] * d[1] + d[2] * d[2] and kj == key[j]
+
+
+@pytest.mark.parametrize("newton", [True, False])
+@pytest.mark.parametrize("cells", CELLS[:2])
+def test_by_index_gives_the_same_pairs_sorted_by_the_reporting_index(driver, newton, cells):
+    """for_each_pair_by_index (pair bondgran/contact's contact list, which the force loop walks
+    in that order) gives for_each_pair's pairs, each searcher's in the same order, with the
+    searchers in index order."""
+    case = points(3, newton)
+    binned, _ = run(driver, cells, *case)
+    by_index, _ = run(driver, cells, *case, by_index=True)
+    reporters = [i for i, _, _, _ in by_index]
+    assert reporters == sorted(reporters) and len(set(reporters)) > 100
+    assert by_index == sorted(binned, key=lambda pair: pair[0])     # a stable sort
