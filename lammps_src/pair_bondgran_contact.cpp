@@ -35,7 +35,7 @@ static inline double contact_law(double ka, double radsum, double r, double &fpa
 }
 
 PairBondgranContact::PairBondgranContact(LAMMPS *lmp) :
-    Pair(lmp), kc(nullptr), maxrad(nullptr), built(0), exclude_bonded(0)
+    Pair(lmp), kc(nullptr), maxrad(nullptr), last_atom(0), built(0), exclude_bonded(0)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -78,18 +78,15 @@ void PairBondgranContact::compute(int eflag, int vflag)
   int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const int *pair = contacts.data();
-  const int npairs = (int) contacts.size() / 2;
 
   double evdwl = 0.0;
-  for (int n = 0; n < npairs; n++) {
-    const int i = pair[2 * n], j = pair[2 * n + 1];
+  for_each_contact([&](int i, int j) {
     const double delx = x[i][0] - x[j][0];
     const double dely = x[i][1] - x[j][1];
     const double delz = x[i][2] - x[j][2];
     const double rsq = delx * delx + dely * dely + delz * delz;
     const double radsum = radius[i] + radius[j];
-    if (rsq >= radsum * radsum) continue;    // no overlap, no force: never attractive
+    if (rsq >= radsum * radsum) return;    // no overlap, no force: never attractive
 
     const double r = sqrt(rsq);
     if (r == 0.0)
@@ -115,7 +112,7 @@ void PairBondgranContact::compute(int eflag, int vflag)
       if (eflag) evdwl = e;
       ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
     }
-  }
+  });
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
@@ -140,21 +137,40 @@ void PairBondgranContact::build_contacts()
   else
     search.build(nall, nsearch, atom->x[0], atom->radius, atom->tag, neighbor->skin);
   // The searchers are visited in atom order, so the pairs come sorted by their first atom, as
-  // the force loop walks them: kept as they come, (i, j), 8 bytes a contact, with no sort
-  // (which needed them twice). One flat loop over the pairs: a loop per atom over its few
-  // partners took 2.7x as long (10^5 spheres, bench.in, lists never rebuilt).
-  contacts.clear();    // keeps its capacity: the count changes little from build to build
+  // the force loop walks them: kept as they come, with no sort (which needed them twice), the
+  // first atom as a 1-byte step (5 bytes a contact, against 8 for (i, j): at 10^6 spheres that
+  // took the crush over 1 kB a sphere). One flat loop over the pairs: a loop per atom over its
+  // few partners took 2.7x as long (10^5 spheres, bench.in, lists never rebuilt).
+  partner.clear();    // keeps its capacity: the count changes little from build to build
+  advance.clear();
+  run_start.clear();
+  run_atom.clear();
   search.for_each_pair_by_index([&](int i, int j, double, long long) {
-    if (i < nlocal || j < nlocal) {    // not two ghosts (newton off)
-      BondgranCells::reserve_gently(contacts, contacts.size() + 2);
-      contacts.push_back(i);
-      contacts.push_back(j);
-    }
+    if (i < nlocal || j < nlocal) add_contact(i, j);    // not two ghosts (newton off)
   });
   // a list that shrank by more than a quarter gives the memory back
-  if (contacts.capacity() > contacts.size() + contacts.size() / 4 + 1024)
-    contacts.shrink_to_fit();
+  if (partner.capacity() > partner.size() + partner.size() / 4 + 1024) {
+    partner.shrink_to_fit();
+    advance.shrink_to_fit();
+  }
   built = 1;
+}
+
+/* appends contact (i, j), i at least the i of the contact before */
+
+void PairBondgranContact::add_contact(int i, int j)
+{
+  BondgranCells::reserve_gently(partner, partner.size() + 1);
+  BondgranCells::reserve_gently(advance, advance.size() + 1);
+  int step = 0;
+  if (run_start.empty() || i - last_atom > 255) {
+    run_start.push_back((int) partner.size());
+    run_atom.push_back(i);
+  } else
+    step = i - last_atom;
+  partner.push_back(j);
+  advance.push_back((unsigned char) step);
+  last_atom = i;
 }
 
 /* pair_style bondgran/contact takes no settings */
@@ -240,16 +256,15 @@ void PairBondgranContact::add_springs(BondgranRows &rows)
   double **x = atom->x;
   double *radius = atom->radius;
   const int nlocal = atom->nlocal;
-  for (size_t n = 0; n < contacts.size(); n += 2) {
-    const int i = contacts[n], j = contacts[n + 1];
+  for_each_contact([&](int i, int j) {
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
     const double radsum = radius[i] + radius[j];
-    if (dx * dx + dy * dy + dz * dz >= radsum * radsum) continue;
+    if (dx * dx + dy * dy + dz * dz >= radsum * radsum) return;
     if (force->newton_pair || i < nlocal)
       rows.add_pair(i, j, spring_constant(i, j), force->newton_pair || j < nlocal);
     else
       rows.add_pair(j, i, spring_constant(i, j), false);
-  }
+  });
 }
 
 double PairBondgranContact::spring_constant(int i, int j) const
@@ -312,7 +327,8 @@ double PairBondgranContact::single(int i, int j, int itype, int jtype, double rs
 double PairBondgranContact::memory_usage()
 {
   return Pair::memory_usage() + search.memory_usage() +
-      (double) contacts.capacity() * sizeof(int);
+      (double) (partner.capacity() + run_start.capacity() + run_atom.capacity()) * sizeof(int) +
+      (double) advance.capacity();
 }
 
 /* interaction range of one sphere with an equal one, and of two spheres: for neighbor multi */

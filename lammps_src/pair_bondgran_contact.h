@@ -48,12 +48,34 @@ class PairBondgranContact : public Pair, public BondgranSprings {
   // bond, each pair once on this rank, found by a size-aware cell search whenever LAMMPS
   // builds its neighbour lists.
   BondgranCells::PairSearch search;
-  std::vector<int> contacts;    // i j i j ..., sorted by i
+  // Sorted by i, 5 bytes a contact: contact m is (i_m, partner[m]), i_m = i_(m-1) + advance[m],
+  // except where a run starts: run_start[k] is its first contact, run_atom[k] that contact's
+  // i. A new run starts where i steps by more than 255.
+  std::vector<int> partner;
+  std::vector<unsigned char> advance;
+  std::vector<int> run_start, run_atom;
+  int last_atom;    // i of the last contact added
   int built;                    // contacts belong to the current ghosts and positions
   int exclude_bonded;           // special 1-2 partners (bonds) get no contact force
 
   void allocate();
   void build_contacts();
+  void add_contact(int i, int j);
+  // visit(i, j) for each contact, in list order
+  template <typename Visit> void for_each_contact(Visit visit) const
+  {
+    const int *j_of = partner.data();
+    const unsigned char *step = advance.data();
+    const int nrun = (int) run_start.size(), n = (int) partner.size();
+    for (int k = 0; k < nrun; k++) {
+      int i = run_atom[k];
+      const int end = k + 1 < nrun ? run_start[k + 1] : n;
+      for (int m = run_start[k]; m < end; m++) {
+        i += step[m];
+        visit(i, j_of[m]);
+      }
+    }
+  }
 };
 
 }    // namespace LAMMPS_NS

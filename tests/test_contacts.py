@@ -54,3 +54,27 @@ def test_contact_forces_of_a_squeezed_pack_equal_the_brute_force_sum(newton):
     scale = np.abs(expected).max()
     np.testing.assert_allclose(f, expected, rtol=0, atol=1e-12 * scale)
     lmp.close()
+
+
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_contacts_after_long_runs_of_atoms_without_any(newton):
+    """The contact list stores each contact's first atom as a step of at most 255 from the
+    one before: overlapping pairs separated by runs of 254 to 600 isolated spheres (atom IDs
+    in creation order) get the forces of the brute-force sum."""
+    r = 1e-3
+    atoms, row = [], 0
+    for isolated in (0, 254, 255, 256, 600, 3):
+        for n in range(isolated):                    # 3.5 mm apart: no contact
+            atoms.append((-0.045 + 3.5e-3 * (n % 25), -0.045 + 3.5e-3 * (n // 25),
+                          -0.045 + 3.5e-3 * row, r))
+        row += 1
+        z = -0.045 + 3.5e-3 * row
+        atoms += [(0.0, 0.0, z, r), (1.9e-3, 0.0, z, r)]
+        row += 1
+    lmp = spheres.system(atoms, bond=False, newton=newton)
+    f = spheres.forces(lmp)
+    x, radii = np.array([a[:3] for a in atoms]), np.full(len(atoms), r)
+    expected, contacts = brute_force(x, radii, x, np.zeros((0, 2), dtype=int))
+    assert contacts == 6 and len(atoms) > 1300
+    np.testing.assert_allclose(f, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
+    lmp.close()
