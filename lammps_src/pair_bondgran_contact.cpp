@@ -35,7 +35,7 @@ static inline double contact_law(double ka, double radsum, double r, double &fpa
 }
 
 PairBondgranContact::PairBondgranContact(LAMMPS *lmp) :
-    Pair(lmp), kc(nullptr), maxrad(nullptr), last_atom(0), built(0), exclude_bonded(0)
+    Pair(lmp), kc(nullptr), maxrad(nullptr), built(0), exclude_bonded(0)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -138,15 +138,19 @@ void PairBondgranContact::build_contacts()
     search.build(nall, nsearch, atom->x[0], atom->radius, atom->tag, neighbor->skin);
   // The searchers are visited in atom order, so the pairs come sorted by their first atom, as
   // the force loop walks them: kept as they come, with no sort (which needed them twice), the
-  // first atom as a 1-byte step (5 bytes a contact, against 8 for (i, j): at 10^6 spheres that
-  // took the crush over 1 kB a sphere). One flat loop over the pairs: a loop per atom over its
+  // first atom as a 1-byte step (5 bytes a contact, against 8 for (i, j), which took the run
+  // of 10^6 spheres over 1 kB a sphere). One flat loop over the pairs: a loop per atom over its
   // few partners took 2.7x as long (10^5 spheres, bench.in, lists never rebuilt).
   partner.clear();    // keeps its capacity: the count changes little from build to build
   advance.clear();
   run_start.clear();
   run_atom.clear();
+  int last = -1;    // i of the contact before
   search.for_each_pair_by_index([&](int i, int j, double, long long) {
-    if (i < nlocal || j < nlocal) add_contact(i, j);    // not two ghosts (newton off)
+    if (i < nlocal || j < nlocal) {    // not two ghosts (newton off)
+      add_contact(i, j, last);
+      last = i;
+    }
   });
   // a list that shrank by more than a quarter gives the memory back
   if (partner.capacity() > partner.size() + partner.size() / 4 + 1024) {
@@ -156,21 +160,20 @@ void PairBondgranContact::build_contacts()
   built = 1;
 }
 
-/* appends contact (i, j), i at least the i of the contact before */
+/* appends contact (i, j); last: the i of the contact before (>= 0, at most i), or -1 */
 
-void PairBondgranContact::add_contact(int i, int j)
+void PairBondgranContact::add_contact(int i, int j, int last)
 {
   BondgranCells::reserve_gently(partner, partner.size() + 1);
   BondgranCells::reserve_gently(advance, advance.size() + 1);
   int step = 0;
-  if (run_start.empty() || i - last_atom > 255) {
+  if (last < 0 || i - last > 255) {
     run_start.push_back((int) partner.size());
     run_atom.push_back(i);
   } else
-    step = i - last_atom;
+    step = i - last;
   partner.push_back(j);
   advance.push_back((unsigned char) step);
-  last_atom = i;
 }
 
 /* pair_style bondgran/contact takes no settings */

@@ -54,13 +54,12 @@ class PairBondgranContact : public Pair, public BondgranSprings {
   std::vector<int> partner;
   std::vector<unsigned char> advance;
   std::vector<int> run_start, run_atom;
-  int last_atom;    // i of the last contact added
   int built;                    // contacts belong to the current ghosts and positions
   int exclude_bonded;           // special 1-2 partners (bonds) get no contact force
 
   void allocate();
   void build_contacts();
-  void add_contact(int i, int j);
+  void add_contact(int i, int j, int last);
   // visit(i, j) for each contact, in list order
   template <typename Visit> void for_each_contact(Visit visit) const
   {
