@@ -54,11 +54,18 @@ BondBondgran::~BondBondgran()
   }
 }
 
+double BondBondgran::rest_length(const BondgranUtil::Vec3 *ref, bool periodic, int i,
+                                 int j) const
+{
+  double d[3] = {ref[i].x - ref[j].x, ref[i].y - ref[j].y, ref[i].z - ref[j].z};
+  if (periodic) domain->minimum_image(d);
+  return sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+}
+
 double BondBondgran::rest_length(double **ref, int i, int j) const
 {
-  double d[3] = {ref[i][0] - ref[j][0], ref[i][1] - ref[j][1], ref[i][2] - ref[j][2]};
-  if (domain->xperiodic || domain->yperiodic || domain->zperiodic) domain->minimum_image(d);
-  return sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  return rest_length((const BondgranUtil::Vec3 *) ref[0],
+                     domain->xperiodic || domain->yperiodic || domain->zperiodic, i, j);
 }
 
 double BondBondgran::rest_length(int i, int j) const
@@ -71,16 +78,20 @@ double BondBondgran::rest_length(int i, int j) const
 
 void BondBondgran::refresh_springs(double **ref)
 {
-  int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
-  double *radius = atom->radius;
   springs.resize(nbondlist);
+  if (nbondlist == 0) return;    // the arrays may not exist yet
+  // rows of the contiguous arrays, and the periodicity once: the loop runs over every bond
+  const int(*bonds)[3] = (const int(*)[3]) neighbor->bondlist[0];
+  const double *radius = atom->radius;
+  const auto *reference = (const BondgranUtil::Vec3 *) ref[0];
+  const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
+  Spring *spring = springs.data();
   for (int n = 0; n < nbondlist; n++) {
-    const int btype = bondlist[n][2];
+    const int i1 = bonds[n][0], i2 = bonds[n][1], btype = bonds[n][2];
     if (btype <= 0) continue;
-    const int i1 = bondlist[n][0], i2 = bondlist[n][1];
-    springs[n].r0 = rest_length(ref, i1, i2);
-    springs[n].ka = BondgranLaw::stiffness(k[btype], radius[i1], radius[i2]);
+    spring[n].r0 = rest_length(reference, periodic, i1, i2);
+    spring[n].ka = BondgranLaw::stiffness(k[btype], radius[i1], radius[i2]);
   }
 }
 
