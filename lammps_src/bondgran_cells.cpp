@@ -140,9 +140,10 @@ void PairSearch::bin(int npoints, int nsearch_, const double *xin, const double 
 /* The pairs within level g, each found once: every point of the level (searcher or not: the
    larger sphere of a pair may come later in binned order) scans the points after it, half
    the search of scanning all and keeping the smaller ones. Each pair is kept for its larger
-   sphere if that is a searcher, less partners, and sorted by it, stably: its partners from the
-   scans of the points before it, in their order, then those of its own scan, in binned order,
-   so each sphere's partners come in binned order, as a full scan of its own would give them.
+   sphere if that is a searcher (pairs to leave out are dropped as they are visited), and
+   sorted by it, stably: its partners from the scans of the points before it, in their order,
+   then those of its own scan, in binned order, so each sphere's partners come in binned
+   order, as a full scan of its own would give them.
    They are appended to own_partner, and own_first of the level's points set; the levels are
    done in binned order, so own_first is one index over all binned points. */
 
@@ -160,12 +161,10 @@ long long PairSearch::own_pairs(const Level &g) const
         const int b = hit[k];
         const bool a_larger = larger(a, b);
         const int big = a_larger ? a : b, other = a_larger ? b : a;
-        const bool listed_pair =
-            listed > 0 && (index[big] < listed ? partner(big, other) : partner(other, big));
         // two points equal in all five are one sphere, no pair
         pair[2 * nkeep] = big;
         pair[2 * nkeep + 1] = other;
-        nkeep += (a_larger | larger(b, a)) & (index[big] < nsearch) & !listed_pair;
+        nkeep += (a_larger | larger(b, a)) & (index[big] < nsearch);
       }
       reserve_gently(own_found, own_found.size() + 2 * nkeep);
       own_found.insert(own_found.end(), pair, pair + 2 * nkeep);
@@ -200,6 +199,6 @@ template <typename T> static double bytes(const std::vector<T> &v)
 double PairSearch::memory_usage() const
 {
   return bytes(level) + bytes(x) + bytes(y) + bytes(z) + bytes(r) + bytes(index) + bytes(slot) +
-      bytes(key) + bytes(cell_start) + bytes(partner_start) + bytes(partner_key) +
+      bytes(key) + bytes(cell_start) +
       bytes(own_found) + bytes(own_first) + bytes(own_partner);
 }

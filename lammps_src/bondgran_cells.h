@@ -59,43 +59,10 @@ namespace BondgranCells {
     {
       bin(npoints, nsearch, x, r, margin);
       for (int s = 0; s < npoints; s++) this->key[s] = key[index[s]];
-      listed = 0;
-      partner_start.assign(1, 0);
-      partner_key.clear();
-    }
-
-    // build, and pairs to leave out (e.g. bonded spheres): points 0..nlisted-1 have lists,
-    // partners(i, &keys) returns the number of keys of point i's partners at keys. A pair is
-    // left out if the list of its reporting point holds the other's key or, when the reporting
-    // point has no list, the other's list holds its key. The lists are read in input order (a
-    // stream, where binned order missed the cache at every point) and stored in binned order,
-    // so the test reads one short contiguous list per searcher.
-    template <typename Key, typename Partners>
-    void build(int npoints, int nsearch, const double *x, const double *r, const Key *key,
-               double margin, int nlisted, Partners partners)
-    {
-      build(npoints, nsearch, x, r, key, margin);
-      listed = nlisted;
-      partner_start.assign(npoints + 1, 0);
-      const Key *keys = nullptr;
-      for (int i = 0; i < nlisted; i++) partner_start[slot[i] + 1] = partners(i, &keys);
-      for (int s = 0; s < npoints; s++) partner_start[s + 1] += partner_start[s];
-      partner_key.resize(partner_start[npoints]);
-      for (int i = 0; i < nlisted; i++) {
-        const int count = partners(i, &keys);
-        int *out = &partner_key[partner_start[slot[i]]];
-        for (int m = 0; m < count; m++) {
-          // 4 bytes a partner: 25 MB less for the 6 x 10^6 bonds of 10^6 spheres
-          if (keys[m] != (Key) (int) keys[m])
-            throw std::invalid_argument("PairSearch::build: partner keys must fit in an int");
-          out[m] = (int) keys[m];
-        }
-      }
     }
 
     // Calls visit(i, j, rsq, key_j) once for every pair within r_i + r_j + margin, tested as
-    // rsq < (r_i + r_j + margin)^2, not left out by the partner lists, whose larger sphere i is
-    // a searcher (i, j: indices given to
+    // rsq < (r_i + r_j + margin)^2, whose larger sphere i is a searcher (i, j: indices given to
     // build; rsq = dx*dx + dy*dy + dz*dz with dx = x_i - x_j; key_j: j's key, at hand here
     // where reading it by j would cost a cache miss). The pairs of one searcher are visited one
     // after the other, searcher by searcher in binned order. Returns the number of candidates
@@ -105,6 +72,15 @@ namespace BondgranCells {
     // for_each_pair with the searchers in the order of their indices: the pairs come sorted by
     // the reporting index, each searcher's in the same order as for_each_pair gives them
     template <typename Visit> long long for_each_pair_by_index(Visit visit) const;
+
+    // the same, less pairs to leave out (e.g. bonded spheres): points 0..nlisted-1 have lists,
+    // partners(i, count) returns a pointer to the count keys (integers) of point i's partners.
+    // A pair is left out if the list of its reporting point holds the other's key or, when the
+    // reporting point has no list, the other's list holds its key. Each searcher's list is read
+    // as it comes, in index order, a stream: the lists were copied into binned order at build
+    // before, a scatter that cost 15 % of a build at 10^5 spheres and 4 bytes a partner.
+    template <typename Visit, typename Partners>
+    long long for_each_pair_by_index(Visit visit, int nlisted, Partners partners) const;
 
     int levels() const { return (int) level.size(); }
 
@@ -133,18 +109,6 @@ namespace BondgranCells {
     std::vector<int> slot;               // binned position of each index given to build
     std::vector<long long> key;          // key of each binned point
     std::vector<int> cell_start;         // first binned point of each cell, all levels
-    int listed = 0;                      // points with partner lists: indices below this
-    std::vector<int> partner_start;      // by binned point: its first key in partner_key
-    std::vector<int> partner_key;        // keys of the partners, binned point by binned point
-
-    // whether binned point b's key is on binned point a's partner list
-    bool partner(int a, int b) const
-    {
-      bool found = false;
-      for (int m = partner_start[a]; m < partner_start[a + 1]; m++)
-        found |= partner_key[m] == key[b];
-      return found;
-    }
 
     // the pairs within each level, by reporting point: the partners of binned point a are
     // own_partner[own_first[a] .. own_first[a + 1] - 1]
@@ -153,7 +117,8 @@ namespace BondgranCells {
     void bin(int npoints, int nsearch, const double *x, const double *r, double margin);
     long long own_pairs(const Level &g) const;
     long long all_own_pairs() const;
-    template <typename Visit> long long visit_searcher(int a, int big, Visit &visit) const;
+    template <typename Visit, typename LeftOut>
+    long long visit_searcher(int a, int big, Visit &visit, LeftOut left_out) const;
     template <bool half, typename Hits>
     long long scan(int a, const Level &g, double reach, Hits hits) const;
 
@@ -179,9 +144,9 @@ namespace BondgranCells {
   };
 
   // the pairs of binned point a of level big: its own level's, then those with each smaller
-  // level, less its partners
-  template <typename Visit>
-  long long PairSearch::visit_searcher(int a, int big, Visit &visit) const
+  // level, less those of candidates b with left_out(b)
+  template <typename Visit, typename LeftOut>
+  long long PairSearch::visit_searcher(int a, int big, Visit &visit, LeftOut left_out) const
   {
     long long tested = 0;
     const double px = x[a], py = y[a], pz = z[a];
@@ -189,19 +154,25 @@ namespace BondgranCells {
       const double dx = px - x[b], dy = py - y[b], dz = pz - z[b];
       visit(index[a], index[b], dx * dx + dy * dy + dz * dz, key[b]);
     };
-    for (int m = own_first[a]; m < own_first[a + 1]; m++) emit(own_partner[m]);
+    // the left out dropped without a branch each (most pairs within reach are bonded), then the
+    // rest visited; a's own-level pairs are a's alone, so they are kept in place
+    int kept = own_first[a];
+    for (int m = own_first[a]; m < own_first[a + 1]; m++) {
+      const int b = own_partner[m];
+      own_partner[kept] = b;
+      kept += !left_out(b);
+    }
+    for (int m = own_first[a]; m < kept; m++) emit(own_partner[m]);
     for (int l = big - 1; l >= 0; l--) {
       const Level &small = level[l];
       if (small.end_point == small.first_point) continue;
       // a sphere of level l that touches is at most R_l big
       const double reach = (r[a] + small.rmax + margin) * (1.0 + 1e-12) + slack;
-      const bool has_list = index[a] < listed;
       tested += scan<false>(a, small, reach, [&](int *hit, int nhit) {
-        // the partners dropped without a branch each, then the rest visited
         int nkeep = 0;
         for (int k = 0; k < nhit; k++) {
           hit[nkeep] = hit[k];
-          nkeep += !(listed > 0 && (has_list ? partner(a, hit[k]) : partner(hit[k], a)));
+          nkeep += !left_out(hit[k]);
         }
         for (int k = 0; k < nkeep; k++) emit(hit[k]);
       });
@@ -214,18 +185,44 @@ namespace BondgranCells {
     long long tested = all_own_pairs();
     for (int big = 0; big < (int) level.size(); big++)
       for (int a = level[big].first_point; a < level[big].end_point; a++)
-        if (index[a] < nsearch) tested += visit_searcher(a, big, visit);
+        if (index[a] < nsearch) tested += visit_searcher(a, big, visit, [](int) { return false; });
     return tested;
   }
 
   template <typename Visit> long long PairSearch::for_each_pair_by_index(Visit visit) const
   {
+    return for_each_pair_by_index(visit, 0, [](int, int &count) {
+      count = 0;
+      return (const int *) nullptr;
+    });
+  }
+
+  template <typename Visit, typename Partners>
+  long long PairSearch::for_each_pair_by_index(Visit visit, int nlisted, Partners partners) const
+  {
     long long tested = all_own_pairs();
+    const long long *keys_of = key.data();
+    const int *index_of = index.data();
     for (int i = 0; i < nsearch; i++) {
       const int a = slot[i];
       int big = 0;
       while (a >= level[big].end_point) big++;
-      tested += visit_searcher(a, big, visit);
+      int count = 0;
+      decltype(partners(i, count)) keys = nullptr;
+      if (i < nlisted) keys = partners(i, count);
+      const long long key_a = keys_of[a];
+      // captured by value: the test runs for every pair within reach
+      tested += visit_searcher(a, big, visit, [=, &partners](int b) {
+        bool found = false;
+        if (keys) {
+          for (int m = 0; m < count; m++) found |= keys[m] == keys_of[b];
+        } else if (index_of[b] < nlisted) {    // a has no list: b's, if b has one
+          int theirs = 0;
+          const auto *their_keys = partners(index_of[b], theirs);
+          for (int m = 0; m < theirs; m++) found |= their_keys[m] == key_a;
+        }
+        return found;
+      });
     }
     return tested;
   }

@@ -127,15 +127,7 @@ void PairBondgranContact::build_contacts()
   int **nspecial = atom->nspecial;
   tagint **special = atom->special;
   const int nsearch = newton_pair ? nlocal : nall;
-  // the owned atoms' special 1-2 lists (their intact bonds) leave the bonded pairs out
-  if (exclude_bonded)
-    search.build(nall, nsearch, atom->x[0], atom->radius, atom->tag, neighbor->skin, nlocal,
-                 [&](int i, const tagint **keys) {
-                   *keys = special[i];
-                   return nspecial[i][0];
-                 });
-  else
-    search.build(nall, nsearch, atom->x[0], atom->radius, atom->tag, neighbor->skin);
+  search.build(nall, nsearch, atom->x[0], atom->radius, atom->tag, neighbor->skin);
   // The searchers are visited in atom order, so the pairs come sorted by their first atom, as
   // the force loop walks them: kept as they come, with no sort (which needed them twice), the
   // first atom as a 1-byte step (5 bytes a contact, against 8 for (i, j), which took the run
@@ -146,12 +138,20 @@ void PairBondgranContact::build_contacts()
   run_start.clear();
   run_atom.clear();
   int last = -1;    // i of the contact before
-  search.for_each_pair_by_index([&](int i, int j, double, long long) {
+  auto add = [&](int i, int j, double, long long) {
     if (i < nlocal || j < nlocal) {    // not two ghosts (newton off)
       add_contact(i, j, last);
       last = i;
     }
-  });
+  };
+  // the owned atoms' special 1-2 lists (their intact bonds) leave the bonded pairs out
+  if (exclude_bonded)
+    search.for_each_pair_by_index(add, nlocal, [&](int i, int &count) {
+      count = nspecial[i][0];
+      return (const tagint *) special[i];
+    });
+  else
+    search.for_each_pair_by_index(add);
   // a list that shrank by more than a quarter gives the memory back
   if (partner.capacity() > partner.size() + partner.size() / 4 + 1024) {
     partner.shrink_to_fit();

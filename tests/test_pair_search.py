@@ -15,6 +15,7 @@ DRIVER = r"""
 #include "bondgran_cells.h"
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 int main(int argc, char **argv) {
   int n, nsearch, nlisted; double margin;
@@ -29,12 +30,15 @@ int main(int argc, char **argv) {
     for (long long &k : lists[i]) if (scanf("%lld", &k) != 1) return 1;
   }
   LAMMPS_NS::BondgranCells::PairSearch search(atof(argv[1]), atof(argv[2]), atof(argv[3]));
-  search.build(n, nsearch, x.data(), r.data(), key.data(), margin, nlisted,
-               [&](int i, const long long **keys) { *keys = lists[i].data();
-                                                    return (int) lists[i].size(); });
+  search.build(n, nsearch, x.data(), r.data(), key.data(), margin);
   auto print = [&](int i, int j, double rsq, long long kj) {
     printf("%d %d %.17g %lld\n", i, j, rsq, kj); };
-  if (argc == 5) search.for_each_pair_by_index(print);    // any fifth argument
+  const std::string order = argc == 5 ? argv[4] : "binned";
+  if (order == "by_index") search.for_each_pair_by_index(print);
+  else if (order == "by_index_listed")
+    search.for_each_pair_by_index(print, nlisted, [&](int i, int &count) {
+      count = (int) lists[i].size();
+      return lists[i].data(); });
   else search.for_each_pair(print);
   printf("levels %d\n", search.levels());
 }
@@ -87,11 +91,11 @@ def points(seed, newton):
     return x, r, key, nsearch, nlisted, margin, lists
 
 
-def run(driver, cells, x, r, key, nsearch, nlisted, margin, lists, by_index=False):
+def run(driver, cells, x, r, key, nsearch, nlisted, margin, lists, order="binned"):
     lines = [f"{len(r)} {nsearch} {nlisted} {margin!r}"]
     lines += [f"{p[0]!r} {p[1]!r} {p[2]!r} {ri!r} {k}" for p, ri, k in zip(x, r, key)]
     lines += [" ".join(map(str, [len(keys), *keys])) for keys in lists]
-    args = [str(driver), *map(str, cells)] + (["by_index"] if by_index else [])
+    args = [str(driver), *map(str, cells), order]
     out = subprocess.run(args, input="\n".join(lines) + "\n",
                          capture_output=True, text=True, check=True).stdout.split("\n")
     rows = [line.split() for line in out if line and not line.startswith("levels")]
@@ -132,13 +136,20 @@ CELLS = [(1.5, 1.4, 0.25), (1.5, 0.3, 0.05), (2.5, 3.0, 1.0)]
 @pytest.mark.parametrize("seed", [1, 2])
 @pytest.mark.parametrize("newton", [True, False])
 @pytest.mark.parametrize("cells", CELLS)
-def test_the_search_finds_exactly_the_pairs_of_a_brute_force_test(driver, seed, newton, cells):
+@pytest.mark.parametrize("order", ["binned", "by_index_listed"])
+def test_the_search_finds_exactly_the_pairs_of_a_brute_force_test(driver, seed, newton, cells,
+                                                                  order):
+    """Every pair once, from its larger sphere; with the partner lists (by index, as pair
+    bondgran/contact uses them) less the pairs they leave out."""
     case = points(seed, newton)
-    x, key = case[0], case[2]
-    found, levels = run(driver, cells, *case)
+    x, key, lists = case[0], case[2], case[-1]
+    found, levels = run(driver, cells, *case, order=order)
     pairs = [(i, j) for i, j, _, _ in found]
-    want = expected(*case)
+    listed = order == "by_index_listed"
+    want = expected(*case[:4], case[4] if listed else 0, case[5], lists if listed else [])
     assert levels >= 2 and len(want) > 250
+    if listed:
+        assert len(expected(*case[:4], 0, case[5], [])) > len(want) + 50, "lists leave out few"
     assert len(pairs) == len(set(pairs)), "a pair visited twice"
     assert set(pairs) == want
     # the pairs of one searcher come one after the other; rsq and key_j as documented
@@ -155,10 +166,14 @@ def test_the_search_finds_exactly_the_pairs_of_a_brute_force_test(driver, seed, 
 def test_by_index_gives_the_same_pairs_sorted_by_the_reporting_index(driver, newton, cells):
     """for_each_pair_by_index (pair bondgran/contact's contact list, which the force loop walks
     in that order) gives for_each_pair's pairs, each searcher's in the same order, with the
-    searchers in index order."""
+    searchers in index order; the partner lists only leave pairs out, in that same order."""
     case = points(3, newton)
     binned, _ = run(driver, cells, *case)
-    by_index, _ = run(driver, cells, *case, by_index=True)
+    by_index, _ = run(driver, cells, *case, order="by_index")
     reporters = [i for i, _, _, _ in by_index]
     assert reporters == sorted(reporters) and len(set(reporters)) > 100
     assert by_index == sorted(binned, key=lambda pair: pair[0])     # a stable sort
+    listed, _ = run(driver, cells, *case, order="by_index_listed")
+    kept = expected(*case)
+    assert listed == [pair for pair in by_index if (pair[0], pair[1]) in kept]
+    assert len(listed) < len(by_index) - 50
