@@ -54,18 +54,25 @@ BondBondgran::~BondBondgran()
   }
 }
 
-double BondBondgran::rest_length(const BondgranUtil::Vec3 *ref, bool periodic, int i,
-                                 int j) const
+/* the distance of the reference positions of atoms i and j (periodic: whether any dimension is) */
+
+static inline double reference_distance(const BondgranUtil::Vec3 *ref, Domain *domain,
+                                        bool periodic, int i, int j)
 {
   double d[3] = {ref[i].x - ref[j].x, ref[i].y - ref[j].y, ref[i].z - ref[j].z};
   if (periodic) domain->minimum_image(d);
   return sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
 }
 
+static bool any_periodic(Domain *domain)
+{
+  return domain->xperiodic || domain->yperiodic || domain->zperiodic;
+}
+
 double BondBondgran::rest_length(double **ref, int i, int j) const
 {
-  return rest_length((const BondgranUtil::Vec3 *) ref[0],
-                     domain->xperiodic || domain->yperiodic || domain->zperiodic, i, j);
+  return reference_distance((const BondgranUtil::Vec3 *) ref[0], domain, any_periodic(domain), i,
+                            j);
 }
 
 double BondBondgran::rest_length(int i, int j) const
@@ -85,12 +92,12 @@ void BondBondgran::refresh_springs(double **ref)
   const int(*bonds)[3] = (const int(*)[3]) neighbor->bondlist[0];
   const double *radius = atom->radius;
   const auto *reference = (const BondgranUtil::Vec3 *) ref[0];
-  const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
+  const bool periodic = any_periodic(domain);
   Spring *spring = springs.data();
   for (int n = 0; n < nbondlist; n++) {
     const int i1 = bonds[n][0], i2 = bonds[n][1], btype = bonds[n][2];
     if (btype <= 0) continue;
-    spring[n].r0 = rest_length(reference, periodic, i1, i2);
+    spring[n].r0 = reference_distance(reference, domain, periodic, i1, i2);
     spring[n].ka = BondgranLaw::stiffness(k[btype], radius[i1], radius[i2]);
   }
 }

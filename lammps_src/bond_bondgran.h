@@ -12,7 +12,6 @@ BondStyle(bondgran,BondBondgran);
 
 #include "bond.h"
 #include "bondgran_springs.h"
-#include "bondgran_util.h"
 
 #include <vector>
 
@@ -60,7 +59,6 @@ class BondBondgran : public Bond, public BondgranSprings {
   void refresh_springs(double **ref);
   template <int EVFLAG, int NEWTON_BOND, int STRAIN> void eval();
   double rest_length(double **ref, int i, int j) const;
-  double rest_length(const BondgranUtil::Vec3 *ref, bool periodic, int i, int j) const;
   double tension_limit(int type, double r0) const;
   double compression_limit(int type, double r0) const;
   void validate(double **ref);
