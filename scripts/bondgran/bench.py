@@ -117,8 +117,9 @@ NEIGHBOUR_SETTINGS = {STANDARD: ("bin", 10), "multi, rebuild every 10 steps": ("
 def style_comparison(data, repeats, say, steps=1000):
     """bondgran vs built-in styles on the same pack, each neighbour setting shared by both, on
     1 rank, and on 2 ranks with the standard setting (bin, every 10 steps). Returns the
-    summaries, the paired ratios bondgran/built-in, the 2-rank speed-ups and the contact
-    detection cost (loop time rebuilding every 10 steps less never)."""
+    summaries, the paired ratios bondgran/built-in, the 2-rank speed-ups, the contact
+    detection cost (loop time rebuilding every 10 steps less never) and the pair-list builds
+    alone (list_build)."""
     settings = [(label, ns, every, 1) for label, (ns, every) in NEIGHBOUR_SETTINGS.items()]
     settings.append((STANDARD + ", 2 ranks", "bin", 10, 2))
     configs = []
@@ -139,7 +140,31 @@ def style_comparison(data, repeats, say, steps=1000):
         never = table[f"{styles}/{NEVER}"]["loop_s"]
         detection[styles] = {"seconds": rebuilt - never, "share": (rebuilt - never) / rebuilt}
     detection["cheaper"] = detection["builtin"]["seconds"] / detection["bondgran"]["seconds"]
-    return {"runs": table, "ratio": ratios, "speedup_2_ranks": speedup, "detection": detection}
+    return {"runs": table, "ratio": ratios, "speedup_2_ranks": speedup, "detection": detection,
+            "list_build": list_builds(runs, steps)}
+
+
+def list_builds(runs, steps):
+    """The pair-list builds alone, repeat by repeat (the configurations ran one after the other):
+    ours is the contact list pair bondgran/contact builds in "Pair" (rebuilding every 10 steps
+    less never); LAMMPS's size-binned build is the built-ins' "Neigh" less ours, which holds
+    the same bond list (the same bonds) and LAMMPS's reneighbouring bookkeeping, and no pair
+    list. Seconds a build, medians; ratio LAMMPS / ours, min / median; ours as a share of our
+    step (the standard setting's loop time)."""
+    builds = steps // NEIGHBOUR_SETTINGS[STANDARD][1]
+    section = lambda name, key: [r["sections"].get(key, 0.0) for r in runs[name]]
+    ours = [a - b for a, b in zip(section(f"bondgran/{STANDARD}", "Pair"),
+                                  section(f"bondgran/{NEVER}", "Pair"))]
+    lammps = [a - b for a, b in zip(section(f"builtin/{STANDARD}", "Neigh"),
+                                    section(f"bondgran/{STANDARD}", "Neigh"))]
+    ratios = [b / a for a, b in zip(ours, lammps)]
+    loops = [r["loop_s"] for r in runs[f"bondgran/{STANDARD}"]]
+    return {"builds": builds, "bondgran_s": statistics.median(ours) / builds,
+            "lammps_s": statistics.median(lammps) / builds,
+            "cheaper": {"min": min(ratios), "median": statistics.median(ratios), "all": ratios},
+            "share": statistics.median(a / b for a, b in zip(ours, loops)),
+            "neigh_share": statistics.median(
+                a / b for a, b in zip(section(f"bondgran/{STANDARD}", "Neigh"), loops))}
 
 
 def size_scaling(datas, repeats, say, steps, neigh_style="bin"):
@@ -291,7 +316,17 @@ def markdown(result):
                       f"medians): bondgran {det['bondgran']['seconds']:.3f} s = "
                       f"{100 * det['bondgran']['share']:.0f} % of its step, built-in "
                       f"{det['builtin']['seconds']:.3f} s = {100 * det['builtin']['share']:.0f}"
-                      f" %; {det['cheaper']:.1f}x cheaper.", ""]
+                      f" %; {det['cheaper']:.1f}x cheaper."]
+        if "list_build" in part:
+            lb = part["list_build"]
+            lines += ["The pair-list builds alone (repeat by repeat; medians): bondgran's "
+                      f"contact list {1e3 * lb['bondgran_s']:.1f} ms a build (in \"Pair\"; "
+                      f"{100 * lb['share']:.0f} % of its step), LAMMPS's size-binned build "
+                      f"{1e3 * lb['lammps_s']:.1f} ms (the built-ins' \"Neigh\" less "
+                      "bondgran's, which holds the same bond list and no pair list), "
+                      f"{_min_median(lb['cheaper'], 1)}x cheaper (min / median); bondgran's "
+                      f"\"Neigh\" is {100 * lb['neigh_share']:.0f} % of its step."]
+        lines.append("")
     if "sizes" in result:
         sz = result["sizes"]
         lines += ["Sizes x ranks, bondgran styles, lists rebuilt every 10 steps (ns per "
