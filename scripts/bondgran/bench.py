@@ -167,6 +167,20 @@ def list_builds(runs, steps):
                 a / b for a, b in zip(section(f"bondgran/{STANDARD}", "Neigh"), loops))}
 
 
+def list_build_scaling(datas, repeats, say, steps):
+    """The pair-list builds alone (list_builds) at each size, 1 rank: the three configurations
+    they need, interleaved."""
+    result = {}
+    for label, data in datas.items():
+        configs = [(f"{styles}/{name}", INPUTS / "bench.in",
+                    {"data": data, "styles": styles, "neigh_style": NEIGHBOUR_SETTINGS[name][0],
+                     "rebuild_every": NEIGHBOUR_SETTINGS[name][1], "steps": steps[label]}, 1)
+                   for styles, name in (("bondgran", STANDARD), ("builtin", STANDARD),
+                                        ("bondgran", NEVER))]
+        result[label] = list_builds(interleaved(configs, repeats, say), steps[label])
+    return result
+
+
 def size_scaling(datas, repeats, say, steps, neigh_style="bin"):
     """Our styles at each size on 1 and 2 ranks: ns/atom-step, speed-up, peak memory."""
     configs = []
@@ -327,6 +341,21 @@ def markdown(result):
                       f"{_min_median(lb['cheaper'], 1)}x cheaper (min / median); bondgran's "
                       f"\"Neigh\" is {100 * lb['neigh_share']:.0f} % of its step."]
         lines.append("")
+    if "builds" in result:
+        lines += ["The pair-list builds alone, 1 rank, lists rebuilt every 10 steps (repeat by "
+                  "repeat; bondgran's contact list in \"Pair\", rebuilding every 10 steps "
+                  "less never; LAMMPS's size-binned build, the built-ins' \"Neigh\" less "
+                  "bondgran's, which holds the same bond list and no pair list; ms a build, "
+                  f"medians of {result['builds_repeats']}):", "",
+                  "| spheres | builds | bondgran | LAMMPS | cheaper, min / median | "
+                  "bondgran's list, share of its step | bondgran's \"Neigh\", share |",
+                  "|---|---|---|---|---|---|---|"]
+        for label, lb in result["builds"].items():
+            lines.append(f"| {result['builds_atoms'][label]} | {lb['builds']} | "
+                         f"{1e3 * lb['bondgran_s']:.2f} | {1e3 * lb['lammps_s']:.2f} | "
+                         f"{_min_median(lb['cheaper'], 1)} | {100 * lb['share']:.0f} % | "
+                         f"{100 * lb['neigh_share']:.0f} % |")
+        lines.append("")
     if "sizes" in result:
         sz = result["sizes"]
         lines += ["Sizes x ranks, bondgran styles, lists rebuilt every 10 steps (ns per "
@@ -372,7 +401,7 @@ def markdown(result):
     return "\n".join(lines) + "\n"
 
 
-PARTS = ("styles", "sizes", "endtoend", "outputs")
+PARTS = ("styles", "builds", "sizes", "endtoend", "outputs")
 
 
 def register(commands):
@@ -390,8 +419,10 @@ def register(commands):
                        help="runs per configuration (default 6)")
     bench.add_argument("--parts", nargs="+", default=["styles", "sizes", "outputs"],
                        choices=PARTS, help="what to measure (default: styles sizes outputs; "
-                                           "endtoend: ~15 min per repeat of a 10^6-sphere "
-                                           "size, 1 and 2 ranks)")
+                                           "builds: the pair-list builds alone, ours against "
+                                           "LAMMPS's, at every size, ~8 min with 10^6 "
+                                           "spheres; endtoend: ~15 min per repeat of a "
+                                           "10^6-sphere size, 1 and 2 ranks)")
     bench.add_argument("--copies", nargs="+", default=["5x3x2", "10x10x3"], metavar="NXxNYxNZ",
                        help="replications of the reference pack for the large sizes "
                             "(default 5x3x2 = 100k and 10x10x3 = 1M spheres)")
@@ -426,6 +457,10 @@ def cmd_bench(args):
             result[f"styles_{label}"] = dict(
                 style_comparison(datas[label], args.repeats, say,
                                  steps=steps_for(natoms[label])), repeats=args.repeats)
+    if "builds" in args.parts:
+        result["builds"] = list_build_scaling(
+            datas, args.repeats, say, {label: steps_for(n) for label, n in natoms.items()})
+        result["builds_atoms"], result["builds_repeats"] = natoms, args.repeats
     if "sizes" in args.parts:
         steps = {label: steps_for(n) for label, n in natoms.items()}
         table, speedup = size_scaling(datas, args.repeats, say, steps)
