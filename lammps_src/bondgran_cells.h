@@ -207,14 +207,15 @@ namespace BondgranCells {
       const int a = slot[i];
       int big = 0;
       while (a >= level[big].end_point) big++;
+      const bool has_list = i < nlisted;
       int count = 0;
       decltype(partners(i, count)) keys = nullptr;
-      if (i < nlisted) keys = partners(i, count);
+      if (has_list) keys = partners(i, count);
       const long long key_a = keys_of[a];
       // captured by value: the test runs for every pair within reach
       tested += visit_searcher(a, big, visit, [=, &partners](int b) {
         bool found = false;
-        if (keys) {
+        if (has_list) {
           for (int m = 0; m < count; m++) found |= keys[m] == keys_of[b];
         } else if (index_of[b] < nlisted) {    // a has no list: b's, if b has one
           int theirs = 0;

@@ -59,10 +59,10 @@ def driver(tmp_path_factory):
 def points(seed, newton):
     """600 spheres of radii 1-5 mm (n(r) ~ r^-3) in a 4 cm box with periodic images of those
     near the x faces (same key, shifted by the box), one sphere given twice, a pair at the
-    cut-off; bond lists of nearby pairs. As pair bondgran/contact calls it: with newton on,
-    the last fifth and the images are ghosts that do not search, and some ghosts have lists;
-    with newton off every point searches and only the first 480 have lists, so a ghost that
-    reports a pair is tested by the other's list."""
+    cut-off; bond lists of nearby pairs, one of them not the same both ways. As pair
+    bondgran/contact calls it: with newton on, the last fifth and the images are ghosts that do
+    not search, and some ghosts have lists; with newton off every point searches and only the
+    first 480 have lists, so a ghost that reports a pair is tested by the other's list."""
     rng = np.random.default_rng(seed)
     n, side, margin = 600, 0.04, 5e-4
     u = rng.random(n)
@@ -88,6 +88,13 @@ def points(seed, newton):
                 bonded.add((key[i], key[j]))
                 bonded.add((key[j], key[i]))
     lists = [[kj for (ki, kj) in sorted(bonded) if ki == key[i]] for i in range(nlisted)]
+    # a listed sphere with an empty list, on the list of a smaller one it touches: its own
+    # (empty) list decides, so the pair stays
+    i, j = next((i, j) for i in range(nlisted) for j in np.nonzero(gap[i, :nlisted] < 3e-4)[0]
+                if r[i] > r[j] and key[i] != key[j])
+    lists[i] = []
+    if key[i] not in lists[j]:
+        lists[j].append(key[i])
     return x, r, key, nsearch, nlisted, margin, lists
 
 
