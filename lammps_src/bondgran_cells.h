@@ -73,12 +73,13 @@ namespace BondgranCells {
     // the reporting index, each searcher's in the same order as for_each_pair gives them
     template <typename Visit> long long for_each_pair_by_index(Visit visit) const;
 
-    // the same, less pairs to leave out (e.g. bonded spheres): points 0..nlisted-1 have lists,
-    // partners(i, count) returns a pointer to the count keys (integers) of point i's partners.
-    // A pair is left out if the list of its reporting point holds the other's key or, when the
-    // reporting point has no list, the other's list holds its key. Each searcher's list is read
-    // as it comes, in index order, a stream: the lists were copied into binned order at build
-    // before, a scatter that cost 15 % of a build at 10^5 spheres and 4 bytes a partner.
+    // the same, less pairs to leave out (e.g. bonded spheres): points 0..nlisted-1 have lists
+    // (an empty one too), partners(i, count) sets count and returns a pointer to the count keys
+    // (integers) of point i's partners. A pair is left out if the list of its reporting point
+    // holds the other's key or, when the reporting point has no list, the other's list holds
+    // its key. partners is called once for each searcher with a list, as the searchers come in
+    // index order (a stream; a copy into binned order was a scatter), and once for each
+    // candidate of a searcher without one: it must be cheap and give the same list each time.
     template <typename Visit, typename Partners>
     long long for_each_pair_by_index(Visit visit, int nlisted, Partners partners) const;
 

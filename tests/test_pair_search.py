@@ -34,11 +34,13 @@ int main(int argc, char **argv) {
   auto print = [&](int i, int j, double rsq, long long kj) {
     printf("%d %d %.17g %lld\n", i, j, rsq, kj); };
   const std::string order = argc == 5 ? argv[4] : "binned";
-  if (order == "by_index") search.for_each_pair_by_index(print);
-  else if (order == "by_index_listed")
-    search.for_each_pair_by_index(print, nlisted, [&](int i, int &count) {
-      count = (int) lists[i].size();
-      return lists[i].data(); });
+  auto partners = [&](int i, int &count) {
+    count = (int) lists[i].size();
+    return lists[i].data(); };
+  if (order == "twice")    // a listed traversal first, then the plain one on the same search
+    search.for_each_pair_by_index([](int, int, double, long long) {}, nlisted, partners);
+  if (order == "by_index" || order == "twice") search.for_each_pair_by_index(print);
+  else if (order == "by_index_listed") search.for_each_pair_by_index(print, nlisted, partners);
   else search.for_each_pair(print);
   printf("levels %d\n", search.levels());
 }
@@ -90,8 +92,8 @@ def points(seed, newton):
     lists = [[kj for (ki, kj) in sorted(bonded) if ki == key[i]] for i in range(nlisted)]
     # a listed sphere with an empty list, on the list of a smaller one it touches: its own
     # (empty) list decides, so the pair stays
-    i, j = next((i, j) for i in range(nlisted) for j in np.nonzero(gap[i, :nlisted] < 3e-4)[0]
-                if r[i] > r[j] and key[i] != key[j])
+    i, j = next((i, j) for i in range(min(nlisted, nsearch))
+                for j in np.nonzero(gap[i, :nlisted] < 3e-4)[0] if r[i] > r[j] and key[i] != key[j])
     lists[i] = []
     if key[i] not in lists[j]:
         lists[j].append(key[i])
@@ -184,3 +186,5 @@ def test_by_index_gives_the_same_pairs_sorted_by_the_reporting_index(driver, new
     kept = expected(*case)
     assert listed == [pair for pair in by_index if (pair[0], pair[1]) in kept]
     assert len(listed) < len(by_index) - 50
+    # a listed traversal leaves the search as it was: the next one finds every pair again
+    assert run(driver, cells, *case, order="twice")[0] == by_index
