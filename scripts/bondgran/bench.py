@@ -157,7 +157,8 @@ def list_builds(runs, steps):
                                   section(f"bondgran/{NEVER}", "Pair"))]
     lammps = [a - b for a, b in zip(section(f"builtin/{STANDARD}", "Neigh"),
                                     section(f"bondgran/{STANDARD}", "Neigh"))]
-    ratios = [b / a for a, b in zip(ours, lammps)]
+    # noise can leave no build time at all in a repeat: its ratio is then infinite
+    ratios = [b / a if a > 0 else math.inf for a, b in zip(ours, lammps)]
     loops = [r["loop_s"] for r in runs[f"bondgran/{STANDARD}"]]
     return {"builds": builds, "bondgran_s": statistics.median(ours) / builds,
             "lammps_s": statistics.median(lammps) / builds,
@@ -336,6 +337,7 @@ def markdown(result):
             lines += ["The pair-list builds alone (repeat by repeat; medians): bondgran's "
                       f"contact list {1e3 * lb['bondgran_s']:.1f} ms a build (in \"Pair\"; "
                       f"{100 * lb['share']:.0f} % of its step), LAMMPS's size-binned build "
+                      "(neighbor bin) "
                       f"{1e3 * lb['lammps_s']:.1f} ms (the built-ins' \"Neigh\" less "
                       "bondgran's, which holds the same bond list and no pair list), "
                       f"{_min_median(lb['cheaper'], 1)}x cheaper (min / median); bondgran's "
@@ -344,7 +346,8 @@ def markdown(result):
     if "builds" in result:
         lines += ["The pair-list builds alone, 1 rank, lists rebuilt every 10 steps (repeat by "
                   "repeat; bondgran's contact list in \"Pair\", rebuilding every 10 steps "
-                  "less never; LAMMPS's size-binned build, the built-ins' \"Neigh\" less "
+                  "less never; LAMMPS's size-binned build (neighbor bin), the built-ins' "
+                  "\"Neigh\" less "
                   "bondgran's, which holds the same bond list and no pair list; ms a build, "
                   f"medians of {result['builds_repeats']}):", "",
                   "| spheres | builds | bondgran | LAMMPS | cheaper, min / median | "
@@ -420,7 +423,7 @@ def register(commands):
     bench.add_argument("--parts", nargs="+", default=["styles", "sizes", "outputs"],
                        choices=PARTS, help="what to measure (default: styles sizes outputs; "
                                            "builds: the pair-list builds alone, ours against "
-                                           "LAMMPS's, at every size, ~8 min with 10^6 "
+                                           "LAMMPS's, at every size, ~10 min with 10^6 "
                                            "spheres; endtoend: ~15 min per repeat of a "
                                            "10^6-sphere size, 1 and 2 ranks)")
     bench.add_argument("--copies", nargs="+", default=["5x3x2", "10x10x3"], metavar="NXxNYxNZ",
