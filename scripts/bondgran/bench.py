@@ -114,6 +114,13 @@ NEIGHBOUR_SETTINGS = {STANDARD: ("bin", 10), "multi, rebuild every 10 steps": ("
                       NEVER: ("bin", 0)}
 
 
+def bench_config(name, data, styles, neigh_style, rebuild_every, steps, nprocs=1):
+    """One configuration of inputs/bench.in for interleaved()."""
+    return (name, INPUTS / "bench.in",
+            {"data": data, "styles": styles, "neigh_style": neigh_style,
+             "rebuild_every": rebuild_every, "steps": steps}, nprocs)
+
+
 def style_comparison(data, repeats, say, steps=1000):
     """bondgran vs built-in styles on the same pack, each neighbour setting shared by both, on
     1 rank, and on 2 ranks with the standard setting (bin, every 10 steps). Returns the
@@ -122,12 +129,8 @@ def style_comparison(data, repeats, say, steps=1000):
     alone (list_build)."""
     settings = [(label, ns, every, 1) for label, (ns, every) in NEIGHBOUR_SETTINGS.items()]
     settings.append((STANDARD + ", 2 ranks", "bin", 10, 2))
-    configs = []
-    for label, ns, every, nprocs in settings:
-        for styles in ("bondgran", "builtin"):
-            configs.append((f"{styles}/{label}", INPUTS / "bench.in",
-                            {"data": data, "styles": styles, "neigh_style": ns,
-                             "rebuild_every": every, "steps": steps}, nprocs))
+    configs = [bench_config(f"{styles}/{label}", data, styles, ns, every, steps, nprocs)
+               for label, ns, every, nprocs in settings for styles in ("bondgran", "builtin")]
     runs = interleaved(configs, repeats, say)
     table = {name: summary(r) for name, r in runs.items()}
     ratios = {label: paired_ratio(runs, f"bondgran/{label}", f"builtin/{label}")
@@ -173,9 +176,8 @@ def list_build_scaling(datas, repeats, say, steps):
     they need, interleaved."""
     result = {}
     for label, data in datas.items():
-        configs = [(f"{styles}/{name}", INPUTS / "bench.in",
-                    {"data": data, "styles": styles, "neigh_style": NEIGHBOUR_SETTINGS[name][0],
-                     "rebuild_every": NEIGHBOUR_SETTINGS[name][1], "steps": steps[label]}, 1)
+        configs = [bench_config(f"{styles}/{name}", data, styles, *NEIGHBOUR_SETTINGS[name],
+                                steps[label])
                    for styles, name in (("bondgran", STANDARD), ("builtin", STANDARD),
                                         ("bondgran", NEVER))]
         result[label] = list_builds(interleaved(configs, repeats, say), steps[label])
@@ -184,12 +186,8 @@ def list_build_scaling(datas, repeats, say, steps):
 
 def size_scaling(datas, repeats, say, steps, neigh_style="bin"):
     """Our styles at each size on 1 and 2 ranks: ns/atom-step, speed-up, peak memory."""
-    configs = []
-    for label, data in datas.items():
-        for n in (1, 2):
-            configs.append((f"{label}/np{n}", INPUTS / "bench.in",
-                            {"data": data, "styles": "bondgran", "neigh_style": neigh_style,
-                             "rebuild_every": 10, "steps": steps[label]}, n))
+    configs = [bench_config(f"{label}/np{n}", data, "bondgran", neigh_style, 10, steps[label], n)
+               for label, data in datas.items() for n in (1, 2)]
     runs = interleaved(configs, repeats, say)
     table = {name: summary(r) for name, r in runs.items()}
     speedup = {label: paired_ratio(runs, f"{label}/np1", f"{label}/np2") for label in datas}
@@ -300,6 +298,13 @@ def _min_median(value, digits=2):
     return f"{value['min']:.{digits}f} / {value['median']:.{digits}f}"
 
 
+# how the pair-list builds alone are measured, for the texts of both parts that report them
+LIST_BUILD_METHOD = ("repeat by repeat; bondgran's contact list in \"Pair\", rebuilding every "
+                     "10 steps less never; LAMMPS's size-binned build (neighbor bin), the "
+                     "built-ins' \"Neigh\" less bondgran's, which holds the same bond list and "
+                     "no pair list")
+
+
 def markdown(result):
     """The README tables of a bench result."""
     lines = []
@@ -334,22 +339,16 @@ def markdown(result):
                       f" %; {det['cheaper']:.1f}x cheaper."]
         if "list_build" in part:
             lb = part["list_build"]
-            lines += ["The pair-list builds alone (repeat by repeat; medians): bondgran's "
-                      f"contact list {1e3 * lb['bondgran_s']:.1f} ms a build (in \"Pair\"; "
-                      f"{100 * lb['share']:.0f} % of its step), LAMMPS's size-binned build "
-                      "(neighbor bin) "
-                      f"{1e3 * lb['lammps_s']:.1f} ms (the built-ins' \"Neigh\" less "
-                      "bondgran's, which holds the same bond list and no pair list), "
+            lines += [f"The pair-list builds alone ({LIST_BUILD_METHOD}; medians): bondgran "
+                      f"{1e3 * lb['bondgran_s']:.1f} ms a build ({100 * lb['share']:.0f} % of "
+                      f"its step), LAMMPS {1e3 * lb['lammps_s']:.1f} ms, "
                       f"{_min_median(lb['cheaper'], 1)}x cheaper (min / median); bondgran's "
                       f"\"Neigh\" is {100 * lb['neigh_share']:.0f} % of its step."]
         lines.append("")
     if "builds" in result:
-        lines += ["The pair-list builds alone, 1 rank, lists rebuilt every 10 steps (repeat by "
-                  "repeat; bondgran's contact list in \"Pair\", rebuilding every 10 steps "
-                  "less never; LAMMPS's size-binned build (neighbor bin), the built-ins' "
-                  "\"Neigh\" less "
-                  "bondgran's, which holds the same bond list and no pair list; ms a build, "
-                  f"medians of {result['builds_repeats']}):", "",
+        lines += ["The pair-list builds alone, 1 rank, lists rebuilt every 10 steps "
+                  f"({LIST_BUILD_METHOD}; ms a build, medians of {result['builds_repeats']}):",
+                  "",
                   "| spheres | builds | bondgran | LAMMPS | cheaper, min / median | "
                   "bondgran's list, share of its step | bondgran's \"Neigh\", share |",
                   "|---|---|---|---|---|---|---|"]
