@@ -2,7 +2,7 @@
 
 import pytest
 
-from bondgran.engine import REFERENCE_FIX, REFERENCE_SECTION, run_subprocess
+from bondgran.engine import REFERENCE_FIX, REFERENCE_SECTION, run_subprocess, run_subprocesses
 from lmpscripts import create, fails_with, preamble, run, styles, two_spheres
 
 
@@ -11,6 +11,21 @@ def test_the_base_script_runs(tmp_path):
     path = tmp_path / "in.ok"
     path.write_text(two_spheres() + styles() + create() + run())
     run_subprocess(path, cwd=tmp_path)
+
+
+def test_runs_started_at_once_each_report_and_a_failed_one_is_its_error(tmp_path):
+    """The benchmarks start independent runs together (bench --parts ranks): each gives its
+    own complete output, the same for the same script; one mistake is LAMMPS's error."""
+    path = tmp_path / "in.ok"
+    path.write_text(two_spheres() + styles() + create() + run() + "print \"x2 $(x[2])\"\n")
+    procs = run_subprocesses(path, copies=2, cwd=tmp_path, timeout=120)
+    assert len(procs) == 2
+    finals = [[line for line in p.stdout.splitlines() if line.startswith("x2 ")] for p in procs]
+    assert len(finals[0]) == 1 and finals[0] == finals[1], finals
+    bad = tmp_path / "in.bad"
+    bad.write_text(two_spheres() + styles(k=-5) + create() + run())
+    with pytest.raises(RuntimeError, match="stiffness k = -5 must be finite and > 0"):
+        run_subprocesses(bad, copies=2, cwd=tmp_path, timeout=120)
 
 
 @pytest.mark.parametrize("line, message", [

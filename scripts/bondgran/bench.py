@@ -15,7 +15,7 @@ import numpy as np
 
 from . import scene as scn, stages
 from .engine import (INPUTS, MAXRSS, REFERENCE_FIX, error_message, mpirun_prefix,
-                     peak_memory_mb, run_subprocess, subprocess_env)
+                     peak_memory_mb, run_subprocesses, subprocess_env)
 from .packio import data_atoms, write_data
 from .results import write_json
 
@@ -23,22 +23,30 @@ SECTIONS = ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")
 LOOP = re.compile(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 
 
-def measured_run(script, variables, nprocs=1, timeout=3600):
+def measured_run(script, variables, nprocs=1, at_once=1, timeout=3600):
     """Runs lmp_bondgran, each rank under /usr/bin/time; returns the loop time, LAMMPS's
-    section breakdown, peak RSS of each rank and the wall time of the whole process."""
+    section breakdown, peak RSS of each rank and the wall time of the whole process. With
+    at_once > 1, that many independent runs start together and the slowest is returned (as a
+    run on several ranks waits for its slowest rank), with every run's loop time."""
     start = time.perf_counter()
-    proc = run_subprocess(script, variables, nprocs, timeout=timeout, peak_memory=True)
+    procs = run_subprocesses(script, variables, at_once, nprocs, timeout=timeout,
+                             peak_memory=True)
     wall = time.perf_counter() - start
-    loops = LOOP.findall(proc.stdout)
-    loop, ranks, steps, atoms = loops[-1]
-    sections = {}
-    for line in proc.stdout.splitlines():
-        name = line.split("|")[0].strip()
-        if name in SECTIONS and line.count("|") >= 4:
-            sections[name] = float(line.split("|")[2])
-    return {"loop_s": float(loop), "ranks": int(ranks), "steps": int(steps),
-            "atoms": int(atoms), "sections": sections, "maxrss_mb": peak_memory_mb(proc),
-            "process_s": wall}
+    runs = []
+    for proc in procs:
+        loop, ranks, steps, atoms = LOOP.findall(proc.stdout)[-1]
+        sections = {}
+        for line in proc.stdout.splitlines():
+            name = line.split("|")[0].strip()
+            if name in SECTIONS and line.count("|") >= 4:
+                sections[name] = float(line.split("|")[2])
+        runs.append({"loop_s": float(loop), "ranks": int(ranks), "steps": int(steps),
+                     "atoms": int(atoms), "sections": sections,
+                     "maxrss_mb": peak_memory_mb(proc), "process_s": wall})
+    slowest = max(runs, key=lambda r: r["loop_s"])
+    if at_once > 1:
+        slowest["loop_s_each"] = [r["loop_s"] for r in runs]
+    return slowest
 
 
 def ns_per_atom_step(run):
@@ -74,12 +82,12 @@ def replicate_pack(runner, data, copies, density, out):
 
 
 def interleaved(configs, repeats, say):
-    """Runs each (name, script, variables, nprocs) `repeats` times, round robin; returns
-    {name: [run, ...]}."""
+    """Runs each (name, script, variables, nprocs, at_once) `repeats` times, round robin (see
+    measured_run); returns {name: [run, ...]}."""
     runs = {name: [] for name, *_ in configs}
     for rep in range(repeats):
-        for name, script, variables, nprocs in configs:
-            runs[name].append(measured_run(script, variables, nprocs))
+        for name, script, variables, nprocs, at_once in configs:
+            runs[name].append(measured_run(script, variables, nprocs, at_once))
             say(f"bench: {name} #{rep + 1}: {ns_per_atom_step(runs[name][-1]):.1f} ns/atom-step")
     return runs
 
@@ -114,11 +122,11 @@ NEIGHBOUR_SETTINGS = {STANDARD: ("bin", 10), "multi, rebuild every 10 steps": ("
                       NEVER: ("bin", 0)}
 
 
-def bench_config(name, data, styles, neigh_style, rebuild_every, steps, nprocs=1):
+def bench_config(name, data, styles, neigh_style, rebuild_every, steps, nprocs=1, at_once=1):
     """One configuration of inputs/bench.in for interleaved()."""
     return (name, INPUTS / "bench.in",
             {"data": data, "styles": styles, "neigh_style": neigh_style,
-             "rebuild_every": rebuild_every, "steps": steps}, nprocs)
+             "rebuild_every": rebuild_every, "steps": steps}, nprocs, at_once)
 
 
 def style_comparison(data, repeats, say, steps=1000):
@@ -192,6 +200,61 @@ def size_scaling(datas, repeats, say, steps, neigh_style="bin"):
     table = {name: summary(r) for name, r in runs.items()}
     speedup = {label: paired_ratio(runs, f"{label}/np1", f"{label}/np2") for label in datas}
     return table, speedup
+
+
+RANK_CONFIGS = ("1 rank", "2 ranks", "half, 1 rank", "two halves at once")
+
+
+def rank_scaling(full, half, repeats, say, steps):
+    """Where the 2-rank time goes, for each set of styles: the pack on 1 and on 2 ranks, and a pack
+    of half its size (the same spheres per copy, half the copies) alone on 1 rank and twice at
+    once, as two independent 1-rank runs (the slower of the two counts). 1 rank over the two
+    halves at once is what 2 ranks could reach on this machine with no decomposition cost
+    (the ceiling); 2 ranks over the two halves at once is that cost (ghosts, communication, and
+    the waits at each step for the other rank); the two halves at once over one alone is what
+    the cores cost each other (shared caches and memory, other load); 1 rank over the half
+    alone is how the work grows with the pack. Paired repeat by repeat; lists rebuilt every 10
+    steps."""
+    ns, every = NEIGHBOUR_SETTINGS[STANDARD]
+    setups = dict(zip(RANK_CONFIGS, ((full, 1, 1), (full, 2, 1), (half, 1, 1), (half, 1, 2))))
+    configs = [bench_config(f"{styles}/{name}", data, styles, ns, every, steps, nprocs, at_once)
+               for styles in ("bondgran", "builtin")
+               for name, (data, nprocs, at_once) in setups.items()]
+    runs = interleaved(configs, repeats, say)
+    result = {}
+    for styles in ("bondgran", "builtin"):
+        ratio = lambda a, b: paired_ratio(runs, f"{styles}/{a}", f"{styles}/{b}")
+        result[styles] = {
+            "runs": {name: summary(runs[f"{styles}/{name}"]) for name in RANK_CONFIGS},
+            "speedup": ratio("1 rank", "2 ranks"),
+            "ceiling": ratio("1 rank", "two halves at once"),
+            "decomposition": ratio("2 ranks", "two halves at once"),
+            "cores": ratio("two halves at once", "half, 1 rank"),
+            "halving": ratio("1 rank", "half, 1 rank")}
+    return result
+
+
+def copy_counts(spec):
+    """NXxNYxNZ as three counts of at least 1."""
+    try:
+        counts = [int(v) for v in spec.lower().split("x")]
+    except ValueError:
+        counts = []
+    if len(counts) != 3 or min(counts) < 1:
+        raise ValueError(f"--copies {spec}: give NXxNYxNZ, three whole numbers of at least 1 "
+                         "(e.g. 5x3x2)")
+    return counts
+
+
+def half_copies(spec):
+    """The replication of half as many copies (NXxNYxNZ with its last even count halved)."""
+    counts = copy_counts(spec)
+    even = [k for k, n in enumerate(counts) if n % 2 == 0]
+    if not even:
+        raise ValueError(f"the ranks part halves the copies {spec} of its pack; give "
+                         "--copies a replication with an even count first (e.g. 5x3x2)")
+    counts[even[-1]] //= 2
+    return "x".join(map(str, counts))
 
 
 def scaled_pack(params, n):
@@ -280,7 +343,7 @@ def output_costs(params, data, d0, geometry, out, repeats, say):
         folder.mkdir(parents=True, exist_ok=True)
         variables = stages.compress_variables(params, "crush", data, folder, d0, geometry)
         variables.update(switches)
-        configs.append((name, INPUTS / "compress.in", variables, 1))
+        configs.append((name, INPUTS / "compress.in", variables, 1, 1))
     runs = interleaved(configs, repeats, say)
     table = {name: summary(r) for name, r in runs.items()}
     return {name: {"loop_s": t["loop_s"], "loop_s_min": t["loop_s_min"],
@@ -374,6 +437,28 @@ def markdown(result):
                          f"{_min_median(sz['speedup_2_ranks'][label])} | "
                          f"{one['maxrss_mb_max']:.0f} | {two['maxrss_mb_max']:.0f} |")
         lines.append("")
+    if "ranks" in result:
+        rk = result["ranks"]
+        lines += [f"Where the 2-rank time goes, {rk['atoms']} spheres ({rk['copies']} copies; "
+                  f"{STANDARD}; loop time [s], min / median of {rk['repeats']}; ratios paired "
+                  "repeat by repeat, min / median). The half: half the copies, alone on 1 "
+                  "rank, and twice at once as two independent 1-rank runs (the slower counts):",
+                  "", "| styles | 1 rank | 2 ranks | half, 1 rank | two halves at once | "
+                  "2-rank speed-up | ceiling: 1 rank / two halves at once | decomposition: "
+                  "2 ranks / two halves at once | cores: two halves at once / one alone | "
+                  "halving: 1 rank / half | 2 ranks, Comm [s] |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for styles, row in rk.items():
+            if styles not in ("bondgran", "builtin"):
+                continue
+            loop = lambda name: (f"{row['runs'][name]['loop_s_min']:.3f} / "
+                                 f"{row['runs'][name]['loop_s']:.3f}")
+            lines.append(f"| {styles} | " + " | ".join(loop(n) for n in RANK_CONFIGS) + " | "
+                         + " | ".join(_min_median(row[k]) for k in
+                                      ("speedup", "ceiling", "decomposition", "cores",
+                                       "halving"))
+                         + f" | {row['runs']['2 ranks']['sections']['Comm']:.3f} |")
+        lines.append("")
     if "endtoend" in result:
         lines += ["End to end, `bondgran run --scenes crush` (pack, bond, crush scene of "
                   "1200 steps, analyses and figures; seconds, min / median; peak resident "
@@ -403,7 +488,7 @@ def markdown(result):
     return "\n".join(lines) + "\n"
 
 
-PARTS = ("styles", "builds", "sizes", "endtoend", "outputs")
+PARTS = ("styles", "builds", "sizes", "ranks", "endtoend", "outputs")
 
 
 def register(commands):
@@ -423,7 +508,10 @@ def register(commands):
                        choices=PARTS, help="what to measure (default: styles sizes outputs; "
                                            "builds: the pair-list builds alone, ours against "
                                            "LAMMPS's, at every size, ~10 min with 10^6 "
-                                           "spheres; endtoend: ~15 min per repeat of a "
+                                           "spheres; ranks: where the 2-rank time goes, "
+                                           "the first --copies pack on 1 and 2 ranks against "
+                                           "its half alone and twice at once, ~10 min; "
+                                           "endtoend: ~15 min per repeat of a "
                                            "10^6-sphere size, 1 and 2 ranks)")
     bench.add_argument("--copies", nargs="+", default=["5x3x2", "10x10x3"], metavar="NXxNYxNZ",
                        help="replications of the reference pack for the large sizes "
@@ -439,20 +527,26 @@ def register(commands):
 def cmd_bench(args):
     if args.repeats < 1 or args.endtoend_repeats < 1:
         raise ValueError("--repeats and --endtoend-repeats must be at least 1")
+    for spec in args.copies:
+        copy_counts(spec)
+    half_spec = half_copies(args.copies[0]) if "ranks" in args.parts else None
     runner, out, data, d0 = stages.start_report(args)
     say = runner.say
     previous = out / "bench.json"
     # parts not run now keep their last results
     result = json.loads(previous.read_text()) if previous.exists() else {}
     result["parameters"] = args.params
-    datas = {"3.3k": data}
-    for spec in args.copies:
-        nx, ny, nz = (int(v) for v in spec.lower().split("x"))
+
+    def copies_pack(spec):
         path = out / f"pack_{spec}.data"
         if not path.exists():
-            say(f"bench: writing {nx}x{ny}x{nz} copies of the reference pack")
-            replicate_pack(runner, data, (nx, ny, nz), args.params["pack"]["density"], path)
-        datas[spec] = path
+            say(f"bench: writing {spec} copies of the reference pack")
+            replicate_pack(runner, data, copy_counts(spec), args.params["pack"]["density"],
+                           path)
+        return path
+
+    datas = {"3.3k": data}
+    datas.update((spec, copies_pack(spec)) for spec in args.copies)
     natoms = {label: data_atoms(path) for label, path in datas.items()}
     if "styles" in args.parts:
         for label in list(datas)[:2]:
@@ -468,6 +562,12 @@ def cmd_bench(args):
         table, speedup = size_scaling(datas, args.repeats, say, steps)
         result["sizes"] = {"runs": table, "speedup_2_ranks": speedup, "atoms": natoms,
                            "repeats": args.repeats}
+    if "ranks" in args.parts:
+        spec = args.copies[0]
+        result["ranks"] = dict(
+            rank_scaling(datas[spec], copies_pack(half_spec), args.repeats, say,
+                         steps_for(natoms[spec])),
+            repeats=args.repeats, atoms=natoms[spec], copies=spec)
     if "endtoend" in args.parts:
         result.setdefault("endtoend", {}).update(
             end_to_end_table(args.params, args.endtoend_sizes, args.endtoend_repeats, out, say))

@@ -147,18 +147,40 @@ def run_subprocess(script, variables=None, nprocs=1, log=None, cwd=None, check=T
     LAMMPS's own error message. One rank runs without mpirun (an MPI singleton): the same
     program, but an error exit takes 0.3 s instead of mpirun's 2 s clean-up.
     """
+    return run_subprocesses(script, variables, 1, nprocs, log, cwd, check, timeout,
+                            peak_memory)[0]
+
+
+def run_subprocesses(script, variables=None, copies=1, nprocs=1, log=None, cwd=None,
+                     check=True, timeout=None, peak_memory=False):
+    """run_subprocess for `copies` independent runs of the same command started at once
+    (the benchmarks measure how much runs on the machine's cores slow each other); a list of
+    CompletedProcess, one per run."""
     _require_build()
     _check_declared(script, variables)
     cmd = mpirun_prefix(nprocs) if nprocs > 1 else []
     if peak_memory:
         cmd += ["/usr/bin/time", "-f", f"{MAXRSS} %M"]
     cmd += [str(LAUNCHER), "-in", str(script)] + lammps_args(variables, log)
-    proc = subprocess.run(cmd, cwd=cwd, env=subprocess_env(), capture_output=True, text=True,
-                          timeout=timeout)
-    if check and proc.returncode != 0:
-        raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}):\n"
-                           f"{error_message(proc.stdout + proc.stderr)}")
-    return proc
+    procs = [subprocess.Popen(cmd, cwd=cwd, env=subprocess_env(), stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True) for _ in range(copies)]
+    deadline = None if timeout is None else time.monotonic() + timeout
+    done = []
+    try:
+        for proc in procs:
+            left = None if deadline is None else max(0.0, deadline - time.monotonic())
+            out, err = proc.communicate(timeout=left)
+            done.append(subprocess.CompletedProcess(cmd, proc.returncode, out, err))
+    finally:    # a timeout, or an interrupt, leaves no run behind
+        for proc in procs:
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
+    for proc in done:
+        if check and proc.returncode != 0:
+            raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}):\n"
+                               f"{error_message(proc.stdout + proc.stderr)}")
+    return done
 
 
 def peak_memory_mb(proc):
