@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -212,12 +213,19 @@ namespace BondgranCells {
       int count = 0;
       decltype(partners(i, count)) keys = nullptr;
       if (has_list) keys = partners(i, count);
+      typedef typename std::remove_cv<typename std::remove_pointer<decltype(keys)>::type>::type
+          PartnerKey;
       const long long key_a = keys_of[a];
       // captured by value: the test runs for every pair within reach
       tested += visit_searcher(a, big, visit, [=, &partners](int b) {
-        bool found = false;
+        int found = 0;
         if (has_list) {
-          for (int m = 0; m < count; m++) found |= keys[m] == keys_of[b];
+          // in the lists' own type (LAMMPS's tagint: 32 bits), a loop the compiler vectorises;
+          // the lists of the large spheres, with up to 46 partners, take most of the tests. A
+          // key that type cannot hold is on no list.
+          const PartnerKey key_b = (PartnerKey) keys_of[b];
+          if ((long long) key_b == keys_of[b])
+            for (int m = 0; m < count; m++) found |= keys[m] == key_b;
         } else if (index_of[b] < nlisted) {    // a has no list: b's, if b has one
           int theirs = 0;
           const auto *their_keys = partners(index_of[b], theirs);

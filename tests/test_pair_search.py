@@ -37,10 +37,18 @@ int main(int argc, char **argv) {
   auto partners = [&](int i, int &count) {
     count = (int) lists[i].size();
     return lists[i].data(); };
+  // the lists as 32-bit integers (LAMMPS's tagint), the keys as given
+  std::vector<std::vector<int>> lists32(nlisted);
+  for (int i = 0; i < nlisted; i++) lists32[i].assign(lists[i].begin(), lists[i].end());
+  auto partners32 = [&](int i, int &count) {
+    count = (int) lists32[i].size();
+    return (const int *) lists32[i].data(); };
   if (order == "twice")    // a listed traversal first, then the plain one on the same search
     search.for_each_pair_by_index([](int, int, double, long long) {}, nlisted, partners);
   if (order == "by_index" || order == "twice") search.for_each_pair_by_index(print);
   else if (order == "by_index_listed") search.for_each_pair_by_index(print, nlisted, partners);
+  else if (order == "by_index_listed32")
+    search.for_each_pair_by_index(print, nlisted, partners32);
   else search.for_each_pair(print);
   printf("levels %d\n", search.levels());
 }
@@ -188,3 +196,23 @@ def test_by_index_gives_the_same_pairs_sorted_by_the_reporting_index(driver, new
     assert len(listed) < len(by_index) - 50
     # a listed traversal leaves the search as it was: the next one finds every pair again
     assert run(driver, cells, *case, order="twice")[0] == by_index
+
+
+def test_32_bit_lists_leave_out_only_their_own_keys(driver):
+    """Lists of 32-bit keys (LAMMPS's tagint) against 64-bit keys: the same pairs as 64-bit
+    lists, and a key beyond 32 bits whose low 32 bits are on a list (it would match once
+    truncated) is on no list: its pair stays."""
+    x, r, key, nsearch, nlisted, margin, lists = points(4, True)
+    args = (x, r, key, nsearch, nlisted, margin, lists)
+    want, _ = run(driver, CELLS[0], *args, order="by_index_listed")
+    assert run(driver, CELLS[0], *args, order="by_index_listed32")[0] == want
+    # a searcher s, a key q on its list, and a smaller sphere p within reach of s, not on it
+    reported = {(i, j) for i, j, _, _ in want}
+    s, p = next((i, j) for i, j in sorted(reported) if j < nlisted and lists[i]
+                and np.count_nonzero(key == key[j]) == 1)
+    q = lists[s][0]
+    key = key.copy()
+    key[p] = q + 2 ** 32
+    found, _ = run(driver, CELLS[0], x, r, key, nsearch, nlisted, margin, lists,
+                   order="by_index_listed32")
+    assert (s, p) in {(i, j) for i, j, _, _ in found}
