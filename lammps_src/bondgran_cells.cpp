@@ -13,6 +13,13 @@ static const double MAX_CELLS_PER_POINT = 16.0;
 // more levels would cost more in per-level overhead than they save
 static const int MAX_LEVELS = 8;
 
+const int PairSearch::BLOCK_HITS[1 << BLOCK][BLOCK + 1] = {
+    {0, 0, 0, 0, 0}, {0, 0, 0, 0, 1}, {1, 0, 0, 0, 1}, {0, 1, 0, 0, 2},
+    {2, 0, 0, 0, 1}, {0, 2, 0, 0, 2}, {1, 2, 0, 0, 2}, {0, 1, 2, 0, 3},
+    {3, 0, 0, 0, 1}, {0, 3, 0, 0, 2}, {1, 3, 0, 0, 2}, {0, 1, 3, 0, 3},
+    {2, 3, 0, 0, 2}, {0, 2, 3, 0, 3}, {1, 2, 3, 0, 3}, {0, 1, 2, 3, 4}
+};
+
 PairSearch::PairSearch(double level_ratio_, double row_fraction_, double x_fraction_) :
     level_ratio(level_ratio_), row_fraction(row_fraction_), x_fraction(x_fraction_), margin(0.0),
     slack(0.0), nsearch(0)

@@ -27,6 +27,7 @@
 #define LMP_BONDGRAN_CELLS_H
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
@@ -98,7 +99,15 @@ namespace BondgranCells {
       int first_cell, first_point, end_point;
     };
 
-    static const int BLOCK = 4;    // candidates tested together
+    static const int BLOCK = 4;    // candidates tested together, two at a time
+    // two doubles in one register (GCC's vector extensions, any target: the compiler did not
+    // vectorise the scalar tests), their comparison, and the BLOCK offsets of a block's hits
+    typedef double Pair __attribute__((vector_size(16)));
+    typedef long long PairMask __attribute__((vector_size(16)));
+    typedef int Offsets __attribute__((vector_size(4 * BLOCK)));
+    // for each mask of BLOCK bits: the offsets of its set bits, in order, then their count
+    static const int BLOCK_HITS[1 << BLOCK][BLOCK + 1];
+    static_assert(BLOCK == 4, "BLOCK_HITS in bondgran_cells.cpp is written out for BLOCK 4");
     static const int HITS = 64;    // hits collected before they are visited
 
     double level_ratio, row_fraction, x_fraction, margin;
@@ -263,16 +272,23 @@ namespace BondgranCells {
         // most candidates are out of reach: the hits are collected without a branch each;
         // the mask drops what the last block reads past the row
         for (int b = begin; b < end; b += BLOCK) {
-          int within[BLOCK];
-          for (int k = 0; k < BLOCK; k++) {
-            const double dx = px - xs[b + k], dy = py - ys[b + k], dz = pz - zs[b + k];
-            const double cut = pr + rs[b + k] + margin;
-            within[k] = (dx * dx + dy * dy + dz * dz < cut * cut) & (b + k < end);
+          int within = 0;    // bit k: candidate b + k is within reach
+          for (int k = 0; k < BLOCK; k += 2) {
+            Pair xb, yb, zb, rb;
+            std::memcpy(&xb, xs + b + k, sizeof(Pair));
+            std::memcpy(&yb, ys + b + k, sizeof(Pair));
+            std::memcpy(&zb, zs + b + k, sizeof(Pair));
+            std::memcpy(&rb, rs + b + k, sizeof(Pair));
+            const Pair dx = px - xb, dy = py - yb, dz = pz - zb, cut = pr + rb + margin;
+            const PairMask in = dx * dx + dy * dy + dz * dz < cut * cut;
+            within |= (int) (in[0] & (1 << k)) | (int) (in[1] & (2 << k));
           }
-          for (int k = 0; k < BLOCK; k++) {
-            hit[nhit] = b + k;
-            nhit += within[k];
-          }
+          within &= end - b >= BLOCK ? (1 << BLOCK) - 1 : (1 << (end - b)) - 1;
+          Offsets offsets;    // the hits of the block, packed, in one store
+          std::memcpy(&offsets, BLOCK_HITS[within], sizeof(Offsets));
+          offsets += b;
+          std::memcpy(hit + nhit, &offsets, sizeof(Offsets));
+          nhit += BLOCK_HITS[within][BLOCK];
           if (nhit > HITS - BLOCK) {
             hits(hit, nhit);
             nhit = 0;
