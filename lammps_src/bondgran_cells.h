@@ -1,4 +1,5 @@
-/* bondgran: size-aware pair search for polydisperse spheres (plain C++11, no LAMMPS headers).
+/* bondgran: size-aware pair search for polydisperse spheres (C++11 with GCC's vector extensions,
+   which Clang takes too; no LAMMPS headers).
 
    Finds every unordered pair of points with |x_i - x_j| < r_i + r_j + margin exactly once and
    reports it from the larger sphere: i reports j iff (r_i, key_i, z_i, y_i, x_i) >
@@ -230,8 +231,8 @@ namespace BondgranCells {
         int found = 0;
         if (has_list) {
           // in the lists' own type (LAMMPS's tagint: 32 bits), a loop the compiler vectorises;
-          // the lists of the large spheres, with up to 46 partners, take most of the tests. A
-          // key that type cannot hold is on no list.
+          // the large spheres' lists (up to 40 partners in the reference pack) take most of the
+          // tests. A key that type cannot hold is on no list.
           const PartnerKey key_b = (PartnerKey) keys_of[b];
           if ((long long) key_b == keys_of[b])
             for (int m = 0; m < count; m++) found |= keys[m] == key_b;
