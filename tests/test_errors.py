@@ -1,5 +1,8 @@
 """Bad input stops with a clear message (LAMMPS error->all), never a crash or a silent default."""
 
+import subprocess
+import time
+
 import pytest
 
 from bondgran.engine import REFERENCE_FIX, REFERENCE_SECTION, run_subprocess, run_subprocesses
@@ -26,6 +29,20 @@ def test_runs_started_at_once_each_report_and_a_failed_one_is_its_error(tmp_path
     bad.write_text(two_spheres() + styles(k=-5) + create() + run())
     with pytest.raises(RuntimeError, match="stiffness k = -5 must be finite and > 0"):
         run_subprocesses(bad, copies=2, cwd=tmp_path, timeout=120)
+
+
+def test_runs_started_at_once_overlap_and_a_timeout_kills_every_process(tmp_path):
+    """Two runs of 3 s each finish within 5 s only if they run at the same time; at a timeout
+    no process of any run is left, /usr/bin/time's child and what it started included."""
+    path = tmp_path / "in.sleep"
+    path.write_text("shell sleep 3\n")
+    run_subprocesses(path, copies=2, cwd=tmp_path, timeout=5)
+    path.write_text("shell sleep 30.25\n")
+    with pytest.raises(subprocess.TimeoutExpired):
+        run_subprocesses(path, copies=2, cwd=tmp_path, timeout=1, peak_memory=True)
+    time.sleep(0.5)
+    left = subprocess.run(["pgrep", "-f", "sleep 30.25"], capture_output=True, text=True)
+    assert left.stdout == "", left.stdout
 
 
 @pytest.mark.parametrize("line, message", [

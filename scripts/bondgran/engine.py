@@ -7,13 +7,16 @@ rank of an mpi4py communicator under mpirun) or as a subprocess of build/lmp_bon
 asked). Both get their command line from ``lammps_args``.
 """
 
+import contextlib
 import copy
 import ctypes
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -155,27 +158,40 @@ def run_subprocesses(script, variables=None, copies=1, nprocs=1, log=None, cwd=N
                      check=True, timeout=None, peak_memory=False):
     """run_subprocess for `copies` independent runs of the same command started at once
     (the benchmarks measure how much runs on the machine's cores slow each other); a list of
-    CompletedProcess, one per run."""
+    CompletedProcess, one per run. timeout (s) bounds them all together; on a timeout or an
+    interrupt every run is killed with all its processes (mpirun's ranks, /usr/bin/time's
+    child) and subprocess.TimeoutExpired or the interrupt is raised."""
+    if log and copies > 1:
+        raise ValueError("run_subprocesses: copies run at once cannot share one log file")
     _require_build()
     _check_declared(script, variables)
     cmd = mpirun_prefix(nprocs) if nprocs > 1 else []
     if peak_memory:
         cmd += ["/usr/bin/time", "-f", f"{MAXRSS} %M"]
     cmd += [str(LAUNCHER), "-in", str(script)] + lammps_args(variables, log)
-    procs = [subprocess.Popen(cmd, cwd=cwd, env=subprocess_env(), stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, text=True) for _ in range(copies)]
     deadline = None if timeout is None else time.monotonic() + timeout
     done = []
-    try:
-        for proc in procs:
-            left = None if deadline is None else max(0.0, deadline - time.monotonic())
-            out, err = proc.communicate(timeout=left)
-            done.append(subprocess.CompletedProcess(cmd, proc.returncode, out, err))
-    finally:    # a timeout, or an interrupt, leaves no run behind
-        for proc in procs:
-            if proc.poll() is None:
-                proc.kill()
-                proc.wait()
+    # the output goes to files, which never fill up as a pipe does while another run is read;
+    # each run is a process group of its own, so that a kill reaches all its processes
+    with contextlib.ExitStack() as files:
+        outputs = [(files.enter_context(tempfile.TemporaryFile("w+")),
+                    files.enter_context(tempfile.TemporaryFile("w+"))) for _ in range(copies)]
+        procs = [subprocess.Popen(cmd, cwd=cwd, env=subprocess_env(), stdout=out, stderr=err,
+                                  text=True, start_new_session=True) for out, err in outputs]
+        try:
+            for proc in procs:
+                proc.wait(timeout=None if deadline is None
+                          else max(0.0, deadline - time.monotonic()))
+        finally:
+            for proc in procs:
+                if proc.poll() is None:
+                    with contextlib.suppress(ProcessLookupError):    # it ended meanwhile
+                        os.killpg(proc.pid, signal.SIGKILL)
+                    proc.wait()
+        for proc, (out, err) in zip(procs, outputs):
+            out.seek(0)
+            err.seek(0)
+            done.append(subprocess.CompletedProcess(cmd, proc.returncode, out.read(), err.read()))
     for proc in done:
         if check and proc.returncode != 0:
             raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}):\n"
