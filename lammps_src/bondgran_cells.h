@@ -1,5 +1,5 @@
-/* bondgran: size-aware pair search for polydisperse spheres (C++11 with GCC's vector extensions,
-   which Clang takes too; no LAMMPS headers).
+/* bondgran: size-aware pair search for polydisperse spheres (C++11 with GCC's vector
+   extensions; no LAMMPS headers).
 
    Finds every unordered pair of points with |x_i - x_j| < r_i + r_j + margin exactly once and
    reports it from the larger sphere: i reports j iff (r_i, key_i, z_i, y_i, x_i) >
@@ -103,9 +103,9 @@ namespace BondgranCells {
     static const int BLOCK = 4;    // candidates tested together, two at a time
     // two doubles in one register (GCC's vector extensions, any target: the compiler did not
     // vectorise the scalar tests), their comparison, and the BLOCK offsets of a block's hits
-    typedef double Pair __attribute__((vector_size(16)));
-    typedef long long PairMask __attribute__((vector_size(16)));
-    typedef int Offsets __attribute__((vector_size(4 * BLOCK)));
+    typedef double Double2 __attribute__((vector_size(2 * sizeof(double))));
+    typedef long long Mask2 __attribute__((vector_size(2 * sizeof(long long))));
+    typedef int Offsets __attribute__((vector_size(BLOCK * sizeof(int))));
     // for each mask of BLOCK bits: the offsets of its set bits, in order, then their count
     static const int BLOCK_HITS[1 << BLOCK][BLOCK + 1];
     static_assert(BLOCK == 4, "BLOCK_HITS in bondgran_cells.cpp is written out for BLOCK 4");
@@ -230,9 +230,9 @@ namespace BondgranCells {
       tested += visit_searcher(a, big, visit, [=, &partners](int b) {
         int found = 0;
         if (has_list) {
-          // in the lists' own type (LAMMPS's tagint: 32 bits), a loop the compiler vectorises;
-          // the large spheres' lists (up to 40 partners in the reference pack) take most of the
-          // tests. A key that type cannot hold is on no list.
+          // in the lists' own type (LAMMPS's tagint, 32 bits in the default smallbig build),
+          // a loop the compiler vectorises; the large spheres' lists (up to 40 partners in the
+          // reference pack) take most of the tests. A key that type cannot hold is on no list.
           const PartnerKey key_b = (PartnerKey) keys_of[b];
           if ((long long) key_b == keys_of[b])
             for (int m = 0; m < count; m++) found |= keys[m] == key_b;
@@ -275,13 +275,13 @@ namespace BondgranCells {
         for (int b = begin; b < end; b += BLOCK) {
           int within = 0;    // bit k: candidate b + k is within reach
           for (int k = 0; k < BLOCK; k += 2) {
-            Pair xb, yb, zb, rb;
-            std::memcpy(&xb, xs + b + k, sizeof(Pair));
-            std::memcpy(&yb, ys + b + k, sizeof(Pair));
-            std::memcpy(&zb, zs + b + k, sizeof(Pair));
-            std::memcpy(&rb, rs + b + k, sizeof(Pair));
-            const Pair dx = px - xb, dy = py - yb, dz = pz - zb, cut = pr + rb + margin;
-            const PairMask in = dx * dx + dy * dy + dz * dz < cut * cut;
+            Double2 xb, yb, zb, rb;
+            std::memcpy(&xb, xs + b + k, sizeof(Double2));
+            std::memcpy(&yb, ys + b + k, sizeof(Double2));
+            std::memcpy(&zb, zs + b + k, sizeof(Double2));
+            std::memcpy(&rb, rs + b + k, sizeof(Double2));
+            const Double2 dx = px - xb, dy = py - yb, dz = pz - zb, cut = pr + rb + margin;
+            const Mask2 in = dx * dx + dy * dy + dz * dz < cut * cut;
             within |= (int) (in[0] & (1 << k)) | (int) (in[1] & (2 << k));
           }
           within &= end - b >= BLOCK ? (1 << BLOCK) - 1 : (1 << (end - b)) - 1;

@@ -66,7 +66,7 @@ def driver(tmp_path_factory):
     return exe
 
 
-def points(seed, newton):
+def points(seed, newton, n=600, margin=5e-4):
     """600 spheres of radii 1-5 mm (n(r) ~ r^-3) in a 4 cm box with periodic images of those
     near the x faces (same key, shifted by the box), one sphere given twice, a pair at the
     cut-off; bond lists of nearby pairs, one of them not the same both ways. As pair
@@ -74,7 +74,7 @@ def points(seed, newton):
     not search, and some ghosts have lists; with newton off every point searches and only the
     first 480 have lists, so a ghost that reports a pair is tested by the other's list."""
     rng = np.random.default_rng(seed)
-    n, side, margin = 600, 0.04, 5e-4
+    side = 0.04
     u = rng.random(n)
     r = (1e-3 ** -2 - u * (1e-3 ** -2 - 5e-3 ** -2)) ** -0.5
     x = rng.random((n, 3)) * side
@@ -87,7 +87,7 @@ def points(seed, newton):
     x = np.vstack([x, x[images] + [side, 0, 0]])
     r = np.concatenate([r, r[images]])
     key = np.concatenate([key, key[images]])
-    nsearch, nlisted = (480, 520) if newton else (len(r), 480)
+    nsearch, nlisted = (4 * n // 5, 13 * n // 15) if newton else (len(r), 4 * n // 5)
     d = np.sqrt(((x[:, None] - x[None]) ** 2).sum(axis=2))
     gap = d - r[:, None] - r[None]
     # bonds: pairs with a gap below 0.3 mm, a random half of them
@@ -216,3 +216,17 @@ def test_32_bit_lists_leave_out_only_their_own_keys(driver):
     found, _ = run(driver, CELLS[0], x, r, key, nsearch, nlisted, margin, lists,
                    order="by_index_listed32")
     assert (s, p) in {(i, j) for i, j, _, _ in found}
+
+
+@pytest.mark.parametrize("order", ["binned", "by_index_listed"])
+def test_dense_points_fill_the_hit_buffer_and_still_give_every_pair(driver, order):
+    """1200 spheres with a 1 cm margin: a searcher has far more pairs than the 64 hits the
+    search gathers before it visits them, so the buffer is flushed mid-row."""
+    case = points(5, True, n=1200, margin=1e-2)
+    found, _ = run(driver, CELLS[0], *case, order=order)
+    pairs = [(i, j) for i, j, _, _ in found]
+    listed = order == "by_index_listed"
+    assert len(pairs) == len(set(pairs))
+    assert set(pairs) == expected(*case[:4], case[4] if listed else 0, case[5],
+                                  case[-1] if listed else [])
+    assert np.bincount([i for i, _ in pairs]).max() > 2 * 64
