@@ -213,8 +213,10 @@ def rank_scaling(full, half, repeats, say, steps):
     (the ceiling); 2 ranks over the two halves at once is that cost (ghosts, communication, and
     the waits at each step for the other rank); the two halves at once over one alone is what
     the cores cost each other (shared caches and memory, other load); 1 rank over the half
-    alone is how the work grows with the pack. Paired repeat by repeat; lists rebuilt every 10
-    steps."""
+    alone is how the work grows with the pack. The copies share no bonds, so half of them is
+    half the work, split along another axis than the 2-rank run's; the slower of two runs is
+    the larger of two noisy times, which makes the ceiling and the decomposition cost read
+    low rather than high. Paired repeat by repeat; lists rebuilt every 10 steps."""
     ns, every = NEIGHBOUR_SETTINGS[STANDARD]
     setups = dict(zip(RANK_CONFIGS, ((full, 1, 1), (full, 2, 1), (half, 1, 1), (half, 1, 2))))
     configs = [bench_config(f"{styles}/{name}", data, styles, ns, every, steps, nprocs, at_once)
@@ -510,7 +512,7 @@ def register(commands):
                                            "LAMMPS's, at every size, ~10 min with 10^6 "
                                            "spheres; ranks: where the 2-rank time goes, "
                                            "the first --copies pack on 1 and 2 ranks against "
-                                           "its half alone and twice at once, ~10 min; "
+                                           "its half alone and twice at once, ~5 min; "
                                            "endtoend: ~15 min per repeat of a "
                                            "10^6-sphere size, 1 and 2 ranks)")
     bench.add_argument("--copies", nargs="+", default=["5x3x2", "10x10x3"], metavar="NXxNYxNZ",
