@@ -67,12 +67,13 @@ def driver(tmp_path_factory):
 
 
 def points(seed, newton, n=600, margin=5e-4):
-    """600 spheres of radii 1-5 mm (n(r) ~ r^-3) in a 4 cm box with periodic images of those
-    near the x faces (same key, shifted by the box), one sphere given twice, a pair at the
-    cut-off; bond lists of nearby pairs, one of them not the same both ways. As pair
-    bondgran/contact calls it: with newton on, the last fifth and the images are ghosts that do
-    not search, and some ghosts have lists; with newton off every point searches and only the
-    first 480 have lists, so a ghost that reports a pair is tested by the other's list."""
+    """n spheres (600 by default) of radii 1-5 mm (n(r) ~ r^-3) in a 4 cm box with periodic
+    images of those near the x faces (same key, shifted by the box), one sphere given twice, a
+    pair at the cut-off; bond lists of nearby pairs, one of them not the same both ways; the
+    search margin. As pair bondgran/contact calls it: with newton on, the last fifth and the
+    images are ghosts that do not search, and some ghosts have lists; with newton off every
+    point searches and only the first four fifths have lists, so a ghost that reports a pair is
+    tested by the other's list."""
     rng = np.random.default_rng(seed)
     side = 0.04
     u = rng.random(n)
@@ -208,8 +209,8 @@ def test_32_bit_lists_leave_out_only_their_own_keys(driver):
     assert run(driver, CELLS[0], *args, order="by_index_listed32")[0] == want
     # a searcher s, a key q on its list, and a smaller sphere p within reach of s, not on it
     reported = {(i, j) for i, j, _, _ in want}
-    s, p = next((i, j) for i, j in sorted(reported) if j < nlisted and lists[i]
-                and np.count_nonzero(key == key[j]) == 1)
+    s, p = next((i, j) for i, j in sorted(reported)
+                if lists[i] and np.count_nonzero(key == key[j]) == 1)
     q = lists[s][0]
     key = key.copy()
     key[p] = q + 2 ** 32
