@@ -40,7 +40,9 @@ add_library(bondgran SHARED
   lammps_src/compute_bondgran_dt.cpp
   lammps_src/dump_bondgran_custom.cpp
   lammps_src/dump_bondgran_local.cpp
-  lammps_src/fix_bondgran_bonds.cpp
+  lammps_src/fix_bondgran_breaks.cpp
+  lammps_src/fix_bondgran_reference.cpp
+  lammps_src/fix_bondgran_timestep.cpp
   lammps_src/fix_wall_bondgran.cpp
   lammps_src/pair_bondgran_contact.cpp
   lammps_src/register.cpp)

@@ -1,23 +1,32 @@
 /* bondgran: breakable bond between two spheres. See doc/bond_bondgran.md.
 
+   bond_style bondgran [log FILE | log/append FILE] [dt/safety S|none]
+
    Rest lengths: l0 of a bond is the distance of its two atoms' reference positions, which are
-   per-atom values (fix property/atom d2_bgref 3 ghost yes) set when the bonds are created. All
-   bonds are created at once from one configuration, so this equals "the initial centre distance"
-   and, unlike per-slot storage, does not depend on bond list order or the newton_bond setting.
+   per-atom values (bondgran_reference.h) set when the bonds are created. All bonds are created
+   at once from one configuration, so this equals "the initial centre distance" and, unlike
+   per-slot storage, does not depend on bond list order or the newton_bond setting.
 
    Breaking: this style only tests each bond against its limits (BondgranLaw::break_kind) and
-   reports a break to fix bondgran/bonds, which applies it everywhere (bond and special lists,
-   the contact style's neighbour list, counts and log). The pair of a broken bond is a contact
-   from the evaluation in which it breaks: in that evaluation this style applies the contact law
-   to it (pair bondgran/contact has already run and skipped the pair), from the next one on pair
-   bondgran/contact does. So a compression break never leaves a step without force. */
+   reports a break to its companion fix BONDGRAN/BREAKS (the handshake: bondgran_breaks.h), which
+   applies it everywhere (bond and special lists, the contact style's neighbour list, counts and
+   log). The pair of a broken bond is a contact from the evaluation in which it breaks: in that
+   evaluation this style applies the contact law to it (pair bondgran/contact has already run and
+   skipped the pair), from the next one on pair bondgran/contact does. So a compression break
+   never leaves a step without force.
+
+   Companions: like LAMMPS's BPM bond styles, this style creates what it needs, so that a script
+   names only the styles: fix BONDGRAN/BREAKS (ID bondgran) with the break log, fix
+   BONDGRAN/TIMESTEP (ID bondgran_dt) with the dt/safety check, and the reference-position store
+   where no data file made it (after read_restart). */
 
 #include "bond_bondgran.h"
 
 #include "bondgran_law.h"
 #include "bondgran_reference.h"
 #include "bondgran_util.h"
-#include "fix_bondgran_bonds.h"
+#include "fix_bondgran_breaks.h"
+#include "fix_bondgran_timestep.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -35,16 +44,29 @@
 
 using namespace LAMMPS_NS;
 
+static constexpr double DEFAULT_DT_SAFETY = 0.5;
+
+// a break limit of `value` (a length, or with strain a strain of the rest length r0)
+static inline double limit(double value, bool strain, double r0)
+{
+  return strain ? value * r0 : value;
+}
+
 BondBondgran::BondBondgran(LAMMPS *lmp) :
     Bond(lmp), k(nullptr), tension(nullptr), compression(nullptr), strain_flag(nullptr),
-    ref_index(-1), validate_pending(1), first_run(1), any_strain(0), breaks(nullptr),
-    contact(nullptr)
+    ref_index(-1), validate_pending(1), first_run(1), any_strain(0), longest_reach(-1.0),
+    breaks(nullptr), contact(nullptr), log_append(false), dt_safety(DEFAULT_DT_SAFETY),
+    own_companions(false)
 {
   writedata = 1;
 }
 
 BondBondgran::~BondBondgran()
 {
+  if (own_companions) {
+    modify->delete_fix(FixBondgranTimestep::ID);
+    modify->delete_fix(FixBondgranBreaks::ID);
+  }
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(k);
@@ -102,16 +124,6 @@ void BondBondgran::refresh_springs(double **ref)
   }
 }
 
-double BondBondgran::tension_limit(int type, double r0) const
-{
-  return strain_flag[type] ? tension[type] * r0 : tension[type];
-}
-
-double BondBondgran::compression_limit(int type, double r0) const
-{
-  return strain_flag[type] ? compression[type] * r0 : compression[type];
-}
-
 /* the intact bonds, and the contacts of the bonds broken since the bondlist was built, for
    compute bondgran/dt */
 
@@ -126,7 +138,7 @@ void BondBondgran::add_springs(BondgranRows &rows)
     if (btype == 0) continue;
     const int i = bondlist[n][0], j = bondlist[n][1];
     double ka = 0.0;
-    if (btype > 0) {
+    if (!BondgranBreaks::broke_since_build(btype)) {
       ka = BondgranLaw::stiffness(k[btype], radius[i], radius[j]);
     } else if (contact) {
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
@@ -187,17 +199,17 @@ template <int EVFLAG, int NEWTON_BOND, int STRAIN> void BondBondgran::eval()
     const double delz = x[i1].z - x[i2].z;
     const double rsq = delx * delx + dely * dely + delz * delz;
     double fbond, ebond = 0.0;
-    if (btype < 0) {    // broke since the bondlist was built: a contact until the next build
+    if (BondgranBreaks::broke_since_build(btype)) {    // a contact until the next build
       ebond = contact_of_broken(i1, i2, rsq, fbond);
       if (fbond == 0.0) continue;
     } else {
       const double l = sqrt(rsq);
       const double r0 = spring[n].r0;
       const double stretch = l - r0;
-      const double scale = (STRAIN && strain_types[btype]) ? r0 : 1.0;
+      const bool strain = STRAIN && strain_types[btype];
       const double ka = spring[n].ka;
-      const int kind = BondgranLaw::break_kind(stretch, tension_limits[btype] * scale,
-                                               compression_limits[btype] * scale);
+      const int kind = BondgranLaw::break_kind(stretch, limit(tension_limits[btype], strain, r0),
+                                               limit(compression_limits[btype], strain, r0));
       if (kind == BondgranLaw::INTACT) {
         if (l == 0.0)
           error->one(FLERR, "bond_style bondgran: bonded atoms {} {} have coincident centres "
@@ -256,7 +268,9 @@ void BondBondgran::validate(double **ref)
     const double r0 = rest_length(ref, i1, i2);
     const double dx = x[i1][0] - x[i2][0], dy = x[i1][1] - x[i2][1], dz = x[i1][2] - x[i2][2];
     const double stretch = sqrt(dx * dx + dy * dy + dz * dz) - r0;
-    longest = MAX(longest, r0 + tension_limit(btype, r0));
+    const double tension_limit = limit(tension[btype], strain_flag[btype], r0);
+    const double compression_limit = limit(compression[btype], strain_flag[btype], r0);
+    longest = MAX(longest, r0 + tension_limit);
     if (!problem.empty()) continue;
     if (!(r0 > 0.0) || !std::isfinite(r0))
       problem = fmt::format(
@@ -264,13 +278,12 @@ void BondBondgran::validate(double **ref)
           "missing or equal. Read the data file with bondgran/read_data, or create the bonds "
           "with bondgran/create", tag[i1], tag[i2], r0);
     else if (first_run && !breaks->replaying(tag[i1], tag[i2]) &&
-             BondgranLaw::break_kind(stretch, tension_limit(btype, r0),
-                                     compression_limit(btype, r0)))
+             BondgranLaw::break_kind(stretch, tension_limit, compression_limit))
       problem = fmt::format(
           "bond_style bondgran: bond {}-{} starts with l - l0 = {} at step {}, beyond its break "
           "limits (+{} / -{}); the reference positions do not belong to this configuration or "
           "the limits are too small", tag[i1], tag[i2], stretch, update->ntimestep,
-          tension_limit(btype, r0), compression_limit(btype, r0));
+          tension_limit, compression_limit);
   }
   BondgranUtil::error_all_if(lmp, !problem.empty(), problem, FLERR);
   first_run = 0;
@@ -332,15 +345,64 @@ void BondBondgran::coeff(int narg, char **arg)
   if (count == 0) error->all(FLERR, "bond_coeff bondgran: no bond types in range {}", arg[0]);
 }
 
+/* bond_style bondgran [log FILE | log/append FILE] [dt/safety S|none] */
+
+void BondBondgran::settings(int narg, char **arg)
+{
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "bond_style bondgran: keyword {} needs a value", arg[iarg]);
+    if (strcmp(arg[iarg], "log") == 0 || strcmp(arg[iarg], "log/append") == 0) {
+      logname = arg[iarg + 1];
+      log_append = strcmp(arg[iarg], "log/append") == 0;
+    } else if (strcmp(arg[iarg], "dt/safety") == 0) {
+      if (strcmp(arg[iarg + 1], "none") == 0) {
+        dt_safety = 0.0;
+      } else {
+        dt_safety = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        if (!(dt_safety > 0.0) || !std::isfinite(dt_safety))
+          error->all(FLERR, "bond_style bondgran: dt/safety must be > 0 or 'none' (got {})",
+                     arg[iarg + 1]);
+      }
+    } else {
+      error->all(FLERR, "bond_style bondgran: unknown keyword {} (expected log, log/append or "
+                        "dt/safety)", arg[iarg]);
+    }
+  }
+  // here, where the script names the style, so that the companions take its place among the
+  // fixes; a style read from a restart file (no settings) makes them in init_style, where
+  // restart files still give them their state back
+  if (domain->box_exist) create_companions();
+}
+
+/* What this style needs, made once: special_bonds lj/coul 0 1 1 where the weights are
+   LAMMPS's defaults, the reference-position store where no data file made it, the break
+   bookkeeper and the time-step check after it. */
+
+void BondBondgran::create_companions()
+{
+  BondgranUtil::ensure_special_bonds(lmp, "bond_style bondgran");
+  BondgranReference::require(lmp, "bond_style bondgran");
+  if (modify->find_fix(FixBondgranBreaks::ID) < 0) {
+    modify->add_fix(fmt::format("{} all BONDGRAN/BREAKS{}", FixBondgranBreaks::ID,
+                                logname.empty() ? std::string()
+                                : fmt::format(" {} {}", log_append ? "log/append" : "log",
+                                              logname)));
+    modify->add_fix(fmt::format("{} all BONDGRAN/TIMESTEP {:.17g}", FixBondgranTimestep::ID,
+                                dt_safety));
+    own_companions = true;
+  }
+}
+
 void BondBondgran::init_style()
 {
   BondgranUtil::check_spheres(lmp, 1, "bond_style bondgran");    // groupbit 1 = group all
-
-  const int ifix = modify->find_fix_by_style("^bondgran/bonds$");
-  if (ifix < 0)
-    error->all(FLERR, "bond_style bondgran requires fix bondgran/bonds (it applies, counts "
-                      "and logs the breaks and writes the reference positions)");
-  breaks = (FixBondgranBonds *) modify->fix[ifix];
+  create_companions();
+  const int ifix = modify->find_fix(FixBondgranBreaks::ID);
+  if (ifix < 0 || strcmp(modify->fix[ifix]->style, "BONDGRAN/BREAKS") != 0)
+    error->all(FLERR, "bond_style bondgran: fix {} is not its BONDGRAN/BREAKS fix; give your "
+                      "own fix another ID", FixBondgranBreaks::ID);
+  breaks = dynamic_cast<FixBondgranBreaks *>(modify->fix[ifix]);
   ref_index = BondgranReference::index(lmp, "bond_style bondgran");
   contact = dynamic_cast<PairBondgranContact *>(force->pair_match("^bondgran/contact", 0));
   for (int n = 1; n <= 3; n++)
@@ -348,13 +410,15 @@ void BondBondgran::init_style()
                     force->special_coul[n] != force->special_lj[n]))
       error->all(FLERR, "bond_style bondgran with pair bondgran/contact requires 'special_bonds "
                         "lj/coul 0 1 1': a bonded pair is not a contact, and the special lists "
-                        "are just the bond partners");
+                        "are just the bond partners (the bondgran styles set it where the weights "
+                        "are LAMMPS's defaults)");
   if (force->pair && !contact && comm->me == 0)
     error->warning(FLERR, "bond_style bondgran: pair style {} also acts on bonded pairs",
                    force->pair_style);
   any_strain = 0;
   for (int t = 1; t <= atom->nbondtypes; t++) any_strain |= strain_flag[t];
   validate_pending = 1;
+  longest_reach = -1.0;
 }
 
 /* the per-bond constants, in LAMMPS's memory report */
@@ -364,15 +428,34 @@ double BondBondgran::memory_usage()
   return Bond::memory_usage() + (double) springs.capacity() * sizeof(Spring);
 }
 
-/* rest lengths are per bond (see the file comment), not per type */
+/* LAMMPS's communication cut-off check (Comm::get_comm_cutoff, which multiplies by 1.5 and warns
+   when the ghost cut-off is shorter): the longest length a bond can reach before it breaks, its
+   rest length plus its tension limit, over the owned atoms' bonds whose partner is present; rest
+   lengths are per bond (see the file comment), so this is the longest over all types, known once
+   per run. validate() checks the same length against the ghost cut-off exactly. */
 
 double BondBondgran::equilibrium_distance(int /*type*/)
 {
-  return 0.0;
+  if (longest_reach < 0.0) {
+    double mine = 0.0;
+    if (modify->find_fix(BondgranReference::FIX_ID) >= 0) {
+      double **ref = atom->darray[BondgranReference::index(lmp, "bond_style bondgran")];
+      for (int i = 0; i < atom->nlocal; i++)
+        for (int m = 0; m < atom->num_bond[i]; m++) {
+          const int type = atom->bond_type[i][m], j = atom->map(atom->bond_atom[i][m]);
+          if (type <= 0 || j < 0 || !setflag || !setflag[type]) continue;
+          const double r0 = rest_length(ref, i, j);
+          mine = MAX(mine, r0 + limit(tension[type], strain_flag[type], r0));
+        }
+    }
+    MPI_Allreduce(&mine, &longest_reach, 1, MPI_DOUBLE, MPI_MAX, world);
+  }
+  return longest_reach / 1.5;
 }
 
 void BondBondgran::write_restart(FILE *fp)
 {
+  write_restart_settings(fp);
   const int n = atom->nbondtypes;
   fwrite(&k[1], sizeof(double), n, fp);
   fwrite(&tension[1], sizeof(double), n, fp);
@@ -382,6 +465,7 @@ void BondBondgran::write_restart(FILE *fp)
 
 void BondBondgran::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   allocate();
   const int n = atom->nbondtypes;
   if (comm->me == 0) {
@@ -395,6 +479,20 @@ void BondBondgran::read_restart(FILE *fp)
   MPI_Bcast(&compression[1], n, MPI_DOUBLE, 0, world);
   MPI_Bcast(&strain_flag[1], n, MPI_INT, 0, world);
   for (int i = 1; i <= n; i++) setflag[i] = 1;
+}
+
+/* the dt/safety setting, for a style read from a restart file (the break log is not: a script
+   that continues it names it again, with log/append) */
+
+void BondBondgran::write_restart_settings(FILE *fp)
+{
+  fwrite(&dt_safety, sizeof(double), 1, fp);
+}
+
+void BondBondgran::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) utils::sfread(FLERR, &dt_safety, sizeof(double), 1, fp, nullptr, error);
+  MPI_Bcast(&dt_safety, 1, MPI_DOUBLE, 0, world);
 }
 
 void BondBondgran::write_data(FILE *fp)

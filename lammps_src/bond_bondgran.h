@@ -13,6 +13,7 @@ BondStyle(bondgran,BondBondgran);
 #include "bond.h"
 #include "bondgran_springs.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -22,11 +23,14 @@ class BondBondgran : public Bond, public BondgranSprings {
   BondBondgran(class LAMMPS *);
   ~BondBondgran() override;
   void compute(int, int) override;
+  void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
   double equilibrium_distance(int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
   void write_data(FILE *) override;
   double single(int, double, int, int, double &) override;
   double memory_usage() override;
@@ -45,8 +49,16 @@ class BondBondgran : public Bond, public BondgranSprings {
   int validate_pending;   // validate every bond at the first force evaluation of a run
   int first_run;          // no run of this bond style yet
   int any_strain;         // some bond type has strain limits (set in init_style)
-  class FixBondgranBonds *breaks;    // applies and records the breaks this style finds
-  class PairBondgranContact *contact;    // the law of a broken pair's contact, or null
+  double longest_reach;   // longest length a bond reaches before it breaks (< 0: not known)
+  class BondgranBreakRecorder *breaks;    // applies and records the breaks this style finds
+  class PairBondgranContact *contact;     // the law of a broken pair's contact, or null
+
+  // settings (bond_style bondgran [log FILE | log/append FILE] [dt/safety S|none]), given to
+  // the companion fixes this style creates: BONDGRAN/BREAKS and BONDGRAN/TIMESTEP
+  std::string logname;
+  bool log_append;
+  double dt_safety;
+  bool own_companions;    // this instance created them (and deletes them)
 
   // per bondlist entry, refreshed whenever the bondlist is rebuilt: rest length and k*A
   // (16 bytes a bond: at 10^5 spheres and more the force loop is bound by memory traffic)
@@ -56,11 +68,10 @@ class BondBondgran : public Bond, public BondgranSprings {
   std::vector<Spring> springs;
 
   void allocate();
+  void create_companions();
   void refresh_springs(double **ref);
   template <int EVFLAG, int NEWTON_BOND, int STRAIN> void eval();
   double rest_length(double **ref, int i, int j) const;
-  double tension_limit(int type, double r0) const;
-  double compression_limit(int type, double r0) const;
   void validate(double **ref);
   double contact_of_broken(int i1, int i2, double rsq, double &fpair);
 };

@@ -2,7 +2,8 @@
 
    Bonds every pair of atoms in the group whose surface gap r - (r_i + r_j) lies in [-dp, d0] and
    records every atom's current position as its reference position, so each bond's rest length
-   is its current centre distance (a stress-free start). A pair overlapping by more than dp stops
+   is its current centre distance (a stress-free start). It creates the reference-position store
+   if missing, and sets special_bonds lj/coul 0 1 1 where the weights are LAMMPS's defaults. A pair overlapping by more than dp stops
    the command: the model is not valid for such a pack. The pairs come from the size-aware
    search of bondgran_cells.h over owned and ghost atoms (a LAMMPS full neighbour list out to
    2 r_max + skin held 116 neighbours per sphere, 0.46 kB, in a 10^6-sphere pack of radii 1-5 mm).
@@ -104,10 +105,10 @@ void BondgranCreate::command(int narg, char **arg)
     error->all(FLERR, "bondgran/create: the system already has {} bonds; it bonds a pack once",
                atom->nbonds);
 
+  // before the special lists are built, and the reference-position store with its writer
+  BondgranUtil::ensure_special_bonds(lmp, "bondgran/create");
+  BondgranReference::require(lmp, "bondgran/create");
   const int ref_index = BondgranReference::index(lmp, "bondgran/create");
-  if (modify->find_fix_by_style("^bondgran/bonds$") < 0 && comm->me == 0)
-    error->warning(FLERR, "bondgran/create: without fix bondgran/bonds, write_data stores the "
-                          "reference positions with 6 digits only");
 
   BondgranUtil::check_spheres(lmp, groupbit, "bondgran/create");
   const bigint natoms = group->count(igroup);    // collective

@@ -1,8 +1,9 @@
 /* bondgran: data files, checked.
 
    bondgran/read_data FILE [read_data keywords ...]
-     read_data FILE ... with the reference positions routed to their fix (fix bgref NULL "Bond
-     Reference Positions"), after checking the file: LAMMPS's own readers trust the row counts of
+     read_data FILE ... with the reference positions routed to their store (fix bgref NULL "Bond
+     Reference Positions"), which it creates if missing (bondgran_reference.h), and with
+     special_bonds lj/coul 0 1 1 where the weights are LAMMPS's defaults, after checking the file: LAMMPS's own readers trust the row counts of
      the header, so a truncated file is misread ("Incorrect atom format"), and fix
      property/atom's reader hangs on a non-finite value on more than one rank and crashes on a
      short section. Rank 0 reads the file once: every section must hold as many complete rows as
@@ -43,14 +44,15 @@ void BondgranReadData::command(int narg, char **arg)
   const std::string problem = comm->me == 0 ? bondgran_check_data_file(arg[0]) : std::string();
   BondgranUtil::error_all_if(lmp, !problem.empty(), "bondgran/read_data: " + problem, FLERR);
 
+  // before read_data builds the special lists, and the store its section goes to
+  BondgranUtil::ensure_special_bonds(lmp, "bondgran/read_data");
+  BondgranReference::require(lmp, "bondgran/read_data");
   std::vector<char *> args(arg, arg + narg);
   std::string fix_id = BondgranReference::FIX_ID, none = "NULL",
               section = BondgranReference::SECTION, keyword = "fix";
-  if (modify->find_fix(BondgranReference::FIX_ID) >= 0) {
-    BondgranReference::find_fix(lmp, "bondgran/read_data");
-    for (std::string *s : {&keyword, &fix_id, &none, &section}) args.push_back(&(*s)[0]);
-  }
+  for (std::string *s : {&keyword, &fix_id, &none, &section}) args.push_back(&(*s)[0]);
   ReadData(lmp).command((int) args.size(), args.data());
+  BondgranReference::require(lmp, "bondgran/read_data");    // the box exists: now its writer
 }
 
 namespace {

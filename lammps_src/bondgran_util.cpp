@@ -4,6 +4,8 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "force.h"
+#include "special.h"
 
 #include <cmath>
 #include <vector>
@@ -67,4 +69,49 @@ double BondgranUtil::atom_mass(LAMMPS *lmp, int i)
 {
   Atom *atom = lmp->atom;
   return atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
+}
+
+std::vector<double> BondgranUtil::gather(LAMMPS *lmp, const std::vector<double> &mine,
+                                         bool everyone)
+{
+  MPI_Comm world = lmp->world;
+  const int nprocs = lmp->comm->nprocs, me = lmp->comm->me;
+  int nsend = (int) mine.size();
+  std::vector<int> counts(nprocs), displs(nprocs);
+  if (everyone)
+    MPI_Allgather(&nsend, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  else
+    MPI_Gather(&nsend, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  int ntotal = 0;
+  for (int p = 0; p < nprocs; p++) {
+    displs[p] = ntotal;
+    ntotal += counts[p];
+  }
+  std::vector<double> all(everyone || me == 0 ? ntotal : 0);
+  if (everyone)
+    MPI_Allgatherv(mine.data(), nsend, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                   MPI_DOUBLE, world);
+  else
+    MPI_Gatherv(mine.data(), nsend, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                MPI_DOUBLE, 0, world);
+  return all;
+}
+
+void BondgranUtil::ensure_special_bonds(LAMMPS *lmp, const char *who)
+{
+  Force *force = lmp->force;
+  for (int n = 1; n <= 3; n++)
+    if (force->special_lj[n] != 0.0 || force->special_coul[n] != 0.0) return;
+  if (lmp->comm->me == 0)
+    utils::logmesg(lmp, "{}: special_bonds lj/coul 0 1 1 (a bonded pair is no contact, the "
+                        "special lists hold just the bond partners)\n", who);
+  // set_special, not input->one: a command run here would overwrite the caller's arguments
+  char lj_coul[] = "lj/coul", zero[] = "0", one[] = "1";
+  char *args[] = {lj_coul, zero, one, one};
+  force->set_special(4, args);
+  // lists built with the old weights are built again, as the special_bonds command does
+  if (lmp->domain->box_exist && lmp->atom->molecular == Atom::MOLECULAR && lmp->atom->nbonds > 0) {
+    Special special(lmp);
+    special.build();
+  }
 }

@@ -6,6 +6,7 @@
 #include "pointers.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 namespace BondgranUtil {
@@ -25,6 +26,18 @@ namespace BondgranUtil {
   // Collective. Owned atoms in groupbit must have finite positions, a finite radius > 0 and (when
   // the atom style stores it) a finite per-atom mass > 0. `who` names the calling style.
   void check_spheres(LAMMPS *lmp, int groupbit, const char *who);
+
+  // Collective. Every rank's `mine` concatenated in rank order: on rank 0 only (on the other
+  // ranks the result is empty) or, with everyone, on every rank.
+  std::vector<double> gather(LAMMPS *lmp, const std::vector<double> &mine, bool everyone);
+
+  // Collective. The bondgran styles need 'special_bonds lj/coul 0 1 1' (a bonded pair is no
+  // contact; a pair bonded to a common third sphere is, and the special lists hold just the
+  // bond partners). Sets it, with a line in the log, while the weights are LAMMPS's defaults
+  // (all 0), rebuilding special lists already built with those (as the special_bonds command
+  // does); other weights are left for the styles' init checks to refuse. `who` names the
+  // caller.
+  void ensure_special_bonds(LAMMPS *lmp, const char *who);
 
   // Mass of local atom i: per-atom rmass if the atom style has it, else the per-type mass.
   double atom_mass(LAMMPS *lmp, int i);

@@ -14,10 +14,13 @@
 #include "compute_bondgran_dt.h"
 #include "dump_bondgran_custom.h"
 #include "dump_bondgran_local.h"
-#include "fix_bondgran_bonds.h"
+#include "fix_bondgran_breaks.h"
+#include "fix_bondgran_reference.h"
+#include "fix_bondgran_timestep.h"
 #include "fix_wall_bondgran.h"
 #include "pair_bondgran_contact.h"
 
+#include "error.h"
 #include "force.h"
 #include "input.h"
 #include "lammps.h"
@@ -51,9 +54,21 @@ template <typename T> static Command *command_creator(LAMMPS *lmp)
   return new T(lmp);
 }
 
+/* fix bondgran/bonds, which scripts defined by hand before bond_style bondgran created its
+   companions: an old script stops with the new way */
+static Fix *retired_fix_bonds(LAMMPS *lmp, int, char **)
+{
+  lmp->error->all(FLERR, "fix bondgran/bonds is no longer needed: bond_style bondgran creates its "
+                         "companion fixes itself. Remove the fix, give its keywords to the bond "
+                         "style ('bond_style bondgran log FILE dt/safety S') and read its values "
+                         "as f_bondgran[1..4] (intact, broken in tension, in compression, "
+                         "released energy)");
+  return nullptr;
+}
+
 const BondgranStyleName BONDGRAN_STYLES[] = {
     {"Pair styles", "bondgran/contact"},    {"Bond styles", "bondgran"},
-    {"Fix styles", "bondgran/bonds"},       {"Fix styles", "wall/bondgran"},
+    {"Fix styles", "wall/bondgran"},
     {"Compute styles", "bondgran/dt"},      {"Compute styles", "bondgran/bond/local"},
     {"Compute styles", "bondgran/bonds/atom"}, {"Dump styles", "bondgran/custom"},
     {"Dump styles", "bondgran/local"},      {"Command styles", "bondgran/create"},
@@ -66,7 +81,10 @@ void bondgran_register(void *ptr)
   auto *lmp = (LAMMPS *) ptr;
   (*lmp->force->bond_map)["bondgran"] = &bond_creator<BondBondgran>;
   (*lmp->force->pair_map)["bondgran/contact"] = &pair_creator<PairBondgranContact>;
-  (*lmp->modify->fix_map)["bondgran/bonds"] = &fix_creator<FixBondgranBonds>;
+  (*lmp->modify->fix_map)["bondgran/bonds"] = &retired_fix_bonds;
+  (*lmp->modify->fix_map)["BONDGRAN/BREAKS"] = &fix_creator<FixBondgranBreaks>;
+  (*lmp->modify->fix_map)["BONDGRAN/REFERENCE"] = &fix_creator<FixBondgranReference>;
+  (*lmp->modify->fix_map)["BONDGRAN/TIMESTEP"] = &fix_creator<FixBondgranTimestep>;
   (*lmp->modify->fix_map)["wall/bondgran"] = &fix_creator<FixWallBondgran>;
   (*lmp->modify->compute_map)["bondgran/dt"] = &compute_creator<ComputeBondgranDt>;
   (*lmp->modify->compute_map)["bondgran/bond/local"] = &compute_creator<ComputeBondgranBondLocal>;

@@ -6,21 +6,23 @@ run(dt=1e-3): a variant names what it changes, so that no edit of a shared line 
 turn it into the base script.
 """
 
-from bondgran.engine import PREAMBLE, REFERENCE_FIX, run_subprocess
+from bondgran.engine import PREAMBLE, run_subprocess
 
 
 def preamble(boundary="f f f"):
-    """The box's boundary, then inputs/preamble.in."""
-    return f"boundary {boundary}\ninclude {PREAMBLE}\n"
+    """The box's boundary, then the opening of every bondgran script (engine.PREAMBLE)."""
+    return f"boundary {boundary}\n{PREAMBLE}"
 
 
 def two_spheres(x2=0.0021, reference_fix=None, special_bonds=None):
     """Two unbonded spheres of diameter 2 mm at x = 0 and x = x2 in a 10 cm box, after the
-    preamble; reference_fix (a fix command) or special_bonds (its arguments) replace the
-    preamble's."""
+    preamble; reference_fix (a fix command, defined before the box) or special_bonds (its
+    arguments) instead of what the styles would set up. The per-type mass of the hybrid style
+    is unused (each sphere has its own), but a data file needs it set: LAMMPS leaves it
+    uninitialised, and write_data writes whatever is there."""
     script = preamble()
     if reference_fix is not None:
-        script += f"unfix {REFERENCE_FIX}\n{reference_fix}\n"
+        script += f"{reference_fix}\n"
     if special_bonds is not None:
         script += f"special_bonds {special_bonds}\n"
     return script + f"""
@@ -29,18 +31,18 @@ create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4
 create_atoms 1 single 0 0 0
 create_atoms 1 single {x2:g} 0 0
 set group all diameter 0.002 density 1000
+mass * 1.0
 """
 
 
-def styles(k=1000, ghost=0.01, bookkeeper=True):
+def styles(k=1000, ghost=0.01, settings=""):
     """The bondgran styles: bond stiffness k, break limits 1 mm, contact stiffness 1000,
-    comm_modify cutoff ghost; bookkeeper=False leaves fix bondgran/bonds out."""
+    comm_modify cutoff ghost; settings: bond_style bondgran's keywords."""
     return f"""
 pair_style bondgran/contact
 pair_coeff * * 1000
-bond_style bondgran
+bond_style bondgran {settings}
 bond_coeff 1 {k:g} 1e-3 1e-3
-{"fix bonds all bondgran/bonds" if bookkeeper else ""}
 neighbor 0.001 bin
 neigh_modify every 1 delay 0 check yes
 comm_modify cutoff {ghost:g}

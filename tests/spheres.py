@@ -13,7 +13,7 @@ def sphere_mass(r):
 
 def system(atoms, types=None, ntypes=1, k=1000.0, tension=1e-3, compression=1e-3, kc=1000.0,
            bond=True, d0=1e-3, dp=1e-3, newton="on", half_box=0.05, skin=1e-3, ghost=0.03,
-           pair=True, bookkeeper="", extra=(), boundary="f f f", box=None):
+           pair=True, bond_settings="", extra=(), boundary="f f f", box=None):
     """A lammps object holding spheres atoms = [(x, y, z, r), ...] (IDs 1..n in that order),
     of atom types `types` (default all 1), in the box [-half_box, half_box]^3 or box =
     (xlo, xhi, ylo, yhi, zlo, zhi).
@@ -26,7 +26,7 @@ def system(atoms, types=None, ntypes=1, k=1000.0, tension=1e-3, compression=1e-3
     lmp.commands_string(f"""
         boundary {boundary}
         newton {newton}
-        include {PREAMBLE}
+        {PREAMBLE}
         atom_modify sort 0 0
         region box block {" ".join(repr(float(b)) for b in box)}
         create_box {ntypes} box bond/types 1 extra/bond/per/atom 8 extra/special/per/atom 8
@@ -39,9 +39,8 @@ def system(atoms, types=None, ntypes=1, k=1000.0, tension=1e-3, compression=1e-3
         lmp.command("pair_style bondgran/contact")
         lmp.command(f"pair_coeff * * {kc!r}")
     lmp.commands_string(f"""
-        bond_style bondgran
+        bond_style bondgran {bond_settings}
         bond_coeff 1 {k!r} {tension!r} {compression!r}
-        fix bonds all bondgran/bonds {bookkeeper}
         neighbor {skin} bin
         neigh_modify every 1 delay 0 check yes
         comm_modify cutoff {ghost}
@@ -78,4 +77,4 @@ def nbonds(lmp):
 
 def bookkeeping(lmp):
     """(intact bonds, broken in tension, broken in compression, energy of broken bonds)."""
-    return tuple(lmp.extract_fix("bonds", 0, 1, i) for i in range(4))
+    return tuple(lmp.extract_fix("bondgran", 0, 1, i) for i in range(4))

@@ -46,7 +46,6 @@ def test_the_bonds_of_the_small_pack_are_the_gap_rule(tmp_path, nprocs):
 bondgran/read_data {SMALL_PACK} extra/bond/types 1
 pair_style bondgran/contact
 pair_coeff * * 1000
-fix bonds all bondgran/bonds
 neighbor {d0 + 1e-4!r} bin
 bondgran/create all 1 {d0!r} {dp!r}
 write_data bonded.data nocoeff
@@ -97,7 +96,6 @@ create_box 1 box bond/types 1 extra/bond/per/atom 12 extra/special/per/atom 12
 """ + jittered_lattice(radius=radius) + f"""
 pair_style bondgran/contact
 pair_coeff * * 1000
-fix bonds all bondgran/bonds
 neighbor 2.5e-4 bin
 neigh_modify binsize {binsize!r}
 {command}

@@ -6,7 +6,7 @@ import time
 import pytest
 
 from bondgran.engine import REFERENCE_FIX, REFERENCE_SECTION, run_subprocess, run_subprocesses
-from lmpscripts import create, fails_with, preamble, run, styles, two_spheres
+from lmpscripts import create, fails_with, preamble, run, runs_ok, styles, two_spheres
 
 
 def test_the_base_script_runs(tmp_path):
@@ -55,8 +55,9 @@ def test_runs_started_at_once_overlap_and_a_timeout_kills_every_process(tmp_path
     ("pair_coeff * * 0", "stiffness k_c = 0 must be finite and > 0"),
     ("pair_coeff * *", "pair_coeff for bondgran/contact needs"),
     ("pair_style bondgran/contact 2.0", "takes no arguments"),
-    ("fix bonds all bondgran/bonds dt/safety -1", "dt/safety must be > 0"),
-    ("fix bonds all bondgran/bonds colour red", "unknown keyword colour"),
+    ("bond_style bondgran dt/safety -1", "dt/safety must be > 0"),
+    ("bond_style bondgran colour red", "unknown keyword colour"),
+    ("bond_style bondgran log", "keyword log needs a value"),
     ("fix w all wall/bondgran -1 zlo 0 0 0", "stiffness k_w = -1"),
     ("fix w all wall/bondgran 1000 top 0 0 0", "expected a face"),
     ("fix w all wall/bondgran 1000 zlo 0 0", "needs three numbers"),
@@ -107,26 +108,51 @@ run 0
     fails_with(tmp_path, script, "requires per-atom radius")
 
 
-@pytest.mark.parametrize("spheres, bondgran_styles, message", [
-    ({}, {"bookkeeper": False}, "requires fix bondgran/bonds"),
-    ({"special_bonds": "lj/coul 0 0 0"}, {},               # LAMMPS's default
+@pytest.mark.parametrize("spheres, message", [
+    ({"special_bonds": "lj/coul 1 1 1"},               # bonded pairs as contacts too
      "requires 'special_bonds lj/coul 0 1 1'"),
-    ({"special_bonds": "lj/coul 1 1 1"}, {},               # bonded pairs as contacts too
-     "requires 'special_bonds lj/coul 0 1 1'"),
-    ({"special_bonds": "lj 0 1 1 coul 1 1 1"}, {},
+    ({"special_bonds": "lj 0 1 1 coul 1 1 1"},
      "special_bonds lj and coul weights of bonded pairs differ"),
-], ids=["without fix bondgran/bonds", "special_bonds 0 0 0", "special_bonds 1 1 1",
-        "lj and coul differ"])
-def test_required_companions(tmp_path, spheres, bondgran_styles, message):
-    script = two_spheres(**spheres) + styles(**bondgran_styles) + "write_data x.data\n" + run()
+], ids=["special_bonds 1 1 1", "lj and coul differ"])
+def test_special_bonds_the_model_cannot_use(tmp_path, spheres, message):
+    """Weights other than LAMMPS's defaults (which the styles set to lj/coul 0 1 1) are
+    refused."""
+    script = two_spheres(**spheres) + styles() + "write_data x.data\n" + run()
     fails_with(tmp_path, script, message)
 
 
-def test_reference_fix_must_exist_and_be_ghosted(tmp_path):
-    another_id = f"fix other all property/atom d2_{REFERENCE_FIX} 3 ghost yes"
-    fails_with(tmp_path, two_spheres(reference_fix=another_id) + styles(),
-               f"needs the reference positions of the bonds: 'fix {REFERENCE_FIX} all "
-               f"property/atom d2_{REFERENCE_FIX} 3 ghost yes'")
+def test_a_script_names_only_the_styles(tmp_path):
+    """Units, atom style, a box, the pair and bond styles and the bond rule: the styles set
+    special_bonds, make the reference-position store and the break bookkeeper, and say so."""
+    output = runs_ok(tmp_path, two_spheres() + styles(settings="log breaks.txt") + create()
+                     + "write_data x.data\n" + run()
+                     + 'variable b equal f_bondgran[1]\nprint "intact bonds ${b}"\n')
+    assert "bond_style bondgran: special_bonds lj/coul 0 1 1" in output
+    assert "intact bonds 1" in output
+    assert (tmp_path / "breaks.txt").read_text().startswith("# bond breaks")
+    assert REFERENCE_SECTION in (tmp_path / "x.data").read_text()
+
+
+@pytest.mark.parametrize("line, message", [
+    ("fix bonds all bondgran/bonds log breaks.txt", "bond_style bondgran creates its companion"),
+    ("fix mine all BONDGRAN/BREAKS", "created by bond_style bondgran itself"),
+    ("fix bondgran_dt all BONDGRAN/TIMESTEP 0.5 x", "created by bond_style bondgran itself"),
+    ("fix x all BONDGRAN/REFERENCE", "created by the bondgran styles themselves"),
+], ids=["the old fix bondgran/bonds", "breaks", "timestep", "reference"])
+def test_companions_are_not_made_by_hand(tmp_path, line, message):
+    """An old script's fix bondgran/bonds stops with the new way; the companions' styles are the
+    styles' own."""
+    fails_with(tmp_path, two_spheres() + styles() + line + "\n" + create() + run(), message)
+
+
+def test_a_reference_store_of_another_kind_is_refused(tmp_path):
+    """The styles make the store 'fix bgref all property/atom d2_bgref 3 ghost yes'; a fix of
+    that ID that is not the same is refused, one defined by hand the same way is taken."""
     no_ghosts = f"fix {REFERENCE_FIX} all property/atom d2_{REFERENCE_FIX} 3 ghost no"
     fails_with(tmp_path, two_spheres(reference_fix=no_ghosts) + styles(),
-               f"must be exactly 'property/atom d2_{REFERENCE_FIX} 3 ghost yes'")
+               f"fix {REFERENCE_FIX} is the store of the bonds' reference positions")
+    other = f"fix {REFERENCE_FIX} all property/atom d_other"
+    fails_with(tmp_path, two_spheres(reference_fix=other) + styles(),
+               f"fix {REFERENCE_FIX} is the store of the bonds' reference positions")
+    same = f"fix {REFERENCE_FIX} all property/atom d2_{REFERENCE_FIX} 3 ghost yes"
+    runs_ok(tmp_path, two_spheres(reference_fix=same) + styles() + create() + run())

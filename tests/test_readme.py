@@ -55,7 +55,6 @@ pair_style bondgran/contact
 pair_coeff * * 1000
 bond_style bondgran
 bond_coeff * 1000 1e-3 1e-3
-fix bonds all bondgran/bonds
 comm_modify cutoff 0.013
 neighbor 5e-4 {style}
 {collections}

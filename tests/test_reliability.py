@@ -131,7 +131,7 @@ def test_quiet_still_prints_the_error(small_run, tmp_path):
                     "literal.dt=0.02", "--set", "literal.steps=10", "--out", tmp_path,
                     check=False)
     assert proc.returncode != 0
-    assert "ERROR: fix bondgran/bonds: timestep 0.02 exceeds 0.5 x the critical time step" in \
+    assert "ERROR: bond_style bondgran: timestep 0.02 exceeds 0.5 x the critical time step" in \
         proc.stderr
 
 

@@ -1,4 +1,4 @@
-"""The critical time step estimate (compute bondgran/dt, used by fix bondgran/bonds' dt/safety
+"""The critical time step estimate (compute bondgran/dt, used by bond_style bondgran's dt/safety
 check) against the stability limit measured by running, on bonded, contact-only and wall-only
 systems of unequal masses: the estimate is never larger than the limit, and at most a stated
 factor smaller. The measured limit is cross-checked against 2/omega_max from the eigenvalues of
@@ -13,6 +13,7 @@ from spheres import sphere_mass, system
 
 K = 1000.0                     # N/m^3, bond, contact and wall stiffness
 FORCE = K * math.pi * 1e-3**2 * 2e-4    # N, in every contact of the contact-only ring
+NO_CHECK = "dt/safety none"    # the systems run at time steps beyond the estimate
 
 
 def bonded_chain():
@@ -24,7 +25,7 @@ def bonded_chain():
         if i:
             x += radii[i - 1] + r + 1e-4
         atoms.append((x, 0.0, 0.0, r))
-    lmp = system(atoms, d0=2e-4, dp=0.0)
+    lmp = system(atoms, d0=2e-4, dp=0.0, bond_settings=NO_CHECK)
     springs = [(i, i + 1, K * math.pi * min(radii[i], radii[i + 1]) ** 2)
                for i in range(len(radii) - 1)]
     return lmp, radii, springs, [], "x"
@@ -46,7 +47,7 @@ def contact_ring():
             x += radii[i - 1] + r - overlap(i - 1, i)
         atoms.append((x, 0.0, 0.0, r))
     period = x + radii[-1] + radii[0] - overlap(n - 1, 0)
-    lmp = system(atoms, bond=False, boundary="p f f", ghost=0.008,
+    lmp = system(atoms, bond=False, boundary="p f f", ghost=0.008, bond_settings=NO_CHECK,
                  box=(-0.5 * radii[0], period - 0.5 * radii[0], -0.01, 0.01, -0.01, 0.01))
     springs = [(i, (i + 1) % n, K * math.pi * min(radii[i], radii[(i + 1) % n]) ** 2)
                for i in range(n)]
@@ -58,7 +59,7 @@ def walled_spheres():
     radii = [1.0e-3, 2.0e-3, 3.0e-3]
     atoms = [(-0.02 + 0.015 * i, 0.0, 0.0, r) for i, r in enumerate(radii)]
     walls = "fix walls all wall/bondgran {k} zlo -9e-4 0 0 zhi 9e-4 0 0".format(k=K)
-    lmp = system(atoms, bond=False, extra=[walls])
+    lmp = system(atoms, bond=False, extra=[walls], bond_settings=NO_CHECK)
     fixed = [(i, 2 * K * math.pi * r**2) for i, r in enumerate(radii)]
     return lmp, radii, [], fixed, "z"
 
@@ -92,8 +93,6 @@ def stable(make, dt, steps=1500):
         lmp.command(f"displace_atoms one move {move[0]!r} {move[1]!r} {move[2]!r} units box")
         lmp.command("group one delete")
     lmp.commands_string(f"""
-        unfix bonds
-        fix bonds all bondgran/bonds dt/safety none
         velocity all set 0 0 0
         compute moved all displace/atom
         compute furthest all reduce max c_moved[4]

@@ -54,7 +54,7 @@ R_EXACT = 1.5e-3
 
 def exact_dimer():
     return system([(0.0, 0.0, 0.0, R_EXACT), (L0_EXACT, 0.0, 0.0, R_EXACT)],
-                  tension=LIMIT, compression=LIMIT, bookkeeper="log breaks.txt")
+                  tension=LIMIT, compression=LIMIT, bond_settings="log breaks.txt")
 
 
 @pytest.mark.parametrize("kind", ["tension", "compression"])
@@ -149,7 +149,7 @@ def test_a_run_split_at_its_compression_break_step_is_the_same_run(split, tmp_pa
     dt, steps = 1e-3, 300
 
     def final_state(parts):
-        lmp = dimer(bookkeeper="log breaks.txt")
+        lmp = dimer(bond_settings="log breaks.txt")
         forces(lmp)
         lmp.commands_string(f"""
             velocity all set 0 0 0

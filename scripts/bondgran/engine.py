@@ -25,9 +25,14 @@ BUILD = Path(os.environ.get("BONDGRAN_BUILD", ROOT / "build"))
 LIBRARY = BUILD / "libbondgran.so"
 LAUNCHER = BUILD / "lmp_bondgran"
 INPUTS = ROOT / "inputs"
-PREAMBLE = INPUTS / "preamble.in"      # units, atom style, reference fix: see its header
-# ID of the reference-position fix that inputs/preamble.in defines, also the name of its
-# per-atom array (d2_<ID>), and its data-file section (lammps_src/bondgran_reference.h)
+# the opening of every bondgran input script, before its box exists: SI units, spheres with
+# bonds (the styles create their companions themselves: special bonds, reference positions)
+PREAMBLE = """units si
+atom_style hybrid sphere bond
+atom_modify map array
+"""
+# ID of the reference-position store the styles create, also the name of its per-atom array
+# (d2_<ID>), and its data-file section (lammps_src/bondgran_reference.h)
 REFERENCE_FIX = "bgref"
 REFERENCE_SECTION = "Bond Reference Positions"
 MAXRSS = "bondgran-maxrss-kb"          # /usr/bin/time's line with a rank's peak memory
@@ -56,9 +61,8 @@ def _check_declared(script, variables):
 
 def lammps_args(variables=None, log=None, screen=None):
     """Command-line arguments in lmp syntax: -var name value ..., -log, -screen FILE (None:
-    stdout); -var inputs tells the input scripts where preamble.in is, from any working
-    directory."""
-    args = ["-nocite", "-log", str(log) if log else "none", "-var", "inputs", str(INPUTS)]
+    stdout)."""
+    args = ["-nocite", "-log", str(log) if log else "none"]
     if screen:
         args += ["-screen", str(screen)]
     for name, value in (variables or {}).items():

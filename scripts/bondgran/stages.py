@@ -82,10 +82,7 @@ def run_pack(runner, params, out):
 def open_data(runner, data):
     """A lammps object that has read a pack or bonded data file (with its reference section)."""
     lmp = runner.lammps()
-    lmp.commands_string(f"""
-        include {PREAMBLE}
-        bondgran/read_data {data} nocoeff
-        """)
+    lmp.commands_string(PREAMBLE + f"bondgran/read_data {data} nocoeff\n")
     return lmp
 
 

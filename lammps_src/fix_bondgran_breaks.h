@@ -1,16 +1,18 @@
-/* bondgran: the owner of "a bond broke": bond_style bondgran finds a break, this fix applies it
-   everywhere (bond and special lists, counts, log). Also:
-   reference positions in data files, the time step check. See doc/fix_bondgran_bonds.md. */
+/* bondgran: fix BONDGRAN/BREAKS, the owner of "a bond broke". bond_style bondgran creates it (ID
+   bondgran, its vector f_bondgran[1..4]) and reports each break to it (bondgran_breaks.h); it
+   applies the breaks on every rank, counts and logs them, and keeps what a restart needs to
+   re-derive them. See doc/bond_bondgran.md. */
 
 #ifdef FIX_CLASS
 // clang-format off
-FixStyle(bondgran/bonds,FixBondgranBonds);
+FixStyle(BONDGRAN/BREAKS,FixBondgranBreaks);
 // clang-format on
 #else
 
-#ifndef LMP_FIX_BONDGRAN_BONDS_H
-#define LMP_FIX_BONDGRAN_BONDS_H
+#ifndef LMP_FIX_BONDGRAN_BREAKS_H
+#define LMP_FIX_BONDGRAN_BREAKS_H
 
+#include "bondgran_breaks.h"
 #include "fix.h"
 
 #include <string>
@@ -18,29 +20,23 @@ FixStyle(bondgran/bonds,FixBondgranBonds);
 
 namespace LAMMPS_NS {
 
-class FixBondgranBonds : public Fix {
+class FixBondgranBreaks : public Fix, public BondgranBreakRecorder {
  public:
-  FixBondgranBonds(class LAMMPS *, int, char **);
-  ~FixBondgranBonds() override;
+  static constexpr const char *ID = "bondgran";
+
+  FixBondgranBreaks(class LAMMPS *, int, char **);
+  ~FixBondgranBreaks() override;
   int setmask() override;
   void init() override;
-  void setup(int) override;
   void setup_pre_exchange() override;
-  void end_of_step() override;
+  void setup_pre_reverse(int, int) override;
+  void pre_reverse(int, int) override;
   double compute_vector(int) override;
-
   void write_restart(FILE *) override;
   void restart(char *) override;
 
-  void write_data_section_size(int, int &, int &) override;
-  void write_data_section_pack(int, double **) override;
-  void write_data_section_keyword(int, FILE *) override;
-  void write_data_section(int, FILE *, int, double **, int) override;
-
-  // bondlist entry n (spring constant ka) broke this evaluation with l - l0 = stretch
-  void record_break(int n, int kind, double stretch, double ka);
-  // the bond t1-t2 broke at the step a restart file was written and is being re-derived
-  bool replaying(tagint t1, tagint t2) const;
+  void record_break(int n, int kind, double stretch, double ka) override;
+  bool replaying(tagint t1, tagint t2) const override;
 
  protected:
   struct Break {
@@ -53,12 +49,8 @@ class FixBondgranBonds : public Fix {
   };
   static constexpr int SLOT_VALUES = sizeof(Slot) / sizeof(double);
 
-  int ref_index;           // atom->darray index of the reference positions
   double nbroken[2];        // cumulative breaks in tension, compression
   double energy_broken;     // cumulative potential energy released by breaks
-  double dt_safety;         // stop if dt > dt_safety * critical dt; <= 0 disables the check
-  double dt_critical;       // last estimate, at setup
-  char *dt_compute_id;      // compute bondgran/dt that makes the estimate
   std::vector<Break> pending;
   FILE *logfp;             // break log, rank 0 only
   std::string logname;
@@ -75,7 +67,6 @@ class FixBondgranBonds : public Fix {
   std::vector<Slot> replay_slots;
   bool replay_active;
 
-  void find_reference_fix();
   void check_log();
   void flush_breaks();
   void apply_breaks(const std::vector<tagint> &pairs);
