@@ -7,10 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from bondgran import analysis, io, scene
+from bondgran import analysis, breaklog, scene, universe
 from bondgran.analysis import AnalysisError
 from bondgran.frame_analysis import BreakMap, Fragments, StressStrain
-from bondgran.run import Run, read_break_log
+from bondgran.run import Run
 from helpers import bondgran
 
 
@@ -35,13 +35,13 @@ def test_fragments_from_the_break_log_match_the_dumped_bond_lists(small_run):
 
 
 def test_the_analyses_of_a_universe_give_the_run_s_numbers(movie_run):
-    """StressStrain, Fragments and BreakMap on io.universe(data, dump), with the steps table
+    """StressStrain, Fragments and BreakMap on universe.load(data, dump), with the steps table
     and break log given, equal those on the Run; per frame the fragments are those of the
     dumped bond lists and each sphere's lost bonds those its intact-bond count says."""
     run = Run(movie_run)
-    u = io.universe(run.data_file, movie_run / "snap.lammpstrj")
+    u = universe.load(run.data_file, movie_run / "snap.lammpstrj")
     table = np.genfromtxt(movie_run / "steps.dat", names=True)
-    breaks = read_break_log(movie_run / "breaks.txt")
+    breaks = breaklog.read(movie_run / "breaks.txt")
     lo, hi = run.info["pack_lo"], run.info["pack_hi"]
     area = (hi[0] - lo[0]) * (hi[1] - lo[1])
     frame_steps = [frame.step for frame in run.dump_frames]

@@ -128,7 +128,8 @@ def test_fragments_and_break_map_of_a_known_break_log(synthetic_run, small_run, 
     rows = [(300, a, b, 1) for a, b in bonds[cut]] + [(600, a, b, 2) for a, b in bonds[loner]]
     rows.sort(key=lambda row: (row[0], row[1], row[2]))
     (synthetic_run / "breaks.txt").write_text(
-        "# bond breaks: step atom1 atom2 kind x y z stretch energy\n" +
+        "# bond breaks: step atom1 atom2 kind(1=tension,2=compression) x y z stretch(l-l0) "
+        "energy\n" +
         "".join(f"{s} {a} {b} {k} 0 0 0 0 0\n" for s, a, b, k in rows))
 
     out = tmp_path / "out"

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import spheres
-from bondgran import io
+from bondgran import datafile
 from helpers import SMALL_PACK
 
 K = KC = 1000.0
@@ -34,7 +34,7 @@ def brute_force(x, r, ref, bonds):
 
 @pytest.mark.parametrize("newton", ["on", "off"])
 def test_contact_forces_of_a_squeezed_pack_equal_the_brute_force_sum(newton):
-    pack = io.read_data(SMALL_PACK)
+    pack = datafile.read(SMALL_PACK)
     r = pack.diameters / 2
     atoms = [(*p, ri) for p, ri in zip(pack.positions, r)]
     lmp = spheres.system(atoms, d0=0.0, dp=2e-4, newton=newton, half_box=0.05,

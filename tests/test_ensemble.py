@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from bondgran import accuracy, calibrate, ensemble, scene, stages, studies
+from bondgran import accuracy, calibrate, crush, geometry, members, scene, statistics, studies
 from helpers import bondgran
 
 SMALL = {"pack": {"N": 1000, "side": 0.0342}, "crush": {"steps": 600}}
@@ -28,7 +28,7 @@ def observation(values, strain=(0.0, 1.0), stress=(0.0, 1.0), seed=0):
     """A synthetic member: the observables `values` (the others 1.0) and straight curves."""
     strain = np.array(strain, dtype=float)
     curve = np.array(stress, dtype=float)
-    return {"values": {**{name: 1.0 for name in {**ensemble.OBSERVABLES, **ensemble.ENERGY}},
+    return {"values": {**{name: 1.0 for name in {**crush.OBSERVABLES, **crush.ENERGY}},
                        **values},
             "curves": {"strain": strain, "stress_pa": curve, "intact_fraction": curve,
                        "fragments_strain": strain, "fragments": curve},
@@ -36,7 +36,7 @@ def observation(values, strain=(0.0, 1.0), stress=(0.0, 1.0), seed=0):
 
 
 def test_statistics_match_hand_computation():
-    s = ensemble.statistics([1.0, 2.0, None, 3.0, 4.0])        # None: no value, left out
+    s = statistics.statistics([1.0, 2.0, None, 3.0, 4.0])        # None: no value, left out
     std = math.sqrt(5 / 3)                                     # sum of squares 5, n - 1 = 3
     t = 3.182446305284263                                      # t(0.975, 3 degrees)
     assert s["n"] == 4 and s["mean"] == pytest.approx(2.5, rel=1e-15)
@@ -45,16 +45,16 @@ def test_statistics_match_hand_computation():
     assert s["ci"] == pytest.approx([2.5 - t * std / 2, 2.5 + t * std / 2], rel=1e-12)
     assert s["pi"] == pytest.approx([2.5 - t * std * math.sqrt(1.25),
                                      2.5 + t * std * math.sqrt(1.25)], rel=1e-12)
-    one = ensemble.statistics([7.0])
+    one = statistics.statistics([7.0])
     assert one["mean"] == 7.0 and one["std"] is None and one["ci"] is None
 
 
 def test_curve_bands_interpolate_members_onto_the_common_grid():
     a = observation({}, strain=(0.0, 0.5, 1.0), stress=(0.0, 1.0, 2.0))      # stress = 2 e
     b = observation({}, strain=(0.0, 0.8), stress=(0.0, 0.8))                # stress = e
-    grid = ensemble.strain_grid([a, b], points=5)
+    grid = statistics.strain_grid([a, b], points=5)
     assert grid[-1] == 0.8                     # the smaller final strain: both defined
-    band = ensemble.curve_bands([a, b], grid)["stress_pa"]
+    band = statistics.curve_bands([a, b], grid)["stress_pa"]
     np.testing.assert_allclose(band["mean"], 1.5 * grid, rtol=1e-14)
     np.testing.assert_allclose(band["std"], np.sqrt(0.5) * grid, rtol=1e-14)
 
@@ -64,7 +64,8 @@ def test_compare_gives_paired_errors_in_reference_sigma_and_the_recommendation()
     ref = [observation({"peak_stress_pa": p}) for p in peaks]
     near = [observation({"peak_stress_pa": p + d}) for p, d in zip(peaks, (0.04, 0.05, 0.06))]
     far = [observation({"peak_stress_pa": p + 0.5}) for p in peaks]
-    out = ensemble.compare({"fine": ref, "near": near, "far": far}, "fine")
+    out = statistics.compare({"fine": ref, "near": near, "far": far}, "fine",
+                             gate=tuple(crush.OBSERVABLES))
     e = out["variants"]["near"]["observables"]["peak_stress_pa"]
     assert e["error_sigma"] == pytest.approx(0.05, rel=1e-12)
     assert e["error_se_sigma"] == pytest.approx(0.01 / math.sqrt(3), rel=1e-9)
@@ -75,7 +76,7 @@ def test_compare_gives_paired_errors_in_reference_sigma_and_the_recommendation()
     assert [out["variants"][k]["within_gate"] for k in ("fine", "near", "far")] == \
         [True, True, False]
     sweep = {"fine": 1, "near": 2, "far": 4}
-    assert ensemble.recommend(out, {k: k for k in sweep}, sweep.get) == "near"
+    assert crush.recommend(out, {k: k for k in sweep}, sweep.get) == "near"
 
 
 def test_ladders_reach_the_same_strain_and_sizes_keep_porosity_and_platen_speed():
@@ -92,7 +93,7 @@ def test_ladders_reach_the_same_strain_and_sizes_keep_porosity_and_platen_speed(
     travel0, speed0 = scene.platen_travel(p["crush"])
     assert travel / big["pack"]["side"] == pytest.approx(travel0 / p["pack"]["side"], rel=1e-3)
     assert speed == pytest.approx(speed0, rel=1e-3)
-    assert stages.target_bonds(big["bond"], 33340) == round(6.21 * 33340 / 2)
+    assert geometry.target_bonds(big["bond"], 33340) == round(6.21 * 33340 / 2)
 
 
 @pytest.fixture(scope="module")
@@ -111,7 +112,7 @@ def test_ensemble_members_are_the_same_on_one_and_two_ranks(spread):
     assert [m["group"] for m in two["members"]] == [0, 1, 0]      # dealt round-robin
     assert [m["seed"] for m in one["members"]] == [20261213, 20261214, 20261215]
     for a, b in zip(one["members"], two["members"]):
-        for name in ensemble.OBSERVABLES:
+        for name in crush.OBSERVABLES:
             assert a[name] == b[name], name
     assert one["statistics"] == two["statistics"]
     # the packs differ: a member is not another's copy
@@ -136,8 +137,8 @@ def test_similar_run_scales_stresses_by_lambda_exactly(tmp_path):
     p = small_params(steps=600)
     variants = {"base": p, "lam2": calibrate.scaled(p, lam=2.0),
                 "mu0.8": calibrate.scaled(p, mu=0.8)}
-    groups = ensemble.Groups(1)
-    out = ensemble.run_members(groups, p, [p["pack"]["seed"]], variants, tmp_path)
+    groups = members.Groups(1)
+    out = crush.run_members(groups, p, [p["pack"]["seed"]], variants, tmp_path)
     base, lam2, mu = (out[k][0] for k in variants)
     for name in calibrate.STRESSES:
         assert lam2["values"][name] == pytest.approx(2 * base["values"][name], rel=1e-9), name
@@ -151,7 +152,10 @@ def test_similar_run_scales_stresses_by_lambda_exactly(tmp_path):
 
 def test_dt_ladder_recommends_within_the_gate(tmp_path):
     p = small_params(steps=600)
-    comparison = accuracy.dt_ladder(ensemble.Groups(1), p, 3, tmp_path, factors=(1, 2))
+    variants = accuracy.dt_variants(p, factors=(1, 2))
+    comparison = crush.run_ladder(members.Groups(1), p, 3, variants, list(variants)[-1],
+                                  tmp_path, "ensemble_dt", "dt ladder",
+                                  sweep=lambda v: v["crush"]["dt"])
     labels = list(comparison["variants"])
     assert labels == ["dt=5ms", "dt=2.5ms"]
     coarse = comparison["variants"]["dt=5ms"]
@@ -176,7 +180,7 @@ def test_calibrate_to_a_first_break_strain(tmp_path):
     stats = report["calibrated_statistics"]
     assert stats["youngs_modulus_pa"]["mean"] == pytest.approx(2.0, rel=1e-12)
     z = stats["strain_at_first_break"]
-    assert abs(z["mean"] - 0.18) < ensemble.GATE_SIGMA * z["std"]
+    assert abs(z["mean"] - 0.18) < statistics.GATE_SIGMA * z["std"]
     assert report["check_seed"] not in [20261213, 20261214, 20261215]
     assert report["verdicts"]["E"]["check_in_interval"]
     # the scene file reads back as the calibrated parameters

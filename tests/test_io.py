@@ -9,14 +9,15 @@ import sys
 import numpy as np
 import pytest
 
-from bondgran import io
+from bondgran import datafile, dumpfile, universe
 from bondgran.analysis import fragments
-from bondgran.engine import REFERENCE_SECTION, ROOT
+from bondgran.datafile import REFERENCE_SECTION
+from bondgran.engine import ROOT
 from bondgran.run import Run
 from helpers import SMALL_PACK, bondgran, small_pack, write_geo
 from lmpscripts import preamble, run as run_steps, runs_ok, styles
 
-MDA = io.mdanalysis()
+MDA = universe.mdanalysis()
 
 def mid_run(data, ghost, z0, z1):
     """A script: part of a crush of the bonded pack `data` (the crush scene's platens for 650
@@ -51,7 +52,7 @@ def data_files(small_run, tmp_path_factory):
     (tmp / "zero.csv").write_text("id,x,y,z,r\n" + "".join(
         f"{i},{p[0]!r},{p[1]!r},{p[2]!r},{ri!r}\n" for i, (p, ri) in enumerate(zip(x, r))))
     bondgran("import", tmp / "zero.csv", tmp / "csv.data")
-    bonds = io.read_data(small_run / "bond" / "bonded.data").bonds
+    bonds = datafile.read(small_run / "bond" / "bonded.data").bonds
     write_geo(tmp / "pack.geo", x, r, bonds - 1)
     bondgran("import", tmp / "pack.geo", tmp / "geo.data", "--unit", "mm", "--bonds", "file")
     crush = json.loads((small_run / "crush" / "run.json").read_text())["variables"]
@@ -64,27 +65,27 @@ def data_files(small_run, tmp_path_factory):
 
 @pytest.mark.parametrize("kind", ["pack", "bonded", "csv", "geo", "midrun"])
 def test_every_data_file_opens_in_mdanalysis(data_files, kind):
-    """Plain MDAnalysis (given the atom style) and io.universe read the atoms, positions,
-    bonds and fragments the file holds; io.universe adds the radii and masses."""
+    """Plain MDAnalysis (given the atom style) and universe.load read the atoms, positions,
+    bonds and fragments the file holds; universe.load adds the radii and masses."""
     path = data_files[kind]
     atoms = section(path, "Atoms", 8)
     atoms = atoms[np.argsort(atoms[:, 0])]
     bonds = section(path, "Bonds", 4)[:, 2:].astype(int)
-    plain = MDA.Universe(str(path), atom_style=io.ATOM_STYLE)
-    u = io.universe(path)
-    for universe in (plain, u):
-        assert len(universe.atoms) == len(atoms) == 417
-        np.testing.assert_array_equal(universe.atoms.ids, atoms[:, 0])
-        np.testing.assert_allclose(universe.atoms.positions, atoms[:, 2:5], rtol=0, atol=4e-9)
-        assert len(universe.bonds) == len(bonds)
-        pairs = {tuple(sorted(p)) for p in universe.atoms.ids[universe.bonds.indices].tolist()}
+    plain = MDA.Universe(str(path), atom_style=universe.ATOM_STYLE)
+    u = universe.load(path)
+    for opened in (plain, u):
+        assert len(opened.atoms) == len(atoms) == 417
+        np.testing.assert_array_equal(opened.atoms.ids, atoms[:, 0])
+        np.testing.assert_allclose(opened.atoms.positions, atoms[:, 2:5], rtol=0, atol=4e-9)
+        assert len(opened.bonds) == len(bonds)
+        pairs = {tuple(sorted(p)) for p in opened.atoms.ids[opened.bonds.indices].tolist()}
         assert pairs == {tuple(sorted(p)) for p in bonds.tolist()}
-        assert sorted(len(f) for f in universe.atoms.fragments) == \
+        assert sorted(len(f) for f in opened.atoms.fragments) == \
             sorted(fragments(bonds, len(atoms)).tolist())
     np.testing.assert_array_equal(u.atoms.radii, atoms[:, 5] / 2)
     np.testing.assert_allclose(u.atoms.masses, atoms[:, 6] * np.pi / 6 * atoms[:, 5] ** 3,
                                rtol=1e-6)
-    # io.universe makes the topology from numpy: the same as MDAnalysis's parser makes
+    # universe.load makes the topology from numpy: the same as MDAnalysis's parser makes
     for attribute in ("types", "resids", "resnums", "segids"):
         np.testing.assert_array_equal(getattr(u.atoms, attribute),
                                       getattr(plain.atoms, attribute))
@@ -99,7 +100,7 @@ def test_every_data_file_opens_in_mdanalysis(data_files, kind):
         np.testing.assert_allclose(u.atoms.velocities, velocities, rtol=1e-6, atol=1e-30)
         np.testing.assert_allclose(plain.atoms.velocities, velocities / 1000, rtol=1e-5,
                                    atol=1e-30)
-    without = io.universe(path, bonds=False)
+    without = universe.load(path, bonds=False)
     assert not hasattr(without, "bonds") and len(without.atoms) == 417
     if kind in ("bonded", "geo", "midrun"):
         assert len(bonds) > 900 and len(u.atoms.fragments) < 10
@@ -108,14 +109,14 @@ def test_every_data_file_opens_in_mdanalysis(data_files, kind):
 def test_a_mid_run_data_file_keeps_the_reference_positions_exact(data_files):
     """Mid-run, the reference positions (those at bonding) differ from the positions; the
     file keeps them at full precision in the section MDAnalysis skips, with the bonds left."""
-    bonded = io.read_data(data_files["bonded"])
-    mid = io.read_data(data_files["midrun"])
+    bonded = datafile.read(data_files["bonded"])
+    mid = datafile.read(data_files["midrun"])
     assert mid.step == 650 and len(mid.bonds) < len(bonded.bonds)
     np.testing.assert_array_equal(mid.reference, bonded.reference)
     np.testing.assert_allclose(bonded.reference, bonded.positions, rtol=0, atol=1e-17)
     assert np.abs(mid.positions - mid.reference).max() > 1e-3
     assert REFERENCE_SECTION in data_files["midrun"].read_text()
-    u = io.universe(data_files["midrun"])
+    u = universe.load(data_files["midrun"])
     assert u.trajectory.ts.data["step"] == 650
     np.testing.assert_allclose(u.atoms.positions, mid.positions, rtol=0, atol=4e-9)
 
@@ -128,7 +129,7 @@ def test_a_run_opens_as_a_universe_frame_by_frame(movie_run):
     info = json.loads((movie_run / "run.json").read_text())
     assert info["variables"]["dump_every"] == "100"         # kept for resume
     u = MDA.Universe(str(run.data_file), str(movie_run / "snap.lammpstrj"),
-                     topology_format="DATA", format="LAMMPSDUMP", atom_style=io.ATOM_STYLE)
+                     topology_format="DATA", format="LAMMPSDUMP", atom_style=universe.ATOM_STYLE)
     ours = run.universe()
     initial = {tuple(sorted(p)) for p in ours.atoms.ids[ours.bonds.indices].tolist()}
     frames = (movie_run / "snap.lammpstrj").read_text().split("ITEM: TIMESTEP\n")[1:]
@@ -139,7 +140,7 @@ def test_a_run_opens_as_a_universe_frame_by_frame(movie_run):
         rows = np.array([line.split() for line in lines[8:]], dtype=float)
         rows = rows[np.argsort(rows[:, 0])]
         lo = np.array([lines[4 + axis].split()[0] for axis in range(3)], dtype=float)
-        # MDAnalysis 2.4.2 shifts by the box's lower corner; io.universe undoes that
+        # MDAnalysis 2.4.2 shifts by the box's lower corner; universe.load undoes that
         np.testing.assert_allclose(ts.positions + lo, rows[:, 2:5], rtol=0, atol=1e-8)
         np.testing.assert_allclose(mine.positions, rows[:, 2:5], rtol=0, atol=4e-9)
         np.testing.assert_allclose(mine.velocities, rows[:, 6:9], rtol=1e-6, atol=0)
@@ -162,20 +163,20 @@ def test_a_run_opens_as_a_universe_frame_by_frame(movie_run):
 def test_a_data_file_read_in_part_gives_the_sections_asked_for(data_files):
     """read_data(path, sections): those sections as a full read gives them, the others as if
     the file had none."""
-    whole = io.read_data(data_files["midrun"])
-    bonds = io.read_data(data_files["midrun"], ("Bonds",))
+    whole = datafile.read(data_files["midrun"])
+    bonds = datafile.read(data_files["midrun"], ("Bonds",))
     np.testing.assert_array_equal(bonds.bonds, whole.bonds)
     assert len(whole.bonds) > 900 and len(bonds.ids) == 0 and bonds.reference is None
-    atoms = io.read_data(data_files["midrun"], ("Atoms",))
+    atoms = datafile.read(data_files["midrun"], ("Atoms",))
     np.testing.assert_array_equal(atoms.positions, whole.positions)
     assert len(atoms.bonds) == 0 and atoms.velocities is None and atoms.step == whole.step
 
 
 def test_frames_parsed_when_used_are_the_frames_of_the_dump(movie_run):
-    """io.DumpFrames (a frame parsed when it is asked for, in any order) holds the frames
+    """dumpfile.DumpFrames (a frame parsed when it is asked for, in any order) holds the frames
     read_dump reads one after the other."""
     path = movie_run / "snap.lammpstrj"
-    frames, lazy = io.read_dump(path), io.DumpFrames(path)
+    frames, lazy = dumpfile.read(path), dumpfile.DumpFrames(path)
     assert len(lazy) == len(frames) == 12 and lazy.steps == [f.step for f in frames]
     for i in (11, 0, 5, 5, -1):
         mine, theirs = lazy[i], frames[i]
@@ -197,18 +198,18 @@ def test_the_rows_of_a_dump_come_sorted_by_id(tmp_path):
         "0 1\n0 1\n0 1\nITEM: ATOMS id x c_nbonds\n"
     (tmp_path / "dump").write_text(head + "2 0.2 5\n3 0.3 6\n1 0.1 4\n" +
                                    head.replace("\n7\n", "\n8\n") + "1 0.1 4\n2 0.2 5\n3 0.3 6\n")
-    for frame in io.DumpFrames(tmp_path / "dump"):
+    for frame in dumpfile.DumpFrames(tmp_path / "dump"):
         np.testing.assert_array_equal(frame.vectors("id", "x", "c_nbonds"),
                                       [[1, 0.1, 4], [2, 0.2, 5], [3, 0.3, 6]])
 
 
 def test_a_large_run_read_frame_by_frame_gives_the_same_universe(movie_run, monkeypatch):
-    """A trajectory above io.IN_MEMORY_BYTES is read by MDAnalysis's dump reader, a frame each
-    visit; its frames are those of the one read into memory."""
+    """A trajectory above universe.IN_MEMORY_BYTES is read by MDAnalysis's dump reader, a frame
+    each visit; its frames are those of the one read into memory."""
     run = Run(movie_run)
-    in_memory = io.universe(run.data_file, movie_run / "snap.lammpstrj", run.bond_frames)
-    monkeypatch.setattr(io, "IN_MEMORY_BYTES", 0)
-    from_file = io.universe(run.data_file, movie_run / "snap.lammpstrj", run.bond_frames)
+    in_memory = universe.load(run.data_file, movie_run / "snap.lammpstrj", run.bond_frames)
+    monkeypatch.setattr(universe, "IN_MEMORY_BYTES", 0)
+    from_file = universe.load(run.data_file, movie_run / "snap.lammpstrj", run.bond_frames)
     assert type(from_file.trajectory) is not type(in_memory.trajectory)
     assert from_file.trajectory.n_frames == in_memory.trajectory.n_frames == 12
     for mine, theirs in zip(from_file.trajectory, in_memory.trajectory):
@@ -220,7 +221,7 @@ def test_a_large_run_read_frame_by_frame_gives_the_same_universe(movie_run, monk
 
 
 def test_mdanalysis_is_imported_without_its_deprecation_warning():
-    code = "from bondgran import io; io.mdanalysis(); import MDAnalysis"
+    code = "from bondgran import universe; universe.mdanalysis(); import MDAnalysis"
     proc = subprocess.run([sys.executable, "-W", "default", "-c", code], capture_output=True,
                           text=True, cwd=ROOT, env={"PYTHONPATH": str(ROOT / "scripts")})
     assert proc.returncode == 0 and proc.stderr == "", proc.stderr
@@ -234,6 +235,6 @@ def test_gathered_spheres_outlive_their_lammps_object():
     from bondgran.engine import Runner
     x, r = stages.pack_spheres(Runner(screen=False), SMALL_PACK)
     stages.open_data(Runner(screen=False), SMALL_PACK).close()
-    pack = io.read_data(SMALL_PACK)       # sorted by ID
+    pack = datafile.read(SMALL_PACK)       # sorted by ID
     np.testing.assert_array_equal(x, pack.positions)
     np.testing.assert_array_equal(2 * r, pack.diameters)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from bondgran import io, scene
+from bondgran import datafile, scene
 from helpers import bondgran
 
 N, SIDE = 3334, 0.05          # the reference pack: porosity 0.351
@@ -48,7 +48,7 @@ def test_the_same_pack_for_1_2_and_4_ranks(packs):
 
 
 def test_statistics_of_the_pack(packs):
-    data = io.read_data(packs[1])
+    data = datafile.read(packs[1])
     x, r = data.positions, data.diameters / 2
     params = scene.defaults()["pack"]
     # the prescribed diameters: the golden-ratio quantiles of n(d) ~ d^-q, by atom ID

@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from bondgran import io, packio, stages
+from bondgran import datafile, geometry, packfiles, packs, spherecsv
 from bondgran.engine import ROOT
 from helpers import SMALL_SCENE, bondgran, small_pack, write_geo
 
@@ -19,14 +19,14 @@ def test_a_geo_pack_runs_with_its_own_bonds_or_the_gap_rule(small_run, tmp_path)
     'run --pack X.geo --bonds file' uses exactly them (no bond stage), and the ids from 0
     become 1..N."""
     x, r = small_pack(small_run)
-    expected = io.read_data(small_run / "bond" / "bonded.data").bonds
+    expected = datafile.read(small_run / "bond" / "bonded.data").bonds
     write_geo(tmp_path / "pack.geo", x, r, expected - 1)
     out = tmp_path / "file"
     proc = bondgran("run", "--pack", tmp_path / "pack.geo", "--unit", "mm", "--bonds", "file",
                     "--config", SMALL_SCENE, "--scenes", "literal", "--out", out)
     assert "ids 0..416 shifted to 1..417" in proc.stdout
     assert "bond: 1100 bonds from the pack file" in proc.stdout
-    bonded = io.read_data(out / "bond" / "bonded.data")
+    bonded = datafile.read(out / "bond" / "bonded.data")
     assert {tuple(p) for p in bonded.bonds.tolist()} == {tuple(p) for p in expected.tolist()}
     np.testing.assert_array_equal(bonded.reference, bonded.positions)
     np.testing.assert_allclose(bonded.positions, x, rtol=1e-15, atol=0)
@@ -44,13 +44,13 @@ def test_a_geo_pack_runs_with_its_own_bonds_or_the_gap_rule(small_run, tmp_path)
 def test_the_gengeo_sample_reads_in_mm_without_spurious_overlaps():
     """GenGeo's sample (3338 spheres, 10772 connections, gaps of nanometres): in double
     precision no pair overlaps (float32 distances made 3493 of them)."""
-    pack = packio.read_pack(GENGEO_SAMPLE, "mm", "file")
+    pack = packfiles.read_pack(GENGEO_SAMPLE, "mm", "file")
     assert len(pack.ids) == 3338 and len(pack.bonds) == 10772 and pack.first_id == 0
     assert pack.radii.min() == pytest.approx(1.0e-3, rel=1e-3)
     assert pack.radii.max() == pytest.approx(4.96e-3, rel=1e-3)
-    gaps = stages.gap_curve(pack.positions, pack.radii, 1e-3)
+    gaps = geometry.gap_curve(pack.positions, pack.radii, 1e-3)
     assert gaps.min() > 0
-    assert 0 < packio.bond_gaps(pack).min() and packio.longest_bond_gap(pack) < 1e-7
+    assert 0 < packs.bond_gaps(pack).min() and packs.longest_bond_gap(pack) < 1e-7
 
 
 def test_gaps_of_nanometres_are_resolved():
@@ -59,23 +59,23 @@ def test_gaps_of_nanometres_are_resolved():
     r = 1e-3
     grid = np.array([(i, j, k) for i in range(4) for j in range(4) for k in range(4)], float)
     x = 0.05 + grid * (2 * r + 1e-9)
-    gaps = stages.gap_curve(x, np.full(len(x), r), 1e-4)
+    gaps = geometry.gap_curve(x, np.full(len(x), r), 1e-4)
     assert len(gaps) == 3 * 4 * 4 * 3
     np.testing.assert_allclose(gaps, 1e-9, rtol=0, atol=1e-16)
-    stats = stages.bond_statistics(gaps, 2e-9, 1e-4, len(gaps), len(x))
+    stats = geometry.bond_statistics(gaps, 2e-9, 1e-4, len(gaps), len(x))
     assert stats["contacts_overlapping"] == 0 and stats["max_overlap"] == 0
 
 
 def test_a_csv_numbered_from_0_is_shifted(tmp_path):
     path = tmp_path / "zero.csv"
     path.write_text("id,x,y,z,r\n0,0,0,0,0.001\n1,0.003,0,0,0.001\n2,0,0.003,0,0.002\n")
-    ids, x, r = packio.read_sphere_csv(path)
+    ids, x, r = spherecsv.read_spheres(path)
     np.testing.assert_array_equal(ids, [1, 2, 3])
     np.testing.assert_array_equal(r, [0.001, 0.001, 0.002])
     proc = bondgran("import", path, tmp_path / "zero.data")
     assert "(ids 0..2 shifted to 1..3)" in proc.stdout
-    np.testing.assert_array_equal(io.read_data(tmp_path / "zero.data").ids, [1, 2, 3])
-    pack = packio.read_pack(path, "mm")
+    np.testing.assert_array_equal(datafile.read(tmp_path / "zero.data").ids, [1, 2, 3])
+    pack = packfiles.read_pack(path, "mm")
     np.testing.assert_array_equal(pack.radii, [1e-6, 1e-6, 2e-6])
 
 
@@ -108,8 +108,8 @@ def test_a_malformed_geo_file_is_refused_with_its_line(tmp_path, change, message
     fields = {"periodic": "0 0 0", "count": "2", "rows": "1 1 1 1 0 0\n3 1 1 1 1 0",
               "connection": "0 1 0"}
     (tmp_path / "pack.geo").write_text(GEO.format(**(fields | change)))
-    with pytest.raises(packio.PackFormatError) as info:
-        packio.read_pack(tmp_path / "pack.geo", "mm", "file")
+    with pytest.raises(packs.PackFormatError) as info:
+        packfiles.read_pack(tmp_path / "pack.geo", "mm", "file")
     assert message in str(info.value)
 
 

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from bondgran.engine import run_subprocess
-from bondgran.run import read_break_log
+from bondgran import breaklog
 
 SCRIPT = Path(__file__).parent / "inputs" / "cluster.in"
 GHOST_CUTOFF = 0.008     # comm_modify cutoff in cluster.in
@@ -27,7 +27,7 @@ def run(tmp, nprocs, newton_bond="on", start="fresh"):
             (out / name).write_bytes((tmp / f"{nprocs}{newton_bond}fresh" / name).read_bytes())
     run_subprocess(SCRIPT, {"newton_bond": newton_bond, "start": start, "out": out}, nprocs=nprocs)
     final = np.loadtxt(out / f"final_{start}.txt", skiprows=9)
-    breaks = read_break_log(out / f"breaks_{start}.txt")
+    breaks = breaklog.read(out / f"breaks_{start}.txt")
     return final, breaks
 
 
@@ -82,3 +82,57 @@ def test_checkpoint_continues_to_the_same_state(runs, start):
     if start == "data":
         got[:, 0] += CHECKPOINT   # read_data starts the step count at 0
     np.testing.assert_array_equal(got[:, :4], after[:, :4])
+
+
+BREAK_ORDER = """
+units si
+atom_style hybrid sphere bond
+atom_modify map array
+{early}
+region box block -0.05 0.05 -0.05 0.05 -0.05 0.05
+create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4
+create_atoms 1 single -0.00105 0 0
+create_atoms 1 single 0.00105 0 0
+create_atoms 1 single 0.00315 0 0
+set group all diameter 0.002 density 1000
+mass * 1.0
+variable step equal step
+variable tension equal f_bondgran[2]
+variable intact equal bonds
+fix table all print 1 "${{step}} ${{intact}} ${{tension}}" file table.txt screen no
+pair_style bondgran/contact
+pair_coeff * * 1000
+{late}
+bond_coeff 1 1000 2e-4 2e-4
+neighbor 0.001 bin
+comm_modify cutoff 0.012
+bondgran/create all 1 2e-4 1e-4
+velocity all set 0 0 0
+set atom 3 vx 0.05
+fix move all nve
+timestep 1e-3
+run 40
+"""
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_break_counts_are_current_wherever_the_bookkeeper_sits(tmp_path, nprocs):
+    """The handshake of bond and fix (bondgran_breaks.h): breaks are applied once the force
+    evaluation is over, so that every fix and output of that step sees them. A bond_style named
+    before the box makes its companions at the run's set-up, after the user's fix print; the
+    table of counts is then the same, and the count steps where the log says the bond broke."""
+    tables = {}
+    for name, early, late in (("named after the box", "", "bond_style bondgran log breaks.txt"),
+                              ("named before the box", "bond_style bondgran log breaks.txt", "")):
+        folder = tmp_path / name.replace(" ", "_")
+        folder.mkdir()
+        (folder / "in.test").write_text(BREAK_ORDER.format(early=early, late=late))
+        run_subprocess(folder / "in.test", nprocs=nprocs, cwd=folder)
+        tables[name] = np.loadtxt(folder / "table.txt", ndmin=2)
+        log = breaklog.read(folder / "breaks.txt")
+        assert len(log) == 1 and log.kinds["tension"] == log.column("kind")[0]
+        step = int(log.column("step")[0])
+        table = tables[name]
+        assert table[table[:, 0] == step - 1, 1:].tolist() == [[2, 0]]
+        assert table[table[:, 0] == step, 1:].tolist() == [[1, 1]]
+    np.testing.assert_array_equal(*tables.values())

@@ -12,7 +12,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from bondgran import engine, stages
+from bondgran import engine, runfiles
 from bondgran.run import Run
 from helpers import COMMAND, SMALL_SCENE, bondgran
 
@@ -51,7 +51,7 @@ def test_killed_at_20_random_moments_the_run_resumes_bit_identical(small_run, wh
     kills, finished = 0, 0
 
     def launch():
-        started = out.exists() and stages.newest_restart(out)[1] is not None
+        started = out.exists() and runfiles.newest_restart(out)[1] is not None
         args = ["resume", out] if started else crush(small_run, out)
         return subprocess.Popen([str(COMMAND), "--quiet", *map(str, args)],
                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,

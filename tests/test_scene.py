@@ -6,7 +6,7 @@ import json
 import numpy as np
 import pytest
 
-from bondgran import analysis, packio, plots
+from bondgran import analysis, packs, plots, spherecsv
 from bondgran.run import Run
 from helpers import SMALL_SCENE as CONFIG, bondgran
 
@@ -149,6 +149,6 @@ def test_malformed_csv_rows_are_refused_with_their_line(tmp_path, row, message):
     """Every row is checked; the message names the file and line (a spreadsheet's BOM is fine)."""
     path = tmp_path / "bad.csv"
     path.write_text("\ufeffid,x,y,z,r\n2,0.01,0,0,0.001\n" + row + "\n", encoding="utf-8")
-    with pytest.raises(packio.PackFormatError, match=message) as info:
-        packio.read_sphere_csv(path)
+    with pytest.raises(packs.PackFormatError, match=message) as info:
+        spherecsv.read_spheres(path)
     assert "bad.csv:3:" in str(info.value)

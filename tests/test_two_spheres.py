@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from bondgran.run import read_break_log
+from bondgran import breaklog
 from spheres import bookkeeping, by_id, forces, move, nbonds, system
 
 K = 1000.0          # N/m^3, bond and contact stiffness
@@ -77,7 +77,7 @@ def test_break_exactly_at_the_limit_and_not_before(kind, tmp_path, monkeypatch):
     overlap = max(0.0, 2 * R_EXACT - at_limit)
     assert energy == pytest.approx(0.5 * K * math.pi * R_EXACT**2 * (LIMIT**2 - overlap**2),
                                    rel=1e-12)
-    log = read_break_log("breaks.txt")
+    log = breaklog.read("breaks.txt")
     assert log.shape == (1, 9)
     assert list(log[0, 1:4]) == [1, 2, 1 if kind == "tension" else 2]
     # from the evaluation in which it breaks on, the pair is a contact: apart after a tension

@@ -1,3 +1,98 @@
-from .cli import main
+"""The bondgran command line: `python3 -m bondgran`, `./bondgran` and the `bondgran` entry
+point. It parses, loads the scene parameters, re-runs itself under mpirun for --np N and
+dispatches to a command of commands/, which does its work through the library."""
 
-main()
+import os
+
+# The bondgran styles use no OpenMP threads; LAMMPS would still size its force arrays for as
+# many as the OpenMP runtime reports, and that runtime reads this variable when it is first
+# loaded (by numpy's BLAS, imported below), so the launcher sets it before anything else.
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import argparse                                                      # noqa: E402
+import sys                                                           # noqa: E402
+from pathlib import Path                                             # noqa: E402
+
+from . import scene                                                  # noqa: E402
+from .analysis import AnalysisError                                  # noqa: E402
+from .commands import (analyses, bench, ensembles, imports, params,  # noqa: E402
+                       reports, scenes)
+from .engine import EngineMissing, mpirun_prefix, subprocess_env     # noqa: E402
+from .packs import PackFormatError                                   # noqa: E402
+from .runfiles import OutputError                                         # noqa: E402
+
+DESCRIPTION = """\
+bondgran: bonded-sphere DEM on Debian's LAMMPS.
+
+The reference scene is a 5 cm cube of ~3334 spheres (d = 2-10 mm, porosity 0.35) bonded where
+they touch, squeezed between two platens that accelerate toward its centre. 'run' makes the
+pack, the bonds, the literal scene (a = 0.001 m/s^2 for 100 steps of 1 ms: each platen moves
+5 um, nothing can break) and the crush scene (the same acceleration for 6 s: 18 mm each, the
+sample breaks up), then writes figures and summary.json.
+
+./bondgran runs /usr/bin/python3 -m bondgran with scripts/ on PYTHONPATH (Debian's python3-lammps
+is importable only from /usr/bin/python3). In parallel: --np 2, or
+PYTHONPATH=scripts mpirun -np 2 /usr/bin/python3 -m bondgran ... (mpi4py)."""
+
+# in the order of './bondgran --help'
+COMMANDS = (scenes, imports, ensembles, reports, bench, analyses, params)
+
+
+def build_parser():
+    # ./bondgran says how it was called; the entry point of an installed package is 'bondgran'
+    parser = argparse.ArgumentParser(prog=os.environ.get("BONDGRAN_PROG", "bondgran"),
+                                     description=DESCRIPTION,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quiet", action="store_true",
+                        help="no LAMMPS screen output (each stage's LAMMPS log is kept in its "
+                             "output folder)")
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for module in COMMANDS:
+        module.register(commands)
+    return parser
+
+
+def _relaunch_under_mpirun(nprocs):
+    """Re-run this very command under mpirun -np N (without --np)."""
+    argv, skip = [], False
+    for arg in sys.argv[1:]:
+        if skip:
+            skip = False
+        elif arg == "--np":
+            skip = True
+        elif not arg.startswith("--np="):
+            argv.append(arg)
+    command = mpirun_prefix(nprocs) + [sys.executable, "-m", "bondgran"] + argv
+    env = dict(subprocess_env(), PYTHONPATH=os.pathsep.join(filter(None, [
+        str(Path(__file__).resolve().parents[1]), os.environ.get("PYTHONPATH")])))
+    os.execvpe(command[0], command, env)
+
+
+def main(argv=None):
+    args = build_parser().parse_args(argv)
+    try:
+        if hasattr(args, "config"):         # a command with scene parameters
+            sets = list(args.set)
+            for name in ("restart_every", "dump_every"):
+                if getattr(args, name, None) is not None:
+                    sets.append(f"run.{name}={getattr(args, name)}")
+            args.params = scene.load(args.config, sets)
+        if getattr(args, "np", 1) > 1:
+            _relaunch_under_mpirun(args.np)
+        args.func(args)
+    except (scene.SceneError, PackFormatError, AnalysisError, EngineMissing,
+            OutputError) as exc:
+        sys.exit(f"bondgran: error: {exc}")
+    except FileNotFoundError as exc:
+        sys.exit(f"bondgran: error: {exc.filename} not found" if exc.filename else
+                 f"bondgran: error: {exc}")
+    except OSError as exc:      # an output folder that is a file, read-only, full, ...
+        where = f"{exc.filename}: " if exc.filename else ""
+        sys.exit(f"bondgran: error: {where}{exc.strerror or exc}")
+    except KeyboardInterrupt:
+        sys.exit("bondgran: interrupted (a run with --restart-every N can be continued with "
+                 "'./bondgran resume RUN')")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,5 +1,6 @@
 """Benchmarks: every number is measured in this run, configurations interleaved and repeated
-(the machine is shared and noisy), reported as minima and medians, ratios paired repeat by repeat."""
+(the machine is shared and noisy), reported as minima and medians, ratios paired repeat by
+repeat. bench_record.py writes their tables."""
 
 import json
 import math
@@ -13,10 +14,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import scene as scn, stages
+from . import datafile, stages
 from .engine import (INPUTS, MAXRSS, REFERENCE_FIX, error_message, mpirun_prefix,
                      peak_memory_mb, run_subprocesses, subprocess_env)
-from .packio import data_atoms, write_data
+from .bench_record import NEVER, RANK_CONFIGS, STANDARD
 from .results import write_json
 
 SECTIONS = ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")
@@ -75,7 +76,7 @@ def replicate_pack(runner, data, copies, density, out):
     REF = (ref[None, :, :] + shifts[:, None, :]).reshape(-1, 3)
     R = np.tile(r, len(shifts))
     B = (bonds[None, :, :] + n * np.arange(len(shifts))[:, None, None]).reshape(-1, 2)
-    write_data(out, f"LAMMPS data file: {'x'.join(map(str, copies))} copies of {data}, "
+    datafile.write(out, f"LAMMPS data file: {'x'.join(map(str, copies))} copies of {data}, "
                "bondgran bench", (X.min(axis=0) - 0.02, X.max(axis=0) + 0.02),
                np.arange(1, len(R) + 1), X, R, density, bonds=B, reference=REF)
     return out
@@ -116,8 +117,6 @@ def paired_ratio(runs, a, b, key="loop_s"):
     return {"min": min(ratios), "median": statistics.median(ratios), "all": ratios}
 
 
-STANDARD = "bin, rebuild every 10 steps"
-NEVER = "bin, rebuild when needed (never)"
 NEIGHBOUR_SETTINGS = {STANDARD: ("bin", 10), "multi, rebuild every 10 steps": ("multi", 10),
                       NEVER: ("bin", 0)}
 
@@ -202,7 +201,6 @@ def size_scaling(datas, repeats, say, steps, neigh_style="bin"):
     return table, speedup
 
 
-RANK_CONFIGS = ("1 rank", "2 ranks", "half, 1 rank", "two halves at once")
 
 
 def rank_scaling(full, half, repeats, say, steps):
@@ -282,7 +280,7 @@ def end_to_end(params, n, nprocs, out):
         "run", "--scenes", "crush", "--config", str(folder / "scene.json"),
         "--out", str(folder / "run")]
     env = subprocess_env()
-    env["PYTHONPATH"] = str(Path(__file__).resolve().parents[1])
+    env["PYTHONPATH"] = str(Path(__file__).resolve().parents[1])     # this package
     start = time.perf_counter()
     proc = subprocess.run(cmd, env=env, capture_output=True, text=True)
     wall = time.perf_counter() - start
@@ -359,225 +357,4 @@ def steps_for(natoms, atom_steps=3e7):
     return max(50, int(math.ceil(atom_steps / natoms / 10.0)) * 10)
 
 
-def _min_median(value, digits=2):
-    return f"{value['min']:.{digits}f} / {value['median']:.{digits}f}"
-
-
-# how the pair-list builds alone are measured, for the texts of both parts that report them
-LIST_BUILD_METHOD = ("repeat by repeat; bondgran's contact list in \"Pair\", rebuilding every "
-                     "10 steps less never; LAMMPS's size-binned build (neighbor bin), the "
-                     "built-ins' \"Neigh\" less bondgran's, which holds the same bond list and "
-                     "no pair list")
-
-
-def markdown(result):
-    """The README tables of a bench result."""
-    lines = []
-    for key in [k for k in result if k.startswith("styles_")]:
-        label, part = key.split("_", 1)[1], result[key]
-        runs = part["runs"]
-        lines += [f"Styles, {label} spheres ({runs[f'bondgran/{STANDARD}']['steps']} steps; "
-                  f"ns per atom-step, min / median of {part['repeats']}; ratio bondgran / "
-                  "built-in paired repeat by repeat, min / median):", "",
-                  "| neighbour lists | bondgran | built-in | ratio | bondgran Pair/Bond/Neigh/"
-                  "Comm/Modify [s] | built-in Pair/Bond/Neigh/Comm/Modify [s] |",
-                  "|---|---|---|---|---|---|"]
-        for ns, ratio in part["ratio"].items():
-            ours, theirs = runs[f"bondgran/{ns}"], runs[f"builtin/{ns}"]
-            parts = lambda r: "/".join(f"{r['sections'][s]:.3f}" for s in
-                                       ("Pair", "Bond", "Neigh", "Comm", "Modify"))
-            speed = lambda r: f"{r['ns_per_atom_step_min']:.1f} / {r['ns_per_atom_step']:.1f}"
-            lines.append(f"| {ns} | {speed(ours)} | {speed(theirs)} | {_min_median(ratio)} | "
-                         f"{parts(ours)} | {parts(theirs)} |")
-        det, sp = part["detection"], part["speedup_2_ranks"]
-        of_minima = {styles: runs[f"{styles}/{STANDARD}"]["loop_s_min"] /
-                     runs[f"{styles}/{STANDARD}, 2 ranks"]["loop_s_min"]
-                     for styles in ("bondgran", "builtin")}
-        lines += ["", f"2-rank speed-up ({STANDARD}; ratio of the minima, and paired min / "
-                      f"median): bondgran {of_minima['bondgran']:.2f} "
-                      f"({_min_median(sp['bondgran'])}), built-in {of_minima['builtin']:.2f} "
-                      f"({_min_median(sp['builtin'])}). "
-                      "Contact detection (loop time rebuilding every 10 steps less never, "
-                      f"medians): bondgran {det['bondgran']['seconds']:.3f} s = "
-                      f"{100 * det['bondgran']['share']:.0f} % of its step, built-in "
-                      f"{det['builtin']['seconds']:.3f} s = {100 * det['builtin']['share']:.0f}"
-                      f" %; {det['cheaper']:.1f}x cheaper."]
-        if "list_build" in part:
-            lb = part["list_build"]
-            lines += [f"The pair-list builds alone ({LIST_BUILD_METHOD}; medians): bondgran "
-                      f"{1e3 * lb['bondgran_s']:.1f} ms a build ({100 * lb['share']:.0f} % of "
-                      f"its step), LAMMPS {1e3 * lb['lammps_s']:.1f} ms, "
-                      f"{_min_median(lb['cheaper'], 1)}x cheaper (min / median); bondgran's "
-                      f"\"Neigh\" is {100 * lb['neigh_share']:.0f} % of its step."]
-        lines.append("")
-    if "builds" in result:
-        lines += ["The pair-list builds alone, 1 rank, lists rebuilt every 10 steps "
-                  f"({LIST_BUILD_METHOD}; ms a build, medians of {result['builds_repeats']}):",
-                  "",
-                  "| spheres | builds | bondgran | LAMMPS | cheaper, min / median | "
-                  "bondgran's list, share of its step | bondgran's \"Neigh\", share |",
-                  "|---|---|---|---|---|---|---|"]
-        for label, lb in result["builds"].items():
-            lines.append(f"| {result['builds_atoms'][label]} | {lb['builds']} | "
-                         f"{1e3 * lb['bondgran_s']:.2f} | {1e3 * lb['lammps_s']:.2f} | "
-                         f"{_min_median(lb['cheaper'], 1)} | {100 * lb['share']:.0f} % | "
-                         f"{100 * lb['neigh_share']:.0f} % |")
-        lines.append("")
-    if "sizes" in result:
-        sz = result["sizes"]
-        lines += ["Sizes x ranks, bondgran styles, lists rebuilt every 10 steps (ns per "
-                  f"atom-step, min / median of {sz['repeats']}; speed-up paired; peak resident "
-                  "memory per rank):", "",
-                  "| spheres | steps | 1 rank | 2 ranks | speed-up, ratio of the minima | "
-                  "speed-up, paired min / median | MB/rank, 1 rank | MB/rank, 2 ranks |",
-                  "|---|---|---|---|---|---|---|---|"]
-        for label, n in sz["atoms"].items():
-            one, two = sz["runs"][f"{label}/np1"], sz["runs"][f"{label}/np2"]
-            speed = lambda r: f"{r['ns_per_atom_step_min']:.1f} / {r['ns_per_atom_step']:.1f}"
-            lines.append(f"| {n} | {one['steps']} | {speed(one)} | {speed(two)} | "
-                         f"{one['loop_s_min'] / two['loop_s_min']:.2f} | "
-                         f"{_min_median(sz['speedup_2_ranks'][label])} | "
-                         f"{one['maxrss_mb_max']:.0f} | {two['maxrss_mb_max']:.0f} |")
-        lines.append("")
-    if "ranks" in result:
-        rk = result["ranks"]
-        lines += [f"Where the 2-rank time goes, {rk['atoms']} spheres ({rk['copies']} copies; "
-                  f"{STANDARD}; loop time [s], min / median of {rk['repeats']}; ratios paired "
-                  "repeat by repeat, min / median). The half: half the copies, alone on 1 "
-                  "rank, and twice at once as two independent 1-rank runs (the slower counts):",
-                  "", "| styles | 1 rank | 2 ranks | half, 1 rank | two halves at once | "
-                  "2-rank speed-up | ceiling: 1 rank / two halves at once | decomposition: "
-                  "2 ranks / two halves at once | cores: two halves at once / one alone | "
-                  "halving: 1 rank / half | 2 ranks, Comm [s] |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|"]
-        for styles, row in rk.items():
-            if styles not in ("bondgran", "builtin"):
-                continue
-            loop = lambda name: (f"{row['runs'][name]['loop_s_min']:.3f} / "
-                                 f"{row['runs'][name]['loop_s']:.3f}")
-            lines.append(f"| {styles} | " + " | ".join(loop(n) for n in RANK_CONFIGS) + " | "
-                         + " | ".join(_min_median(row[k]) for k in
-                                      ("speedup", "ceiling", "decomposition", "cores",
-                                       "halving"))
-                         + f" | {row['runs']['2 ranks']['sections']['Comm']:.3f} |")
-        lines.append("")
-    if "endtoend" in result:
-        lines += ["End to end, `bondgran run --scenes crush` (pack, bond, crush scene of "
-                  "1200 steps, analyses and figures; seconds, min / median; peak resident "
-                  "memory of the largest rank, whole process):", "",
-                  "| spheres | ranks | runs | pack | bond | crush | analyses | total | "
-                  "speed-up of the total, paired | MB/rank | bytes/sphere | bonds | "
-                  "intact at end |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-        for row in sorted(result["endtoend"].values(),
-                          key=lambda r: (r["spheres"], r["ranks"])):
-            t = lambda k: _min_median(row[k], 1)
-            lines.append(f"| {row['spheres']} | {row['ranks']} | {row['repeats']} | "
-                         f"{t('pack_s')} | {t('bond_s')} | {t('crush_s')} | {t('analyses_s')} | "
-                         f"{t('total_s')} | "
-                         f"{_min_median(row['speedup_total']) if 'speedup_total' in row else ''}"
-                         f" | {row['maxrss_mb']:.0f} | "
-                         f"{row['bytes_per_sphere']:.0f} | {row['bonds']} | "
-                         f"{row['bonds_final']} |")
-        lines.append("")
-    if "outputs" in result:
-        lines += ["Cost of the optional outputs, crush scene, 1 rank (loop time, min / median; "
-                  "relative to all outputs, paired):", "",
-                  "| outputs | loop [s] | relative |", "|---|---|---|"]
-        for name, row in result["outputs"].items():
-            lines.append(f"| {name} | {row['loop_s_min']:.3f} / {row['loop_s']:.3f} | "
-                         f"{_min_median(row['relative'], 3)} |")
-        lines.append("")
-    return "\n".join(lines) + "\n"
-
-
 PARTS = ("styles", "builds", "sizes", "ranks", "endtoend", "outputs")
-
-
-def register(commands):
-    bench = commands.add_parser("bench", help="benchmarks: styles vs built-ins, sizes x ranks, "
-                                              "end to end, cost of each output",
-                                description="Every number is measured in this run; "
-                                            "configurations are interleaved and repeated, "
-                                            "minima and medians are reported, ratios paired "
-                                            "repeat by repeat. Writes bench.json and bench.md "
-                                            "in --out; parts not run keep their last results "
-                                            "(end-to-end rows per size).")
-    scn.add_arguments(bench)
-    stages.add_source_arguments(bench, "results/bench")
-    bench.add_argument("--repeats", type=int, default=6,
-                       help="runs per configuration (default 6)")
-    bench.add_argument("--parts", nargs="+", default=["styles", "sizes", "outputs"],
-                       choices=PARTS, help="what to measure (default: styles sizes outputs; "
-                                           "builds: the pair-list builds alone, ours against "
-                                           "LAMMPS's, at every size, ~10 min with 10^6 "
-                                           "spheres; ranks: where the 2-rank time goes, "
-                                           "the first --copies pack on 1 and 2 ranks against "
-                                           "its half alone and twice at once, ~5 min; "
-                                           "endtoend: ~15 min per repeat of a "
-                                           "10^6-sphere size, 1 and 2 ranks)")
-    bench.add_argument("--copies", nargs="+", default=["5x3x2", "10x10x3"], metavar="NXxNYxNZ",
-                       help="replications of the reference pack for the large sizes "
-                            "(default 5x3x2 = 100k and 10x10x3 = 1M spheres)")
-    bench.add_argument("--endtoend-sizes", nargs="+", type=int, default=[3334, 33340, 100020],
-                       metavar="N", help="pack sizes of the end-to-end part, each on 1 and 2 "
-                                         "ranks (default 3334 33340 100020; add 1000200)")
-    bench.add_argument("--endtoend-repeats", type=int, default=3, metavar="K",
-                       help="end-to-end runs per size and rank count (default 3)")
-    bench.set_defaults(func=cmd_bench)
-
-
-def cmd_bench(args):
-    if args.repeats < 1 or args.endtoend_repeats < 1:
-        raise ValueError("--repeats and --endtoend-repeats must be at least 1")
-    for spec in args.copies:
-        copy_counts(spec)
-    half_spec = half_copies(args.copies[0]) if "ranks" in args.parts else None
-    runner, out, data, d0 = stages.start_report(args)
-    say = runner.say
-    previous = out / "bench.json"
-    # parts not run now keep their last results
-    result = json.loads(previous.read_text()) if previous.exists() else {}
-    result["parameters"] = args.params
-
-    def copies_pack(spec):
-        path = out / f"pack_{spec}.data"
-        if not path.exists():
-            say(f"bench: writing {spec} copies of the reference pack")
-            replicate_pack(runner, data, copy_counts(spec), args.params["pack"]["density"],
-                           path)
-        return path
-
-    datas = {"3.3k": data}
-    datas.update((spec, copies_pack(spec)) for spec in args.copies)
-    natoms = {label: data_atoms(path) for label, path in datas.items()}
-    if "styles" in args.parts:
-        for label in list(datas)[:2]:
-            result[f"styles_{label}"] = dict(
-                style_comparison(datas[label], args.repeats, say,
-                                 steps=steps_for(natoms[label])), repeats=args.repeats)
-    if "builds" in args.parts:
-        result["builds"] = list_build_scaling(
-            datas, args.repeats, say, {label: steps_for(n) for label, n in natoms.items()})
-        result["builds_atoms"], result["builds_repeats"] = natoms, args.repeats
-    if "sizes" in args.parts:
-        steps = {label: steps_for(n) for label, n in natoms.items()}
-        table, speedup = size_scaling(datas, args.repeats, say, steps)
-        result["sizes"] = {"runs": table, "speedup_2_ranks": speedup, "atoms": natoms,
-                           "repeats": args.repeats}
-    if "ranks" in args.parts:
-        spec = args.copies[0]
-        result["ranks"] = dict(
-            rank_scaling(datas[spec], copies_pack(half_spec), args.repeats, say,
-                         steps_for(natoms[spec])),
-            repeats=args.repeats, atoms=natoms[spec], copies=spec)
-    if "endtoend" in args.parts:
-        result.setdefault("endtoend", {}).update(
-            end_to_end_table(args.params, args.endtoend_sizes, args.endtoend_repeats, out, say))
-    if "outputs" in args.parts:
-        result["outputs"] = output_costs(args.params, data, d0,
-                                         stages.pack_geometry(runner, data), out,
-                                         args.repeats, say)
-    write_json(out / "bench.json", result)
-    (out / "bench.md").write_text(markdown(result))
-    say(f"bench: bench.json and bench.md in {out}")
-    print((out / "bench.md").read_text())

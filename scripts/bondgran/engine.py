@@ -20,7 +20,17 @@ import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
+
+
+def _checkout():
+    """The bondgran checkout this package belongs to: BONDGRAN_ROOT if set, else the folder two
+    levels up from this file, where it lies in a checkout and in an editable install (pip
+    install -e .); the build and the input scripts are found there."""
+    root = os.environ.get("BONDGRAN_ROOT")
+    return Path(root).resolve() if root else Path(__file__).resolve().parents[2]
+
+
+ROOT = _checkout()
 BUILD = Path(os.environ.get("BONDGRAN_BUILD", ROOT / "build"))
 LIBRARY = BUILD / "libbondgran.so"
 LAUNCHER = BUILD / "lmp_bondgran"
@@ -34,7 +44,6 @@ atom_modify map array
 # ID of the reference-position store the styles create, also the name of its per-atom array
 # (d2_<ID>), and its data-file section (lammps_src/bondgran_reference.h)
 REFERENCE_FIX = "bgref"
-REFERENCE_SECTION = "Bond Reference Positions"
 MAXRSS = "bondgran-maxrss-kb"          # /usr/bin/time's line with a rank's peak memory
 
 
@@ -46,7 +55,8 @@ def _require_build():
     if not LIBRARY.exists() or not LAUNCHER.exists():
         raise EngineMissing(
             f"{LIBRARY} or {LAUNCHER} is missing: build with "
-            "'cmake -S . -B build && cmake --build build' (or run scripts/setup.sh)")
+            "'cmake -S . -B build && cmake --build build' (or run scripts/setup.sh); a package "
+            "installed away from its checkout finds it with BONDGRAN_ROOT=<checkout>")
 
 
 def _check_declared(script, variables):
@@ -228,13 +238,6 @@ def mpirun_prefix(nprocs):
     if os.geteuid() == 0:
         cmd.append("--allow-run-as-root")
     return cmd + ["--oversubscribe", "-np", str(nprocs)]
-
-
-def add_np_argument(parser):
-    """--np N of the commands that run LAMMPS in-process (the command line re-runs them under
-    mpirun)."""
-    parser.add_argument("--np", type=int, default=1, metavar="N",
-                        help="MPI ranks: re-runs this command under mpirun -np N (default 1)")
 
 
 def error_message(output):

@@ -3,7 +3,7 @@ per frame, _conclude; .run() fills .results): stress-strain, fragments, break ma
 numbers only; report.py writes their CSV, JSON and PNG.
 
 Each takes a run.Run, analysed as Run.universe() with the run's own tables, or an MDAnalysis
-Universe whose frames carry ts.data["step"] (io.universe(data, dump) or Run.universe()) with
+Universe whose frames carry ts.data["step"] (universe.load(data, dump) or Run.universe()) with
 what a Universe lacks given explicitly (the break log, the steps table):
 
     from bondgran.run import Run
@@ -19,19 +19,20 @@ from collections import Counter
 
 import numpy as np
 
+from . import datafile
 from .analysis import AnalysisError, first_break, fragment_labels
-from .io import mdanalysis, read_data
-from .run import Run
+from .universe import mdanalysis
 
 mdanalysis()        # before MDAnalysis's own import of xdrlib can print its warning
+from MDAnalysis import Universe                      # noqa: E402
 from MDAnalysis.analysis.base import AnalysisBase   # noqa: E402
 
 
 class RunAnalysis(AnalysisBase):
-    """An AnalysisBase over the frames of `source`, a Run or a Universe."""
+    """An AnalysisBase over the frames of `source`, a run.Run or a Universe."""
 
     def __init__(self, source, verbose=False):
-        self.source_run = source if isinstance(source, Run) else None
+        self.source_run = None if isinstance(source, Universe) else source
         self.universe = source.universe(bonds=False) if self.source_run else source
         super().__init__(self.universe.trajectory, verbose=verbose)
 
@@ -134,7 +135,7 @@ class Fragments(RunAnalysis):
     Universe's bonds (for a Run, those of the data file it started from) less the bonds the
     break log lists up to that step: bonds never reform.
 
-    breaks: the break log (run.read_break_log(breaks.txt)); steps: where results.curve is
+    breaks: the break log (breaklog.read(breaks.txt)); steps: where results.curve is
     evaluated, default 101 steps from 0 to the last frame's step.
 
     results: steps, sizes (descending sizes at each frame), fragments, fragments_2_or_more,
@@ -151,12 +152,13 @@ class Fragments(RunAnalysis):
         key = lambda pairs: np.minimum(pairs[:, 0], pairs[:, 1]) * (natoms + 1) + \
             np.maximum(pairs[:, 0], pairs[:, 1])
         # a Run's Universe has no bonds (Run.universe): they come from its data file
-        self._initial = self._atom_index(read_data(self.source_run.data_file, ("Bonds",)).bonds) \
+        self._initial = self._atom_index(
+            datafile.read(self.source_run.data_file, ("Bonds",)).bonds) \
             if self.source_run else self.universe.bonds.indices.reshape(-1, 2)
         self._initial_keys = key(self._initial)
-        broken = self._atom_index(self._breaks[:, 1:3].astype(np.int64))
+        broken = self._atom_index(_atoms(self._breaks))
         self._broken_keys = key(broken)
-        self._broken_steps = self._breaks[:, 0]
+        self._broken_steps = self._breaks.column("step")
         # the bonds of the graph that break, each at its first break (latest first): adding
         # them back one by one rebuilds the graph of every earlier step
         known = np.isin(self._broken_keys, self._initial_keys)
@@ -169,10 +171,6 @@ class Fragments(RunAnalysis):
         self._readded = broken[latest_first]
         self._readded_steps = self._broken_steps[latest_first]
         self.results.steps, self.results.sizes = [], []
-
-    def sizes_at(self, step):
-        """Fragment sizes (descending) at `step`."""
-        return self._sizes_at_steps([step])[step]
 
     def _sizes_at_steps(self, steps):
         """{step: fragment sizes (descending)} for each of `steps`, from one component search,
@@ -233,7 +231,7 @@ class BreakMap(RunAnalysis):
     1 = tension / 2 = compression, bond midpoint x y z, stretch, energy), counted by kind
     overall, at every step and at each frame, and per sphere at each frame.
 
-    breaks: the break log (run.read_break_log(breaks.txt)).
+    breaks: the break log (breaklog.read(breaks.txt)).
 
     results: breaks, counts (breaks, tension, compression, first_step, last_step),
     cumulative ({step, tension, compression} at every step from 0 to the last frame's);
@@ -246,17 +244,18 @@ class BreakMap(RunAnalysis):
         self._breaks = self._from_run(breaks, "breaks= (the break log)", lambda run: run.breaks)
 
     def _prepare(self):
-        self._atoms = self._atom_index(self._breaks[:, 1:3].astype(np.int64))
+        self._atoms = self._atom_index(_atoms(self._breaks))
         for name in ("steps", "tension", "compression", "per_sphere"):
             self.results[name] = []
 
     def _single_frame(self):
         step = self._step()
-        so_far = self._breaks[:, 0] <= step
-        kinds = self._breaks[so_far, 3]
+        log = self._breaks
+        so_far = log.column("step") <= step
+        kinds = log.column("kind")[so_far]
         self.results.steps.append(step)
-        self.results.tension.append(int((kinds == 1).sum()))
-        self.results.compression.append(int((kinds == 2).sum()))
+        for kind in ("tension", "compression"):
+            self.results[kind].append(int((kinds == log.kinds[kind]).sum()))
         self.results.per_sphere.append(np.bincount(self._atoms[so_far].ravel(),
                                                    minlength=len(self.universe.atoms)))
 
@@ -265,11 +264,18 @@ class BreakMap(RunAnalysis):
         for name in ("steps", "tension", "compression", "per_sphere"):
             r[name] = np.array(r[name], dtype=int)
         r.breaks = breaks
-        r.counts = {"breaks": int(len(breaks)), "tension": int((breaks[:, 3] == 1).sum()),
-                    "compression": int((breaks[:, 3] == 2).sum()),
-                    "first_step": int(breaks[0, 0]) if len(breaks) else None,
-                    "last_step": int(breaks[-1, 0]) if len(breaks) else None}
+        step = breaks.column("step")
+        r.counts = {"breaks": int(len(breaks)),
+                    **{kind: len(breaks.of_kind(kind)) for kind in ("tension", "compression")},
+                    "first_step": int(step[0]) if len(breaks) else None,
+                    "last_step": int(step[-1]) if len(breaks) else None}
         steps = np.arange(int(r.steps[-1]) + 1)
         r.cumulative = {"step": steps} | {
-            kind: np.searchsorted(np.sort(breaks[breaks[:, 3] == code, 0]), steps, side="right")
-            for kind, code in (("tension", 1), ("compression", 2))}
+            kind: np.searchsorted(np.sort(breaks.of_kind(kind).column("step")), steps,
+                                  side="right")
+            for kind in ("tension", "compression")}
+
+
+def _atoms(log):
+    """(n, 2) atom IDs of the breaks of a break log."""
+    return np.column_stack([log.column("atom1"), log.column("atom2")]).astype(np.int64)

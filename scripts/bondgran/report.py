@@ -1,15 +1,14 @@
 """Figures and summary.json of a results folder made by 'bondgran run', and the analyses of a
-compress run (stress-strain, fragments, break map; frame_analysis), each as CSV + JSON + PNG,
-with their commands. plots (matplotlib takes 0.5 s to load) and frame_analysis (MDAnalysis,
-0.4 s) are imported where they are used, so that building the command line stays quick."""
+compress run (stress-strain, fragments, break map; frame_analysis), each as CSV + JSON + PNG.
+plots (matplotlib takes 0.5 s to load) and frame_analysis (MDAnalysis, 0.4 s) are imported
+where they are used, so that building the command line stays quick."""
 
 import csv
 import time
 from pathlib import Path
 
-from . import analysis, packio
-from .results import output_folder, replacing, write_columns, write_json
-from .run import Run
+from . import analysis, spherecsv
+from .results import replacing, write_columns, write_json
 
 
 def make(out, params, pack_summary, bond_summary, runs):
@@ -19,7 +18,7 @@ def make(out, params, pack_summary, bond_summary, runs):
     start = time.perf_counter()
     out = Path(out)
     figures = []
-    _, _, radii = packio.read_sphere_csv(out / "pack" / "spheres.csv")
+    _, _, radii = spherecsv.read_spheres(out / "pack" / "spheres.csv")
     plots.diameter_histogram(2 * radii, params["pack"], out / "pack_diameters.png")
     plots.bonds_vs_d0(bond_summary["bonds_vs_d0"], bond_summary["d0"], bond_summary["bonds"],
                       bond_summary["target_bonds"], out / "bonds_vs_d0.png")
@@ -104,62 +103,8 @@ def breakmap(run, out):
     from . import plots
     from .frame_analysis import BreakMap
     result = BreakMap(run).run().results
-    write_columns(Path(out) / "breaks.csv",
-                  ("step", "atom1", "atom2", "kind", "x", "y", "z", "stretch", "energy"),
-                  result.breaks.T)
+    write_columns(Path(out) / "breaks.csv", result.breaks.columns, result.breaks.T)
     summary = dict(result.counts, parameters=run.parameters)
     write_json(Path(out) / "breakmap.json", summary)
     plots.break_map(result, run.name, Path(out) / "breakmap.png")
     return summary
-
-
-def register(commands):
-    for name, func, helptext, description in (
-            ("stress-strain", cmd_stress_strain,
-             "nominal stress-strain curve, Young's modulus, peak strength",
-             "Stress = mean platen force / initial cross-section of the pack, strain = platen "
-             "gap change / initial gap. The modulus is a least-squares line over --fit, by "
-             "default the part where the stress is 10-40 % of its peak, before the peak."),
-            ("fragments", cmd_fragments, "fragments of the intact-bond graph against step",
-             "Connected components of the intact bonds: from the dumped bond lists at the "
-             "snapshot steps, and at 101 steps from the first dump and the break log."),
-            ("breakmap", cmd_breakmap, "where and when bonds broke, by kind",
-             "Midpoints of the broken bonds (breaks.txt) coloured by step, tension and "
-             "compression apart, with their cumulative counts.")):
-        cmd = commands.add_parser(name, help=helptext, description=description)
-        cmd.add_argument("run", type=Path, help="a compress run folder, e.g. "
-                                                "results/reference/crush")
-        cmd.add_argument("--out", type=Path, help="output folder (default: the run folder)")
-        if name == "stress-strain":
-            cmd.add_argument("--fit", type=float, nargs=2, metavar=("LO", "HI"),
-                             help="strain range of the modulus fit")
-        cmd.set_defaults(func=func)
-
-
-def _analysis_out(args):
-    return output_folder(args.out or args.run)
-
-
-def cmd_stress_strain(args):
-    out = _analysis_out(args)
-    r = stress_strain(Run(args.run), out, fit=args.fit)
-    print(f"E = {r['youngs_modulus_pa']:.4g} Pa (strain {r['fit_strain_range'][0]:.3g} to "
-          f"{r['fit_strain_range'][1]:.3g}), peak {r['peak_stress_pa']:.4g} Pa at strain "
-          f"{r['strain_at_peak']:.3g}" + (" (the last step)" if r["peak_is_last_step"] else ""))
-    print(f"stress_strain.csv, .json and .png in {out}")
-
-
-def cmd_fragments(args):
-    out = _analysis_out(args)
-    r = fragments(Run(args.run), out)
-    for step, d in r["dumped"].items():
-        print(f"step {step}: {d['fragments_2_or_more']} fragments of >= 2 spheres, largest "
-              f"{d['largest']} of {r['spheres']} spheres")
-    print(f"fragments.csv, .json and .png in {out}")
-
-
-def cmd_breakmap(args):
-    out = _analysis_out(args)
-    r = breakmap(Run(args.run), out)
-    print(f"{r['breaks']} breaks: {r['tension']} tension, {r['compression']} compression")
-    print(f"breaks.csv, breakmap.json and breakmap.png in {out}")

@@ -75,3 +75,19 @@ def write_rows(path, rows):
         writer = csv.DictWriter(handle, fieldnames=keys)
         writer.writeheader()
         writer.writerows(rows)
+
+
+def table_rows(path, fields, keep):
+    """The lines of a table written by LAMMPS (the per-step table, the break log), tidied: the
+    comment and header lines before the first row, then the complete rows (`fields` words, a
+    newline) whose step passes keep(step). A title comment a resumed run added and a line a
+    kill cut short are dropped."""
+    head, rows = [], []
+    for line in path.read_text().splitlines(keepends=True):
+        words = line.split()
+        if not rows and (not words or not words[0].isdigit()):
+            head.append(line)
+        elif (line.endswith("\n") and len(words) == fields and words[0].isdigit()
+              and keep(int(words[0]))):
+            rows.append(line)
+    return head, rows

@@ -1,37 +1,22 @@
-"""A compress run: the one reader of a run folder, which analyses, plots and reports take.
+"""A compress run folder: the one reader of what inputs/compress.in and the driver write there
+(runfiles.py names it), which analyses, plots and reports take (doc/outputs.md lists every file
+and column).
 
 inputs/compress.in writes steps.dat, breaks.txt, snap.lammpstrj and bonds.dump into the folder;
-the driver adds run.json (scene, parameters, -var values, pack bounds, box) and spheres.csv
-(final positions and radii). Each file is read once, when first used, with numpy (the dumps
-at full precision, the snapshot dump a frame at a time: io.DumpFrames); Run.universe() opens
-the run in MDAnalysis.
+the driver adds run.json (scene, parameters, -var values, pack bounds, box; write_info) and
+spheres.csv (final positions and radii). Each file is read once, when first used, with numpy (the
+dumps at full precision, the snapshot dump a frame at a time: dumpfile.DumpFrames);
+Run.universe() opens the run in MDAnalysis.
 """
 
 import json
-import warnings
 from functools import cached_property
 from pathlib import Path
 
 import numpy as np
 
-from . import io
-from .packio import read_sphere_csv
-
-INFO = "run.json"
-STEPS = "steps.dat"
-BREAKS = "breaks.txt"
-SPHERES = "spheres.csv"
-SNAPSHOTS = "snap.lammpstrj"
-BOND_DUMP = "bonds.dump"
-
-
-def read_break_log(path):
-    """A log of fix bondgran/bonds as (n, 9): step atom1 atom2 kind x y z stretch energy,
-    kind 1 = tension, 2 = compression."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", UserWarning)    # a log without breaks: no rows
-        return np.loadtxt(path, ndmin=2).reshape(-1, 9)
-
+from . import breaklog, dumpfile, spherecsv, steptable
+from .runfiles import BOND_COLUMNS, BOND_DUMP, BREAKS, INFO, SNAPSHOTS, SPHERES, STEPS
 
 class Run:
     """The outputs of one compress run folder."""
@@ -65,17 +50,17 @@ class Run:
     @cached_property
     def steps(self):
         """The per-step table as a structured array (column names from its title line)."""
-        return np.genfromtxt(self.folder / STEPS, names=True)
+        return steptable.read(self.folder / STEPS)
 
     @cached_property
     def breaks(self):
-        """The break log, see read_break_log."""
-        return read_break_log(self.folder / BREAKS)
+        """The break log (breaklog.BreakLog: rows, column names and kind codes)."""
+        return breaklog.read(self.folder / BREAKS)
 
     @cached_property
     def radii(self):
         """Radius of each atom, indexed by atom ID - 1."""
-        ids, _, r = read_sphere_csv(self.folder / SPHERES)
+        ids, _, r = spherecsv.read_spheres(self.folder / SPHERES)
         radii = np.empty(int(ids.max()))
         radii[ids - 1] = r
         return radii
@@ -90,10 +75,10 @@ class Run:
 
     @cached_property
     def dump_frames(self):
-        """The frames of the snapshot dump (io.DumpFrame: step, box, columns id type x y z
-        radius vx vy vz fx fy fz c_nbonds in double precision, sorted by id), each parsed
-        when used (io.DumpFrames; .steps without parsing)."""
-        return io.DumpFrames(self.folder / SNAPSHOTS)
+        """The frames of the snapshot dump (dumpfile.DumpFrame: step, box, columns id type x y
+        z radius vx vy vz fx fy fz c_nbonds in double precision, sorted by id), each parsed
+        when used (dumpfile.DumpFrames; .steps without parsing)."""
+        return dumpfile.DumpFrames(self.folder / SNAPSHOTS)
 
     def snapshots(self, steps=None):
         """[(step, positions)] of the frames at `steps` (default: all): positions (N, 3) in m,
@@ -106,8 +91,9 @@ class Run:
     def bond_states(self):
         """{step: (n, 6) rows atom1 atom2 rest_length length stretch force of the intact bonds}
         from the local dump bonds.dump (compute bondgran/bond/local)."""
-        return {frame.step: np.column_stack(list(frame.columns.values())).reshape(-1, 6)
-                for frame in io.read_dump(self.folder / BOND_DUMP)}
+        width = 2 + len(BOND_COLUMNS)
+        return {frame.step: np.column_stack(list(frame.columns.values())).reshape(-1, width)
+                for frame in dumpfile.read(self.folder / BOND_DUMP)}
 
     @cached_property
     def bond_frames(self):
@@ -115,16 +101,19 @@ class Run:
         return {step: rows[:, :2].astype(np.int64) for step, rows in self.bond_states.items()}
 
     def universe(self, bonds=True):
-        """The run as an MDAnalysis Universe (io.universe): topology from the data file it
+        """The run as an MDAnalysis Universe (universe.load): topology from the data file it
         started from (atoms, radii, masses and, with bonds, its bonds), trajectory = the
         snapshot dump, each frame with ts.time [s], ts.data["step"], ["nbonds"] (intact bonds
         per sphere) and, with bonds, ["bonds"] (the intact bonds, from bonds.dump). The
         analyses leave the bonds out (3 x 10^6 for 10^6 spheres, each way): they take them
         from the data file and the break log. Made once per value of bonds; every call
         returns the same Universe."""
+        from . import universe     # MDAnalysis takes 0.4 s to import: only when asked for
         if bonds not in self._universes:
             frames = self.bond_frames if bonds and (self.folder / BOND_DUMP).exists() else None
-            self._universes[bonds] = io.universe(
+            self._universes[bonds] = universe.load(
                 self.data_file, self.folder / SNAPSHOTS, frames,
                 dt=float(self.info["variables"]["dt"]), frames=self.dump_frames, bonds=bonds)
         return self._universes[bonds]
+
+

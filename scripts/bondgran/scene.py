@@ -87,28 +87,6 @@ class SceneError(ValueError):
     """A scene parameter is unknown, malformed or unphysical."""
 
 
-def add_arguments(parser):
-    """--config and --set of the commands that take scene parameters (the command line loads
-    them into args.params)."""
-    parser.add_argument("--config", type=Path,
-                        help="scene parameters, TOML or JSON (a summary.json works too); "
-                             "see 'python3 -m bondgran params'")
-    parser.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE", default=[],
-                        help="override one parameter, e.g. --set crush.steps=800 (repeatable)")
-
-
-def register(commands):
-    params = commands.add_parser("params", help="list every scene parameter with its value "
-                                                "and meaning")
-    add_arguments(params)
-    params.set_defaults(func=cmd_params)
-
-
-def cmd_params(args):
-    """The parameters in effect (defaults, --config, --set), in TOML."""
-    print(to_toml(args.params), end="")
-
-
 def to_toml(params, header=""):
     """A parameter set as a TOML scene file (each key with its meaning), which --config
     reads back; `header` lines go first as comments."""

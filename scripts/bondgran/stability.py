@@ -7,10 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import scene as scn, stages
-from .accuracy import DIMER, dimer_omega, run_dimer
+from . import stages
+from .dimer import DIMER, dimer_omega, run_dimer
 from .engine import INPUTS, error_message, run_subprocess
-from .results import write_json, write_rows
 from .run import Run
 
 
@@ -31,7 +30,8 @@ def dimer_runs(out, fractions=(0.9, 0.98, 1.02, 1.1), steps=400):
 
 
 def pack_estimate(runner, params, data, d0, geometry, out):
-    """fix bondgran/bonds' critical time step estimate for the bonded pack, from a 1-step run."""
+    """bond_style bondgran's critical time step estimate for the bonded pack, from a 1-step
+    run."""
     p = deepcopy(params)
     p["literal"]["steps"] = 1
     run = Path(out) / "estimate"
@@ -39,7 +39,7 @@ def pack_estimate(runner, params, data, d0, geometry, out):
     lmp, _ = runner.script("compress.in", stages.compress_variables(p, "literal", data, run, d0,
                                                                   geometry),
                            run / "compress.log")
-    estimate = lmp.extract_fix("bonds", 0, 1, 4)
+    estimate = lmp.extract_fix("bondgran_dt", 0, 0)
     lmp.close()
     return estimate
 
@@ -73,31 +73,3 @@ def pack_runs(params, data, d0, geometry, dt_estimate, out,
                 f"unstable: kinetic energy {row['kinetic_over_work']:.3g} x the platen work"
         rows.append(row)
     return rows
-
-
-def register(commands):
-    stab = commands.add_parser("stability", help="runs on both sides of the critical time step",
-                               description="The dimer at 0.9-1.1x its exact limit 2/omega and "
-                                           "the reference pack at 0.5-4x the Gershgorin "
-                                           "estimate, with the dt check off; writes CSV, JSON "
-                                           "and stability.png.")
-    scn.add_arguments(stab)
-    stages.add_source_arguments(stab, "results/stability")
-    stab.set_defaults(func=cmd_stability)
-
-
-def cmd_stability(args):
-    from . import plots     # matplotlib: loaded only to draw (see report.py)
-    runner, out, data, d0 = stages.start_report(args)
-    dimer_rows, dimer_crit = dimer_runs(out)
-    geometry = stages.pack_geometry(runner, data)
-    estimate = pack_estimate(runner, args.params, data, d0, geometry, out)
-    pack_rows = pack_runs(args.params, data, d0, geometry, estimate, out)
-    write_rows(out / "stability.csv", dimer_rows + pack_rows)
-    write_json(out / "stability.json", {
-        "dimer_dt_critical_exact": dimer_crit, "pack_dt_critical_estimate": estimate,
-        "dimer": dimer_rows, "pack": pack_rows, "parameters": args.params})
-    plots.stability(dimer_rows, pack_rows, out / "stability.png")
-    for row in dimer_rows + pack_rows:
-        runner.say(f"stability: {row['case']} at {row['dt_over_estimate']:g} x the estimate "
-                   f"(dt = {row['dt']:.4g} s): {row['outcome']}")

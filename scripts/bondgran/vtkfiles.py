@@ -1,41 +1,16 @@
 """VTK files of a compress run for ParaView, written with meshio (Debian's python3-meshio):
 per snapshot frame spheres_<step>.vtu (one vertex per sphere: id, radius, velocity, force,
 intact_bonds) and bonds_<step>.vtu (one line per intact bond between the spheres' centres:
-rest_length, length, stretch, force), and the series spheres.pvd and bonds.pvd (time in s);
-'vtk'."""
+rest_length, length, stretch, force), and the series spheres.pvd and bonds.pvd (time in s)."""
 
-from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
 from .results import output_folder, write_text
-from .run import BOND_DUMP, Run
+from .runfiles import BOND_COLUMNS, BOND_DUMP
 
 SPHERES, BONDS = "spheres", "bonds"
-BOND_COLUMNS = ("rest_length", "length", "stretch", "force")     # bonds.dump after the IDs
-
-
-def register(commands):
-    cmd = commands.add_parser(
-        "vtk", help="VTK files of a compress run for ParaView (.vtu per frame, .pvd series)",
-        description="Writes, for every frame of the run's snapshot dump, spheres_<step>.vtu "
-                    "(points with id, radius, velocity, force, intact_bonds) and "
-                    "bonds_<step>.vtu (lines with rest_length, length, stretch, force), and "
-                    "the series spheres.pvd and bonds.pvd (time in s). In ParaView: open the "
-                    ".pvd files; draw the spheres with the Point Gaussian representation, "
-                    "scaled by radius, or with a Glyph filter (sphere, scale by radius, factor "
-                    "2 for the diameter). More frames: run with --dump-every N.")
-    cmd.add_argument("run", type=Path, help="a compress run folder, e.g. results/reference/crush")
-    cmd.add_argument("--out", type=Path, help="output folder (default RUN/vtk)")
-    cmd.set_defaults(func=cmd_vtk)
-
-
-def cmd_vtk(args):
-    out = args.out or args.run / "vtk"
-    frames = write_run(Run(args.run), out)
-    print(f"{frames} frames: spheres_<step>.vtu, bonds_<step>.vtu, spheres.pvd and bonds.pvd "
-          f"in {out}")
 
 
 def write_run(run, out):

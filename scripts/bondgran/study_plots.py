@@ -1,0 +1,183 @@
+"""Figures of the studies: accuracy and stability reports, ensembles of packs, ladders of
+variants and the size effect (matplotlib, Agg backend; loaded only to draw)."""
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt                     # noqa: E402
+import numpy as np                                  # noqa: E402
+
+MM = 1e3
+
+
+def accuracy(report, scenes, path):
+    """The accuracy report's errors, log-log, one panel per case: the dimer's against dt (with
+    a slope-2 line), each scene's against wall time (dt labels at the points)."""
+    cases = []      # (title, rows, x key, [(error key, label, style), ...])
+    if "dimer" in report:
+        cases.append(("bonded dimer (analytic)", report["dimer"]["rows"], "dt",
+                      [("error_position_max", "max |stretch error| [m]", "ko-"),
+                       ("error_energy", "max energy error / E0", "C0s--")]))
+    for scene in scenes:
+        cases.append((f"{scene} scene (32x finer reference)", report[scene]["rows"], "wall_s",
+                      [("error_position_rms", "rms position error at the end [m]", "ko-"),
+                       ("error_F_top", "F1 relative error at the end", "C1s--"),
+                       ("error_F_bottom", "F2 relative error at the end", "C2^:"),
+                       ("error_F_top_smooth", "F1 relative error at t_smooth (no break yet)",
+                        "C3v-.")]))
+    fig, axes = plt.subplots(1, len(cases), figsize=(5.2 * len(cases), 4.2),
+                             constrained_layout=True, squeeze=False)
+    for ax, (title, rows, xkey, series) in zip(axes[0], cases):
+        x = np.array([r[xkey] for r in rows])
+        for key, label, style in series:
+            err = np.array([r[key] for r in rows], dtype=float)
+            ax.loglog(x, err, style, label=label)
+        if xkey == "dt":
+            first = rows[0][series[0][0]]
+            ax.loglog(x, first * (x / x[0]) ** 2, "k:", lw=0.8, label="slope 2")
+        else:
+            for r in rows:
+                ax.annotate(f"dt={r['dt']:.3g}", (r[xkey], r[series[0][0]]), fontsize=7,
+                            xytext=(3, 3), textcoords="offset points")
+        ax.set_xlabel("time step [s]" if xkey == "dt" else "wall time [s]")
+        ax.set_ylabel("error")
+        ax.set_title(title)
+        ax.legend(fontsize=7)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def stability(dimer_rows, pack_rows, path):
+    """Largest dimer stretch and the pack's kinetic energy against dt / estimate."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4), constrained_layout=True)
+    f = [r["dt_over_estimate"] for r in dimer_rows]
+    a.semilogy(f, [min(r["max_stretch_over_s0"], 1e12) for r in dimer_rows], "ko-")
+    a.axvline(1.0, color="C3", ls=":", label="estimate 2/omega (exact here)")
+    a.set_xlabel("dt / estimate")
+    a.set_ylabel("max |stretch| / s0")
+    a.set_title("bonded dimer, 400 steps")
+    a.legend()
+    f = [r["dt_over_estimate"] for r in pack_rows]
+    ke = [r.get("kinetic_over_work", np.nan) for r in pack_rows]
+    b.semilogy(f, ke, "ko-")
+    for r, v in zip(pack_rows, ke):
+        if not np.isfinite(v):
+            b.annotate("stopped", (r["dt_over_estimate"], 1.0), color="C3")
+    b.axvline(1.0, color="C3", ls=":", label="Gershgorin estimate")
+    b.set_xlabel("dt / estimate")
+    b.set_ylabel("kinetic energy / platen work")
+    b.set_title("reference pack, platens as in the crush scene")
+    b.legend()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _band(ax, grid, band, colour, label):
+    """An ensemble's mean curve, its +-1 std band (light) and 95 % interval of the mean."""
+    ax.fill_between(grid, band["mean"] - band["std"], band["mean"] + band["std"],
+                    color=colour, alpha=0.15, lw=0)
+    ax.fill_between(grid, band["ci_lo"], band["ci_hi"], color=colour, alpha=0.35, lw=0)
+    ax.plot(grid, band["mean"], color=colour, lw=1.5, label=label)
+
+
+def ensemble(summary, observations, curves, observables, path):
+    """The ensemble's stress, intact-bond and fragment curves against strain (each member thin,
+    the mean with its +-1 std band and 95 % interval of the mean), and each member's
+    observables relative to the ensemble mean. curves, observables: {name: meaning} of what
+    to draw (ensemble.CURVES, ensemble.OBSERVABLES)."""
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8.5), constrained_layout=True)
+    grid = summary["strain"]
+    for ax, (name, meaning) in zip(axes.flat, curves.items()):
+        band = summary["curves"][name]
+        for row in band["members"]:
+            ax.plot(grid, row, color="0.6", lw=0.6)
+        _band(ax, grid, band, "C0", f"mean of {len(observations)} packs "
+                                    "(bands: +-1 std, 95 % of the mean)")
+        ax.set_xlabel("nominal strain")
+        ax.set_ylabel(meaning)
+        ax.legend(fontsize=8)
+    ax = axes.flat[3]
+    names = list(observables)
+    for j, name in enumerate(names):
+        s = summary["statistics"][name]
+        if not s["mean"]:
+            continue
+        values = [o["values"][name] for o in observations if o["values"][name] is not None]
+        ax.plot(np.full(len(values), j), np.array(values) / s["mean"], "k.", alpha=0.6)
+        if s["ci"] is not None:
+            ax.errorbar([j + 0.2], [1.0], yerr=[[1 - s["ci"][0] / s["mean"]],
+                                                [s["ci"][1] / s["mean"] - 1]],
+                        fmt="C0o", capsize=3)
+    ax.axhline(1.0, color="0.5", lw=0.8)
+    ax.set_xticks(range(len(names)))
+    ax.set_xticklabels([n.replace("_pa", "").replace("_", " ") for n in names], rotation=30,
+                       ha="right", fontsize=8)
+    ax.set_ylabel("member / ensemble mean (blue: 95 % of the mean)")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def ladder(comparison, title, curves, observables, path):
+    """Variants of an ensemble (a dt or loading-rate ladder): each variant's mean curves with
+    the reference's bands, and each observable's mean difference from the reference in units
+    of its pack-to-pack standard deviation (error bars: standard error of the paired
+    differences; dotted: +-0.1 sigma). curves, observables: as for ensemble()."""
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8.5), constrained_layout=True)
+    grid, reference = comparison["strain"], comparison["reference"]
+    labels = list(comparison["variants"])
+    for ax, (name, meaning) in zip(axes.flat, curves.items()):
+        _band(ax, grid, comparison["bands"][reference][name], "0.4", f"{reference} (reference)")
+        for k, label in enumerate(l for l in labels if l != reference):
+            ax.plot(grid, comparison["bands"][label][name]["mean"], color=f"C{k}", lw=1.2,
+                    label=label)
+        ax.set_xlabel("nominal strain")
+        ax.set_ylabel(meaning)
+        ax.legend(fontsize=8)
+    ax = axes.flat[3]
+    names = list(observables)
+    width = 0.8 / max(len(labels), 1)
+    for k, label in enumerate(labels):
+        entries = [comparison["variants"][label]["observables"][n] for n in names]
+        x = np.arange(len(names)) + (k - (len(labels) - 1) / 2) * width
+        y = [e["error_sigma"] if e["error_sigma"] is not None else np.nan for e in entries]
+        se = [e["error_se_sigma"] if e["error_se_sigma"] is not None else 0 for e in entries]
+        ax.bar(x, y, width, yerr=se, capsize=2, color=f"C{k}", label=label)
+    for level in (-0.1, 0.1):
+        ax.axhline(level, color="k", ls=":", lw=0.8)
+    ax.axhline(0, color="k", lw=0.6)
+    ax.set_xticks(range(len(names)))
+    ax.set_xticklabels([n.replace("_pa", "").replace("_", " ") for n in names], rotation=30,
+                       ha="right", fontsize=8)
+    ax.set_ylabel(f"(mean - mean of {reference}) / its pack-to-pack std")
+    ax.legend(fontsize=8)
+    fig.suptitle(title)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def size_effect(summaries, path):
+    """Ensembles of several sizes {spheres: ensemble.summarise(...)}: the mean stress curves
+    with their +-1 std bands, and E and the peak stress against the sphere count (error bars:
+    +-1 std thin, 95 % interval of the mean thick)."""
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5), constrained_layout=True)
+    sizes = sorted(summaries)
+    for k, n in enumerate(sizes):
+        s = summaries[n]
+        _band(axes[0], s["strain"], s["curves"]["stress_pa"], f"C{k}",
+              f"{n} spheres ({s['statistics']['youngs_modulus_pa']['n']} packs)")
+    axes[0].set_xlabel("nominal strain")
+    axes[0].set_ylabel("nominal stress [Pa]")
+    axes[0].legend(fontsize=8)
+    for ax, name, label in ((axes[1], "youngs_modulus_pa", "E [Pa]"),
+                            (axes[2], "peak_stress_pa", "peak stress [Pa]")):
+        stats = [summaries[n]["statistics"][name] for n in sizes]
+        mean = np.array([s["mean"] for s in stats])
+        ax.errorbar(sizes, mean, yerr=[s["std"] or 0 for s in stats], fmt="none", ecolor="0.5",
+                    capsize=4, lw=0.8)
+        ax.errorbar(sizes, mean, yerr=[[s["mean"] - s["ci"][0] if s["ci"] else 0 for s in stats],
+                                       [s["ci"][1] - s["mean"] if s["ci"] else 0 for s in stats]],
+                    fmt="ko-", capsize=2, lw=2)
+        ax.set_xscale("log")
+        ax.set_xlabel("spheres")
+        ax.set_ylabel(label)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

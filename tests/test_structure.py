@@ -1,0 +1,111 @@
+"""The package's shape as users and maintainers depend on it: it installs and runs from a virtual
+environment, importing it changes nothing, the library never imports the command line and its
+import chains stay short, and the input scripts run from any folder."""
+
+import ast
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+from bondgran.engine import INPUTS, LAUNCHER, ROOT
+
+PACKAGE = ROOT / "scripts" / "bondgran"
+LONGEST_CHAIN = 7       # modules, __main__ included
+
+
+def test_the_package_installs_into_a_venv_and_runs(tmp_path):
+    """pip install -e . (no build isolation: offline) into a venv that sees Debian's packages
+    gives the bondgran entry point and python -m bondgran, from any folder."""
+    venv = tmp_path / "venv"
+    subprocess.run(["/usr/bin/python3", "-m", "venv", "--system-site-packages", str(venv)],
+                   check=True)
+    install = subprocess.run([str(venv / "bin" / "pip"), "install", "-q", "--no-build-isolation",
+                              "-e", str(ROOT)], capture_output=True, text=True)
+    assert install.returncode == 0, install.stdout + install.stderr
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "BONDGRAN_PROG")}
+    entry = subprocess.run([str(venv / "bin" / "bondgran"), "params", "--set", "pack.N=12"],
+                           capture_output=True, text=True, cwd=tmp_path, env=env)
+    assert entry.returncode == 0, entry.stderr
+    assert "N             = 12" in entry.stdout
+    module = subprocess.run([str(venv / "bin" / "python"), "-m", "bondgran", "--help"],
+                            capture_output=True, text=True, cwd=tmp_path, env=env)
+    assert module.returncode == 0 and module.stdout.startswith("usage: bondgran"), module.stderr
+
+
+def test_importing_the_package_has_no_side_effects():
+    code = ("import os, sys; import bondgran; "
+            "assert 'OMP_NUM_THREADS' not in os.environ, 'OMP_NUM_THREADS set'; "
+            "assert 'numpy' not in sys.modules, 'numpy imported'")
+    env = {k: v for k, v in os.environ.items() if k != "OMP_NUM_THREADS"}
+    env["PYTHONPATH"] = str(ROOT / "scripts")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+    assert proc.returncode == 0, proc.stderr
+
+
+def import_graph():
+    """{module: set of the package's modules it imports}, from the source (relative imports and
+    `bondgran.` imports, anywhere in a file)."""
+    graph = {}
+    for path in PACKAGE.rglob("*.py"):
+        parts = path.relative_to(PACKAGE).with_suffix("").parts
+        name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        package = parts[:-1] if parts[-1] != "__init__" else parts[:-1]
+        targets = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom):
+                if node.level:
+                    base = list(package[:len(package) - node.level + 1])
+                    prefix = base + (node.module.split(".") if node.module else [])
+                elif node.module and node.module.startswith("bondgran"):
+                    prefix = node.module.split(".")[1:]
+                else:
+                    continue
+                for alias in node.names:
+                    candidate = ".".join(prefix + [alias.name])
+                    targets.add(candidate if (PACKAGE / (candidate.replace(".", "/") + ".py"))
+                                .exists() else ".".join(prefix))
+        graph[name] = {t for t in targets if t and t != name}
+    return graph
+
+
+def longest_chain(graph):
+    memo = {}
+
+    def depth(module, seen=()):
+        if module in seen:
+            raise AssertionError(f"import cycle through {' -> '.join(seen + (module,))}")
+        if module not in memo:
+            memo[module] = 1 + max((depth(t, seen + (module,)) for t in graph.get(module, ())
+                                    if t in graph), default=0)
+        return memo[module]
+
+    return max(graph, key=depth), max(depth(m) for m in graph)
+
+
+def test_the_library_imports_downward_and_never_a_command():
+    graph = import_graph()
+    assert {"__main__", "commands.scenes", "stages", "run", "crush"} <= set(graph)
+    for module, targets in graph.items():
+        if module.startswith("commands") or module == "__main__":
+            continue
+        assert not any(t.startswith("commands") or t == "__main__" for t in targets), \
+            f"library module {module} imports the command line: {sorted(targets)}"
+    top, length = longest_chain(graph)
+    assert length <= LONGEST_CHAIN, f"{top} heads an import chain of {length} modules"
+
+
+def test_no_module_is_over_400_lines():
+    long = {str(p.relative_to(PACKAGE)): n for p in PACKAGE.rglob("*.py")
+            if (n := len(p.read_text().splitlines())) > 400}
+    assert not long, long
+
+
+def test_an_input_script_runs_from_any_folder(tmp_path):
+    """As LAMMPS's examples do: no -var pointing at the repository."""
+    proc = subprocess.run([str(LAUNCHER), "-in", str(INPUTS / "dimer.in"), "-var", "steps", "20",
+                           "-var", "out", "dimer.dat", "-log", "none"], cwd=tmp_path,
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    assert len((tmp_path / "dimer.dat").read_text().splitlines()) == 22
+    assert Path(tmp_path).resolve() != ROOT
