@@ -35,12 +35,15 @@ add_library(bondgran SHARED
   lammps_src/bondgran_data_file.cpp
   lammps_src/bondgran_reference.cpp
   lammps_src/bondgran_util.cpp
+  lammps_src/compute_bondgran_balance.cpp
   lammps_src/compute_bondgran_bond_local.cpp
   lammps_src/compute_bondgran_bonds_atom.cpp
   lammps_src/compute_bondgran_dt.cpp
+  lammps_src/compute_bondgran_strain.cpp
   lammps_src/dump_bondgran_custom.cpp
   lammps_src/dump_bondgran_local.cpp
   lammps_src/fix_bondgran_breaks.cpp
+  lammps_src/fix_bondgran_damping.cpp
   lammps_src/fix_bondgran_reference.cpp
   lammps_src/fix_bondgran_timestep.cpp
   lammps_src/fix_wall_bondgran.cpp

@@ -149,6 +149,38 @@ void BondBondgran::add_springs(BondgranRows &rows)
   }
 }
 
+/* the forces of the intact bonds, and of the contacts of the bonds broken since the bondlist was
+   built, for compute bondgran/balance; with newton_bond off a bond between two ranks is in both
+   ranks' bondlists, and the rank of its smaller atom ID counts it */
+
+void BondBondgran::add_forces(BondgranForces &forces)
+{
+  int **bondlist = neighbor->bondlist;
+  double **x = atom->x;
+  double **ref = atom->darray[BondgranReference::index(lmp, "bond_style bondgran")];
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal, newton_bond = force->newton_bond;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    const int btype = bondlist[n][2];
+    if (btype == 0) continue;
+    const int i = bondlist[n][0], j = bondlist[n][1];
+    const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+    const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+    double fbond = 0.0;
+    if (BondgranBreaks::broke_since_build(btype)) {
+      contact_of_broken(i, j, rsq, fbond);
+    } else {
+      const double l = sqrt(rsq);
+      const double ka = BondgranLaw::stiffness(k[btype], atom->radius[i], atom->radius[j]);
+      if (l > 0.0) fbond = -BondgranLaw::force(ka, l - rest_length(ref, i, j)) / l;
+    }
+    const double f[3] = {del[0] * fbond, del[1] * fbond, del[2] * fbond};
+    const bool owned_j = j < nlocal;
+    forces.add_pair(i, j, f, true, newton_bond || owned_j,
+                    newton_bond || owned_j || tag[i] < tag[j]);
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 void BondBondgran::compute(int eflag, int vflag)

@@ -11,14 +11,14 @@ BondStyle(bondgran,BondBondgran);
 #define LMP_BOND_BONDGRAN_H
 
 #include "bond.h"
-#include "bondgran_springs.h"
+#include "bondgran_diagnostics.h"
 
 #include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class BondBondgran : public Bond, public BondgranSprings {
+class BondBondgran : public Bond, public BondgranDiagnostics {
  public:
   BondBondgran(class LAMMPS *);
   ~BondBondgran() override;
@@ -36,6 +36,7 @@ class BondBondgran : public Bond, public BondgranSprings {
   double memory_usage() override;
 
   void add_springs(BondgranRows &) override;
+  void add_forces(BondgranForces &) override;
   // rest length of a bond between local atoms i and j (compute bondgran/bond/local)
   double rest_length(int i, int j) const;
 

@@ -2,13 +2,13 @@
 
    Global scalar: 2 / omega_max, the critical time step of velocity Verlet for the springs that
    act now (intact bonds, overlapping contacts, touching walls), with omega_max^2 bounded by
-   Gershgorin's theorem (see bondgran_springs.h). Infinite when no spring acts. Every force style
-   that implements BondgranSprings contributes; others are ignored. See
+   Gershgorin's theorem (see bondgran_diagnostics.h). Infinite when no spring acts. Every force style
+   that implements BondgranDiagnostics contributes; others are ignored. See
    doc/compute_bondgran_dt.md. */
 
 #include "compute_bondgran_dt.h"
 
-#include "bondgran_springs.h"
+#include "bondgran_diagnostics.h"
 
 #include "atom.h"
 #include "bond.h"
@@ -39,10 +39,10 @@ ComputeBondgranDt::ComputeBondgranDt(LAMMPS *lmp, int narg, char **arg) : Comput
 void ComputeBondgranDt::init()
 {
   styles.clear();
-  if (auto *s = dynamic_cast<BondgranSprings *>(force->bond)) styles.push_back(s);
-  if (auto *s = dynamic_cast<BondgranSprings *>(force->pair)) styles.push_back(s);
+  if (auto *s = dynamic_cast<BondgranDiagnostics *>(force->bond)) styles.push_back(s);
+  if (auto *s = dynamic_cast<BondgranDiagnostics *>(force->pair)) styles.push_back(s);
   for (int i = 0; i < modify->nfix; i++)
-    if (auto *s = dynamic_cast<BondgranSprings *>(modify->fix[i])) styles.push_back(s);
+    if (auto *s = dynamic_cast<BondgranDiagnostics *>(modify->fix[i])) styles.push_back(s);
 }
 
 /* Collective. Needs current neighbour and bond lists, i.e. call it during or after a run's
@@ -53,7 +53,7 @@ double ComputeBondgranDt::compute_scalar()
   invoked_scalar = update->ntimestep;
   rows.assign(atom->nlocal + atom->nghost, 0.0);
   BondgranRows accumulate(lmp, rows);
-  for (BondgranSprings *s : styles) s->add_springs(accumulate);
+  for (BondgranDiagnostics *s : styles) s->add_springs(accumulate);
   if (force->newton) comm->reverse_comm_compute(this);
 
   double mine = 0.0, worst;

@@ -25,7 +25,7 @@ class ComputeBondgranDt : public Compute {
 
  protected:
   std::vector<double> rows;    // Gershgorin row sums of omega^2, owned and ghost atoms
-  std::vector<class BondgranSprings *> styles;
+  std::vector<class BondgranDiagnostics *> styles;
 };
 
 }    // namespace LAMMPS_NS

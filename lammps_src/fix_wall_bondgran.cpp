@@ -4,6 +4,9 @@
      face = xlo | xhi | ylo | yhi | zlo | zhi
      args = c0 v0 a   coordinate at the fix's time origin, inward velocity and inward
                       acceleration: c(t) = c0 + s*(v0*t + a*t^2/2), s = +1 for lo, -1 for hi
+          | c0 ramp V T   inward at the constant speed V (a strain-rate test), reached from
+                      rest over the time T with a smooth ramp: the speed V*(3u^2 - 2u^3),
+                      u = t/T (no jump in speed or acceleration at either end)
           | v_name    equal-style variable giving the coordinate
 
    A sphere of radius r whose centre is at distance d on the inner side of a wall (d < 0 once the
@@ -32,11 +35,12 @@ using namespace FixConst;
 
 FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), nwall(0), energy_local(0.0), nbehind_local(0), have_prev(0),
-    energy_all(0.0), work_all(0.0), nbehind_all(0.0)
+    energy_all(0.0), work_all(0.0), nbehind_all(0.0), peak_mean(0.0)
 {
   if (narg < 6)
     error->all(FLERR, "fix wall/bondgran needs: k_w face args [face args ...], e.g. "
-                      "'fix ID group wall/bondgran 1000 zlo 0.0 0 0.001'");
+                      "'fix ID group wall/bondgran 1000 zlo 0.0 0 0.001' or 'zlo 0.0 ramp 1e-4 "
+                      "2.0'");
   kw = utils::numeric(FLERR, arg[3], false, lmp);
   if (!(kw > 0.0) || !std::isfinite(kw))
     error->all(FLERR, "fix wall/bondgran: stiffness k_w = {} must be finite and > 0", kw);
@@ -53,7 +57,8 @@ FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
       if (dim[w] == face / 2 && side[w] == (face % 2 ? -1 : 1))
         error->all(FLERR, "fix wall/bondgran: face {} given twice", arg[iarg]);
     if (iarg + 1 >= narg)
-      error->all(FLERR, "fix wall/bondgran: face {} needs 'c0 v0 a' or v_name", arg[iarg]);
+      error->all(FLERR, "fix wall/bondgran: face {} needs 'c0 v0 a', 'c0 ramp V T' or v_name",
+                 arg[iarg]);
     if (domain->periodicity[face / 2])
       error->all(FLERR, "fix wall/bondgran: face {} needs a non-periodic boundary in that "
                         "direction", arg[iarg]);
@@ -63,9 +68,22 @@ FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
     side[w] = face % 2 ? -1 : 1;
     varindex[w] = -1;
     c0[w] = v0[w] = a0[w] = 0.0;
+    ramp[w] = -1.0;
     if (strncmp(arg[iarg + 1], "v_", 2) == 0) {
       varname[w] = arg[iarg + 1] + 2;
       iarg += 2;
+    } else if (iarg + 2 < narg && strcmp(arg[iarg + 2], "ramp") == 0) {
+      if (iarg + 4 >= narg)
+        error->all(FLERR, "fix wall/bondgran: face {} needs 'c0 ramp V T'", arg[iarg]);
+      c0[w] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      v0[w] = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      ramp[w] = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
+      if (!std::isfinite(c0[w]) || !std::isfinite(v0[w]) || !std::isfinite(ramp[w]) ||
+          ramp[w] < 0.0)
+        error->all(FLERR, "fix wall/bondgran: face {} has c0 ramp V T = {} ramp {} {}; c0 and V "
+                          "must be finite, the ramp time T finite and >= 0", arg[iarg], c0[w],
+                   v0[w], ramp[w]);
+      iarg += 5;
     } else {
       if (iarg + 3 >= narg)
         error->all(FLERR, "fix wall/bondgran: face {} needs three numbers c0 v0 a (or v_name)",
@@ -86,7 +104,7 @@ FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
   extscalar = 1;
   energy_global_flag = 1;
   vector_flag = 1;
-  size_vector = 2 * nwall + 2;
+  size_vector = 2 * nwall + 3;
   global_freq = 1;
   extvector = -1;
   extlist = new int[size_vector];
@@ -133,8 +151,20 @@ double FixWallBondgran::elapsed() const
   return (update->ntimestep - step_origin) * update->dt;
 }
 
+/* inward travel of a ramped wall after time t: the integral of V*(3u^2 - 2u^3), u = t/T, then
+   V*T/2 + V*(t - T) */
+
+double FixWallBondgran::ramped(int w, double t) const
+{
+  const double T = ramp[w], V = v0[w];
+  if (t >= T) return V * (t - 0.5 * T);
+  const double u = t / T;
+  return V * T * u * u * u * (1.0 - 0.5 * u);
+}
+
 double FixWallBondgran::position(int w, double t)
 {
+  if (varindex[w] < 0 && ramp[w] >= 0.0) return c0[w] + side[w] * ramped(w, t);
   if (varindex[w] < 0) return c0[w] + side[w] * (v0[w] * t + 0.5 * a0[w] * t * t);
   modify->clearstep_compute();
   const double c = input->variable->compute_equal(varindex[w]);
@@ -187,13 +217,16 @@ void FixWallBondgran::post_force(int /*vflag*/)
   nbehind_all = all[nwall + 1];
 
   // work done on the spheres, trapezoidal in time
+  double mean = 0.0;
   for (int w = 0; w < nwall; w++) {
     force_all[w] = all[w];
+    mean += force_all[w] / nwall;
     if (have_prev)
       work_all += 0.5 * (force_all[w] + force_prev[w]) * side[w] * (pos[w] - pos_prev[w]);
     force_prev[w] = force_all[w];
     pos_prev[w] = pos[w];
   }
+  peak_mean = MAX(peak_mean, mean);
   have_prev = 1;
 }
 
@@ -206,14 +239,16 @@ double FixWallBondgran::compute_scalar()
 
 /* 1..n force of each wall on the spheres (>= 0, along the inward normal), n+1..2n wall
    positions, 2n+1 work done by the walls since the fix was defined, 2n+2 sphere centres behind
-   a wall plane */
+   a wall plane, 2n+3 the largest mean force of the walls since the fix was defined (the peak
+   of a compression test, for a stop once the load has fallen to a fraction of it) */
 
 double FixWallBondgran::compute_vector(int n)
 {
   if (n < nwall) return force_all[n];
   if (n < 2 * nwall) return pos[n - nwall];
   if (n == 2 * nwall) return work_all;
-  return nbehind_all;
+  if (n == 2 * nwall + 1) return nbehind_all;
+  return peak_mean;
 }
 
 /* the touching spheres, for compute bondgran/dt */
@@ -233,13 +268,34 @@ void FixWallBondgran::add_springs(BondgranRows &rows)
   }
 }
 
+/* the forces on the touching spheres, for compute bondgran/balance */
+
+void FixWallBondgran::add_forces(BondgranForces &forces)
+{
+  const double t = elapsed();
+  double **x = atom->x;
+  double *radius = atom->radius;
+  for (int w = 0; w < nwall; w++) {
+    const double c = position(w, t);
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!(atom->mask[i] & groupbit)) continue;
+      const double overlap = radius[i] - side[w] * (x[i][dim[w]] - c);
+      if (overlap <= 0.0) continue;
+      double f[3] = {0.0, 0.0, 0.0};
+      f[dim[w]] = side[w] * BondgranLaw::force(BondgranLaw::stiffness(kw, radius[i], radius[i]),
+                                               overlap);
+      forces.add_fixed(i, f);
+    }
+  }
+}
+
 void FixWallBondgran::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double list[2] = {(double) step_origin, work_all};
+  const double list[3] = {(double) step_origin, work_all, peak_mean};
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 2, fp);
+  fwrite(list, sizeof(double), 3, fp);
 }
 
 void FixWallBondgran::restart(char *buf)
@@ -247,4 +303,5 @@ void FixWallBondgran::restart(char *buf)
   const auto *list = (const double *) buf;
   step_origin = (bigint) list[0];
   work_all = list[1];
+  peak_mean = list[2];
 }

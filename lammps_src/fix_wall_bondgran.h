@@ -10,14 +10,14 @@ FixStyle(wall/bondgran,FixWallBondgran);
 #ifndef LMP_FIX_WALL_BONDGRAN_H
 #define LMP_FIX_WALL_BONDGRAN_H
 
-#include "bondgran_springs.h"
+#include "bondgran_diagnostics.h"
 #include "fix.h"
 
 #include <string>
 
 namespace LAMMPS_NS {
 
-class FixWallBondgran : public Fix, public BondgranSprings {
+class FixWallBondgran : public Fix, public BondgranDiagnostics {
  public:
   FixWallBondgran(class LAMMPS *, int, char **);
   ~FixWallBondgran() override;
@@ -31,6 +31,7 @@ class FixWallBondgran : public Fix, public BondgranSprings {
   void restart(char *) override;
 
   void add_springs(BondgranRows &) override;
+  void add_forces(BondgranForces &) override;
 
  protected:
   static constexpr int MAXWALL = 6;
@@ -39,7 +40,9 @@ class FixWallBondgran : public Fix, public BondgranSprings {
   int side[MAXWALL];          // +1: spheres on the high side of a lo wall; -1 for a hi wall
   std::string varname[MAXWALL];
   int varindex[MAXWALL];      // equal-style variable for the position, or -1
-  double c0[MAXWALL], v0[MAXWALL], a0[MAXWALL];    // motion: c0 + side*(v0 t + a0 t^2 / 2)
+  // motion: c0 + side*(v0 t + a0 t^2 / 2), or with a ramp (ramp[w] >= 0) c0 + side*ramped(t):
+  // inward speed v0 reached smoothly from rest over the time ramp[w]
+  double c0[MAXWALL], v0[MAXWALL], a0[MAXWALL], ramp[MAXWALL];
   double kw;                  // wall stiffness (force / length^3)
   bigint step_origin;         // step at which the motion starts (fix creation)
 
@@ -49,9 +52,11 @@ class FixWallBondgran : public Fix, public BondgranSprings {
   int nbehind_local;          // sphere centres behind a wall plane, this rank
   int have_prev;              // pos_prev/force_prev belong to the previous step
   double force_all[MAXWALL], force_prev[MAXWALL], energy_all, work_all, nbehind_all;
+  double peak_mean;           // largest mean wall force since the fix was defined
 
   double elapsed() const;
   double position(int w, double t);
+  double ramped(int w, double t) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -270,6 +270,32 @@ void PairBondgranContact::add_springs(BondgranRows &rows)
   });
 }
 
+/* the forces of the overlapping contacts, for compute bondgran/balance; with newton_pair off a
+   pair of an owned atom and a ghost is on both ranks' lists, and the rank that owns its smaller
+   atom ID counts it */
+
+void PairBondgranContact::add_forces(BondgranForces &forces)
+{
+  if (!built) build_contacts();
+  double **x = atom->x;
+  double *radius = atom->radius;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  for_each_contact([&](int i, int j) {
+    const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+    const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+    const double radsum = radius[i] + radius[j];
+    if (rsq >= radsum * radsum || rsq == 0.0) return;
+    double fpair;
+    contact_law(spring_constant(i, j), radsum, sqrt(rsq), fpair);
+    const double f[3] = {del[0] * fpair, del[1] * fpair, del[2] * fpair};
+    const bool owned_i = i < nlocal, owned_j = j < nlocal;
+    const bool smaller_owned = tag[i] < tag[j] ? owned_i : owned_j;
+    forces.add_pair(i, j, f, newton_pair || owned_i, newton_pair || owned_j,
+                    newton_pair || (owned_i && owned_j) || smaller_owned);
+  });
+}
+
 double PairBondgranContact::spring_constant(int i, int j) const
 {
   return BondgranLaw::stiffness(kc[atom->type[i]][atom->type[j]], atom->radius[i],

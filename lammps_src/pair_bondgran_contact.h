@@ -10,14 +10,14 @@ PairStyle(bondgran/contact,PairBondgranContact);
 #define LMP_PAIR_BONDGRAN_CONTACT_H
 
 #include "bondgran_cells.h"
-#include "bondgran_springs.h"
+#include "bondgran_diagnostics.h"
 #include "pair.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class PairBondgranContact : public Pair, public BondgranSprings {
+class PairBondgranContact : public Pair, public BondgranDiagnostics {
  public:
   PairBondgranContact(class LAMMPS *);
   ~PairBondgranContact() override;
@@ -36,6 +36,7 @@ class PairBondgranContact : public Pair, public BondgranSprings {
   double memory_usage() override;
 
   void add_springs(BondgranRows &) override;
+  void add_forces(BondgranForces &) override;
   // k_c * A of local atoms i and j (bond_style bondgran: the contact of a pair whose bond broke
   // since the last list build)
   double spring_constant(int i, int j) const;

@@ -9,12 +9,15 @@
 #include "bondgran_create.h"
 #include "bondgran_data_file.h"
 #include "bondgran_pack.h"
+#include "compute_bondgran_balance.h"
 #include "compute_bondgran_bond_local.h"
 #include "compute_bondgran_bonds_atom.h"
 #include "compute_bondgran_dt.h"
+#include "compute_bondgran_strain.h"
 #include "dump_bondgran_custom.h"
 #include "dump_bondgran_local.h"
 #include "fix_bondgran_breaks.h"
+#include "fix_bondgran_damping.h"
 #include "fix_bondgran_reference.h"
 #include "fix_bondgran_timestep.h"
 #include "fix_wall_bondgran.h"
@@ -68,9 +71,10 @@ static Fix *retired_fix_bonds(LAMMPS *lmp, int, char **)
 
 const BondgranStyleName BONDGRAN_STYLES[] = {
     {"Pair styles", "bondgran/contact"},    {"Bond styles", "bondgran"},
-    {"Fix styles", "wall/bondgran"},
+    {"Fix styles", "wall/bondgran"},        {"Fix styles", "bondgran/damping"},
     {"Compute styles", "bondgran/dt"},      {"Compute styles", "bondgran/bond/local"},
-    {"Compute styles", "bondgran/bonds/atom"}, {"Dump styles", "bondgran/custom"},
+    {"Compute styles", "bondgran/bonds/atom"}, {"Compute styles", "bondgran/balance"},
+    {"Compute styles", "bondgran/strain"}, {"Dump styles", "bondgran/custom"},
     {"Dump styles", "bondgran/local"},      {"Command styles", "bondgran/create"},
     {"Command styles", "bondgran/pack"},    {"Command styles", "bondgran/read_data"},
     {"Command styles", "bondgran/write_data"}};
@@ -82,6 +86,7 @@ void bondgran_register(void *ptr)
   (*lmp->force->bond_map)["bondgran"] = &bond_creator<BondBondgran>;
   (*lmp->force->pair_map)["bondgran/contact"] = &pair_creator<PairBondgranContact>;
   (*lmp->modify->fix_map)["bondgran/bonds"] = &retired_fix_bonds;
+  (*lmp->modify->fix_map)["bondgran/damping"] = &fix_creator<FixBondgranDamping>;
   (*lmp->modify->fix_map)["BONDGRAN/BREAKS"] = &fix_creator<FixBondgranBreaks>;
   (*lmp->modify->fix_map)["BONDGRAN/REFERENCE"] = &fix_creator<FixBondgranReference>;
   (*lmp->modify->fix_map)["BONDGRAN/TIMESTEP"] = &fix_creator<FixBondgranTimestep>;
@@ -89,6 +94,8 @@ void bondgran_register(void *ptr)
   (*lmp->modify->compute_map)["bondgran/dt"] = &compute_creator<ComputeBondgranDt>;
   (*lmp->modify->compute_map)["bondgran/bond/local"] = &compute_creator<ComputeBondgranBondLocal>;
   (*lmp->modify->compute_map)["bondgran/bonds/atom"] = &compute_creator<ComputeBondgranBondsAtom>;
+  (*lmp->modify->compute_map)["bondgran/balance"] = &compute_creator<ComputeBondgranBalance>;
+  (*lmp->modify->compute_map)["bondgran/strain"] = &compute_creator<ComputeBondgranStrain>;
   (*lmp->output->dump_map)["bondgran/custom"] = &dump_creator<DumpBondgranCustom>;
   (*lmp->output->dump_map)["bondgran/local"] = &dump_creator<DumpBondgranLocal>;
   (*lmp->input->command_map)["bondgran/create"] = &command_creator<BondgranCreate>;

@@ -1,7 +1,7 @@
 /* bondgran: make the bondgran styles known to a LAMMPS instance (Debian's LAMMPS has no PLUGIN
-   package). Call before the first input line that uses them. (The style headers keep LAMMPS's
-   BondStyle/PairStyle/FixStyle/CommandStyle lines, so the files also build inside a LAMMPS
-   source tree; here register.cpp does their job.) */
+   package). Call before the first input line that uses them. The style headers keep LAMMPS's
+   BondStyle/PairStyle/FixStyle/CommandStyle lines by LAMMPS's convention, but no build here
+   uses them: register.cpp does their job (an in-tree or plugin build is not made or tested). */
 
 #ifndef LMP_BONDGRAN_REGISTER_H
 #define LMP_BONDGRAN_REGISTER_H

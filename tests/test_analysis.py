@@ -131,7 +131,6 @@ def test_modulus_of_a_simple_cubic_lattice_matches_the_hand_estimate(tmp_path):
     (["pack.dmin=2 kg"], "'kg' is not a unit of length"),
     (["crush.dt=-1e-3"], "crush.dt = '-1e-3': must be > 0"),
     (["crush.steps=2.5"], "expected an integer"),
-    (["crush.accel=1 m/s^2", "crush.steps=100000"], "the platens would meet"),
     (["pack.dmin=0.02"], "must be below pack.dmax"),
     (["pack.dmax=0.024"], "times the cube of side 0.05 m: lower pack.N or pack.dmax"),
     (["crush.accel=1e999"], "must be finite"),
@@ -144,6 +143,17 @@ def test_bad_scene_parameters_are_refused(tmp_path, sets, message):
     args = [a for s in sets for a in ("--set", s)]
     proc = bondgran("run", *args, "--out", tmp_path, check=False)
     assert proc.returncode != 0 and message in proc.stderr
+
+
+def test_platens_that_would_meet_are_refused_before_the_scene_runs(small_run, tmp_path):
+    """The crush's travel is checked against the sample it would squeeze (another command, e.g.
+    ucs, takes any sample whatever the crush's settings)."""
+    proc = bondgran("compress", small_run / "bond" / "bonded.data", "--scene", "crush",
+                    "--set", "crush.accel=1 m/s^2", "--set", "crush.steps=100000",
+                    "--out", tmp_path, check=False)
+    assert proc.returncode != 0
+    assert "crush: the platens would meet" in proc.stderr
+    assert not (tmp_path / "steps.dat").exists()
 
 
 def test_units_and_files(tmp_path):

@@ -33,6 +33,18 @@ def test_the_package_installs_into_a_venv_and_runs(tmp_path):
     assert module.returncode == 0 and module.stdout.startswith("usage: bondgran"), module.stderr
 
 
+def test_every_command_explains_itself():
+    """'--help' of the command line and of each command (argparse formats help strings with %,
+    a bare % in one breaks it)."""
+    from bondgran.__main__ import build_parser
+    parser = build_parser()
+    commands = next(a for a in parser._actions if a.dest == "command").choices
+    assert {"run", "ucs", "ucs-rates", "ensemble", "bench", "params"} <= set(commands)
+    assert parser.format_help()
+    for name, sub in commands.items():
+        assert sub.format_help(), name
+
+
 def test_importing_the_package_has_no_side_effects():
     code = ("import os, sys; import bondgran; "
             "assert 'OMP_NUM_THREADS' not in os.environ, 'OMP_NUM_THREADS set'; "

@@ -16,7 +16,7 @@ from pathlib import Path                                             # noqa: E40
 from . import scene                                                  # noqa: E402
 from .analysis import AnalysisError                                  # noqa: E402
 from .commands import (analyses, bench, ensembles, imports, params,  # noqa: E402
-                       reports, scenes)
+                       reports, scenes, ucs)
 from .engine import EngineMissing, mpirun_prefix, subprocess_env     # noqa: E402
 from .packs import PackFormatError                                   # noqa: E402
 from .runfiles import OutputError                                         # noqa: E402
@@ -35,7 +35,7 @@ is importable only from /usr/bin/python3). In parallel: --np 2, or
 PYTHONPATH=scripts mpirun -np 2 /usr/bin/python3 -m bondgran ... (mpi4py)."""
 
 # in the order of './bondgran --help'
-COMMANDS = (scenes, imports, ensembles, reports, bench, analyses, params)
+COMMANDS = (scenes, imports, ucs, ensembles, reports, bench, analyses, params)
 
 
 def build_parser():

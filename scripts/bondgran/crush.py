@@ -79,23 +79,6 @@ def _energy_ratio(table, start, stop):
     return float(table["kinetic"][start:stop].sum() / table["potential"][start:stop].sum())
 
 
-def prepare_members(groups, params, seeds, out):
-    """This group's members' packs and bonds: for seed i, the pack and bond stages of `params`
-    with pack.seed = seeds[i] in out/member_<i>/pack and bond. Returns {i: (d0, set-up
-    time)} of this group's members."""
-    prepared = {}
-    for i in groups.mine(len(seeds)):
-        folder = out / f"member_{i:02d}"
-        p = deepcopy(params)
-        p["pack"]["seed"] = seeds[i]
-        began = time.perf_counter()
-        stages.run_pack(groups.runner.quiet(), p, folder / "pack")
-        bond = stages.run_bond(groups.runner.quiet(), p, folder / "pack" / "pack.data",
-                               folder / "bond")
-        prepared[i] = (bond["d0"], time.perf_counter() - began)
-    return prepared
-
-
 def crush_members(groups, prepared, seeds, variants, out):
     """The crush scene of every variant {label: parameters} on each prepared member, in
     out/member_<i>/<label>/. Returns on world rank 0 {label: [observe() of each member, in seed
@@ -104,7 +87,7 @@ def crush_members(groups, prepared, seeds, variants, out):
     runner = groups.runner
     done = {}
     for i, (d0, setup) in prepared.items():
-        folder = out / f"member_{i:02d}"
+        folder = stages.member_folder(out, i)
         for label, vp in variants.items():
             vp = deepcopy(vp)
             vp["pack"]["seed"] = seeds[i]
@@ -129,8 +112,8 @@ def crush_members(groups, prepared, seeds, variants, out):
 def run_members(groups, params, seeds, variants, out):
     """prepare_members, then crush_members: each member's pack and bonds once, then every
     variant's crush on them (variants change the crush or the material, not the pack)."""
-    return crush_members(groups, prepare_members(groups, params, seeds, out), seeds, variants,
-                         out)
+    return crush_members(groups, stages.prepare_members(groups, params, seeds, out), seeds,
+                         variants, out)
 
 
 def member_rows(observations):

@@ -22,11 +22,13 @@ UNITS = {
     "stiffness": {"N/m^3": 1.0},
     "density": {"kg/m^3": 1.0, "g/cm^3": 1000.0},
     "damping": {"N*s/m": 1.0, "kg/s": 1.0},
+    "strain rate": {"1/s": 1.0, "1/ms": 1e3},
     None: {},
 }
 
 # name: (default, kind, dimension, meaning). kind: "int+" > 0, "int0+" >= 0, "+" > 0,
-# "0+" >= 0, "auto/0+" the string "auto" or >= 0, "a|b|c" one of these words
+# "0+" >= 0, "auto/0+" the string "auto" or >= 0, "off/+" the string "off" or > 0, "a|b|c" one
+# of these words
 PARAMETERS = {
     "pack": {
         "method": ("geometric", "geometric|squeeze", None,
@@ -58,6 +60,10 @@ PARAMETERS = {
         "kw": (1000.0, "+", "stiffness", "platen stiffness [N/m^3]"),
         "tension": (1e-3, "+", "length", "bond break limit on l - l0 [m]"),
         "compression": (1e-3, "+", "length", "bond break limit on l0 - l [m]"),
+        "tension_strain": ("off", "off/+", None, "bond break limit on (l - l0) / l0 instead of "
+                           "tension (off: tension is used); give both strains or neither"),
+        "compression_strain": ("off", "off/+", None, "bond break limit on (l0 - l) / l0 "
+                               "instead of compression"),
     },
     "literal": {
         "accel": (0.001, "0+", "acceleration", "platen acceleration toward the centre [m/s^2]"),
@@ -71,6 +77,26 @@ PARAMETERS = {
         "steps": (1200, "int+", None, "number of steps"),
         "skin": (2e-3, "+", "length", "neighbour skin [m]; debris moves fast, a larger skin "
                  "rebuilds the lists less often"),
+    },
+    "ucs": {
+        "rate": (1.25e-3, "+", "strain rate", "uniaxial compression: nominal strain rate of the "
+                 "platens [1/s] (each moves at rate x H0 / 2)"),
+        "ramp_strain": (0.005, "0+", None, "uniaxial compression: strain the platens reach "
+                        "while their speed rises smoothly from rest"),
+        "final_strain": (0.7, "+", None, "uniaxial compression: stop at this platen strain at "
+                         "the latest"),
+        "stop_fraction": (0.85, "0+", None, "uniaxial compression: stop once the stress has "
+                          "fallen below this fraction of its peak after a bond broke (0: never; "
+                          "past ~20 % of softening the debris compacts between the platens and "
+                          "the stress rises again)"),
+        "damping": (0.7, "0+", None, "uniaxial compression: local damping coefficient alpha "
+                    "(fix bondgran/damping, PFC's default; 0: none, which is never "
+                    "quasi-static once bonds break: doc/ucs.md)"),
+        "dt_fraction": (0.25, "+", None, "uniaxial compression: time step as a fraction of the "
+                        "critical time step estimate of the bonded sample"),
+        "rows": (2000, "int+", None, "uniaxial compression: rows of ucs.dat over a test to "
+                 "final_strain"),
+        "skin": (2e-3, "+", "length", "uniaxial compression: neighbour skin [m]"),
     },
     "run": {
         "restart_every": (0, "int0+", None, "write a restart file every this many steps (0: none)"),
@@ -128,7 +154,7 @@ def _number(where, value, dimension):
 def _coerce(section, key, value):
     _, kind, dimension, _ = PARAMETERS[section][key]
     where = f"{section}.{key}"
-    if kind == "auto/0+" and value == "auto":
+    if kind == "auto/0+" and value == "auto" or kind == "off/+" and value == "off":
         return value
     if "|" in kind:
         if value not in kind.split("|"):
@@ -141,7 +167,7 @@ def _coerce(section, key, value):
         if number != int(number):
             raise SceneError(f"{where} = {value!r}: expected an integer")
         number = int(number)
-    if kind in ("+", "int+") and number <= 0:
+    if kind in ("+", "int+", "off/+") and number <= 0:
         raise SceneError(f"{where} = {value!r}: must be > 0")
     if kind in ("0+", "int0+", "auto/0+") and number < 0:
         raise SceneError(f"{where} = {value!r}: must be >= 0")
@@ -212,12 +238,16 @@ def validate(p):
     # bond starts at l - l0 = 0 and any positive limit holds at t = 0 (limits are checked > 0
     # above; the C++ style refuses bonds that start beyond their limits, e.g. with a rest length
     # from another configuration).
-    for scene in SCENES:
-        sc = p[scene]
-        travel = 0.5 * sc["accel"] * (sc["steps"] * sc["dt"]) ** 2
-        if 2 * travel >= pk["side"]:
-            raise SceneError(f"{scene}: the platens would meet: each travels {travel:.4g} m "
-                             f"in {sc['steps'] * sc['dt']:.4g} s, the cube is {pk['side']} m")
+    mat = p["material"]
+    if (mat["tension_strain"] == "off") != (mat["compression_strain"] == "off"):
+        raise SceneError("material.tension_strain and material.compression_strain: give both "
+                         "break limits as strains, or neither")
+    if p["ucs"]["damping"] >= 1.0:
+        raise SceneError(f"ucs.damping = {p['ucs']['damping']}: local damping must be below 1 "
+                         "(at 1 it would reverse the force)")
+    if p["ucs"]["stop_fraction"] >= 1.0:
+        raise SceneError(f"ucs.stop_fraction = {p['ucs']['stop_fraction']}: must be below 1 (a "
+                         "fraction of the peak stress)")
 
 
 def mean_d3(pack):
@@ -244,3 +274,11 @@ def platen_travel(scene):
 def dump_steps(steps):
     """Snapshot steps: 10 %, 50 %, 75 % and 100 % of the run (10/50/75/100 for 100 steps)."""
     return [max(1, round(steps * f)) for f in (0.1, 0.5, 0.75, 1.0)]
+
+
+def break_limits(material):
+    """The bond_coeff limits of the material: ("length", tension, compression) or ("strain",
+    tension_strain, compression_strain)."""
+    if material["tension_strain"] != "off":
+        return "strain", material["tension_strain"], material["compression_strain"]
+    return "length", material["tension"], material["compression"]

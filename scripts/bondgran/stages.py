@@ -5,6 +5,8 @@ compress run. The commands that run them are in commands/scenes.py."""
 import json
 import os
 import re
+import time
+from copy import deepcopy
 from pathlib import Path
 
 import numpy as np
@@ -155,9 +157,10 @@ def compress_variables(params, scene, data, out, d0, geometry):
     d1, d2, d3, d4 = scn.dump_steps(sc["steps"])
     # the ghost shell must hold the partner of any bond not broken yet: the longest rest
     # length is at most dmax + d0 (the C++ style checks it as well)
-    ghost = geometry["dmax"] + d0 + mat["tension"] + 2 * sc["skin"]
+    ghost = ghost_cutoff(mat, geometry["dmax"], d0, sc["skin"])
+    limits, tension, compression = scn.break_limits(mat)
     return {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"], "kw": mat["kw"],
-            "tension": mat["tension"], "compression": mat["compression"],
+            "limits": limits, "tension": tension, "compression": compression,
             "accel": sc["accel"], "dt": sc["dt"], "steps": sc["steps"],
             "dump1": d1, "dump2": d2, "dump3": d3, "dump4": d4,
             "dump_every": params["run"]["dump_every"],
@@ -165,6 +168,15 @@ def compress_variables(params, scene, data, out, d0, geometry):
             "ghost": f"{ghost:.6g}", "dt_safety": params["run"]["dt_safety"],
             "restart_every": params["run"]["restart_every"], "touch": "no",
             "z0": repr(float(geometry["lo"][2])), "z1": repr(float(geometry["hi"][2]))}
+
+
+def ghost_cutoff(material, dmax, d0, skin):
+    """The ghost cut-off a run needs: the longest bond that has not broken yet (rest length at
+    most dmax + d0, stretched to its tension limit) and twice the skin."""
+    kind, tension, _ = scn.break_limits(material)
+    longest = dmax + d0
+    reach = tension * longest if kind == "strain" else tension
+    return longest + reach + 2 * skin
 
 
 def run_compress(runner, params, scene, data, d0, out):
@@ -275,3 +287,25 @@ def prepare_pack(runner, params, out, source=None, unit=None, bonds="gap"):
     if runner.root:
         spherecsv.write(out / "pack" / runfiles.SPHERES, x, r)
     return source, summary, pack if bonds == "file" else None
+
+
+def member_folder(out, i):
+    """The folder of member i of an ensemble in `out`."""
+    return Path(out) / f"member_{i:02d}"
+
+
+def prepare_members(groups, params, seeds, out):
+    """This group's members' packs and bonds: for seed i, the pack and bond stages of `params`
+    with pack.seed = seeds[i] in out/member_<i>/pack and bond. Returns {i: (d0, set-up
+    time)} of this group's members."""
+    prepared = {}
+    for i in groups.mine(len(seeds)):
+        folder = member_folder(out, i)
+        p = deepcopy(params)
+        p["pack"]["seed"] = seeds[i]
+        began = time.perf_counter()
+        run_pack(groups.runner.quiet(), p, folder / "pack")
+        bond = run_bond(groups.runner.quiet(), p, folder / "pack" / "pack.data",
+                        folder / "bond")
+        prepared[i] = (bond["d0"], time.perf_counter() - began)
+    return prepared

@@ -4,7 +4,7 @@ variants compared pack by pack, and the calibration of the model's parameters to
 import time
 from pathlib import Path
 
-from .. import calibrate, crush, members, scene as scn, statistics as st, studies
+from .. import calibrate, crush, members, scene as scn, stages, statistics as st, studies
 from ..results import write_json, write_rows, write_text
 from .common import add_member_arguments, lammps_command, start_groups
 
@@ -177,7 +177,7 @@ def cmd_calibrate(args):
     targets = {"E": args.E, "strength": args.strength,
                "first_break_strain": args.first_break_strain}
     seeds = members.seeds(args.params, args.members)
-    prepared = crush.prepare_members(groups, args.params, seeds, args.out)
+    prepared = stages.prepare_members(groups, args.params, seeds, args.out)
 
     def crush_ensemble(label, params):
         results = crush.crush_members(groups, prepared, seeds, {label: params}, args.out)

@@ -1,0 +1,247 @@
+"""The uniaxial (unconfined) compression test of a bonded sample: inputs/ucs.in on one pack
+(run_test), read back and analysed (observe; the reading itself is uniaxial_analysis.py), on an
+ensemble of packs (run_members, the members' packs and bonds made by stages.prepare_members),
+and its variants compared pack by pack (ladder: the rate ladder of the README).
+
+A test folder holds ucs.dat (a row every few steps), breaks.txt, the final snap.lammpstrj and
+bonds.dump, ucs.log and test.json (the parameters, the -var values, the sample's bounds and
+cross-section, the wall time, the ranks)."""
+
+import json
+import math
+import time
+from copy import deepcopy
+from pathlib import Path
+
+import numpy as np
+
+from . import members as mb, scene as scn, stages, statistics as st, steptable
+from . import uniaxial_analysis as ua
+from .engine import INPUTS
+from .results import output_folder, write_json, write_rows
+
+TABLE = "ucs.dat"
+INFO = "test.json"
+SCRIPT = INPUTS / "ucs.in"
+
+# what a user reads off the test: name -> meaning (unit)
+OBSERVABLES = {
+    "youngs_modulus_tangent_pa": "E, tangent at 50 % of the peak (sample strain) [Pa]",
+    "youngs_modulus_secant_pa": "E, secant at 50 % of the peak [Pa]",
+    "poisson_ratio_tangent": "Poisson's ratio, tangent at 50 % of the peak",
+    "poisson_ratio_secant": "Poisson's ratio, secant at 50 % of the peak",
+    "ucs_pa": "UCS, the peak stress [Pa]",
+    "strain_at_peak": "axial strain of the sample at the peak",
+    "youngs_modulus_platens_pa": "E, tangent at 50 % of the peak, platen strain [Pa]",
+    "platen_strain_at_first_break": "platen strain at the first break",
+    "broken_tension_at_peak": "bonds broken in tension at the peak",
+    "broken_compression_at_peak": "bonds broken in compression at the peak",
+}
+# how quasi-static the test ran (not material properties)
+DIAGNOSTICS = {
+    "unbalanced_loading_median": "median unbalanced-force ratio on the loading branch",
+    "kinetic_over_elastic_loading_median": "median kinetic / elastic energy on the loading "
+                                           "branch",
+    "quasi_static": f"the loading branch met unbalanced <= {ua.UNBALANCED_LIMIT} and "
+                    f"kinetic/elastic <= {ua.KINETIC_LIMIT} (medians)",
+    "peak_is_real": "the test went on past the peak to below ucs.stop_fraction of it",
+}
+
+
+def test_variables(params, data, out, d0, geometry):
+    """The -var values of ucs.in for the sample in `data` (geometry: stages.pack_geometry)."""
+    u, mat = params["ucs"], params["material"]
+    limits, tension, compression = scn.break_limits(mat)
+    # the ramp takes the time in which the platens, speeding up, reach ramp_strain: at the full
+    # speed they reach a strain of rate x t, while ramping half of that
+    ramp = 2.0 * u["ramp_strain"] / u["rate"]
+    return {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"], "kw": mat["kw"],
+            "limits": limits, "tension": tension, "compression": compression,
+            "rate": repr(u["rate"]), "ramp": repr(ramp), "final_strain": u["final_strain"],
+            "stop_fraction": u["stop_fraction"], "damping": u["damping"],
+            "dt_fraction": u["dt_fraction"], "rows": u["rows"], "skin": u["skin"],
+            "ghost": f"{stages.ghost_cutoff(mat, geometry['dmax'], d0, u['skin']):.6g}",
+            "dt_safety": params["run"]["dt_safety"]}
+
+
+def run_test(runner, params, data, d0, out):
+    """inputs/ucs.in on the bonded sample `data` (its bond stage's gap d0) into out/; returns
+    the test's info (also out/test.json)."""
+    out = output_folder(out)
+    geometry = stages.pack_geometry(runner, data)
+    lo, hi = geometry["lo"], geometry["hi"]
+    variables = test_variables(params, data, out, d0, geometry)
+    lmp, wall = runner.script(SCRIPT.name, variables, out / "ucs.log")
+    dt = lmp.extract_global("dt")
+    lmp.close()
+    info = {"test": "uniaxial compression", "parameters": params,
+            "variables": {k: str(v) for k, v in variables.items()},
+            "data_file": str(Path(data).resolve()), "pack_lo": lo, "pack_hi": hi,
+            "area_m2": (hi[0] - lo[0]) * (hi[1] - lo[1]), "height_m": hi[2] - lo[2],
+            "dt": dt, "wall_time_s": wall, "ranks": runner.size}
+    if runner.root:
+        write_json(out / INFO, info)
+    runner.barrier()
+    return info
+
+
+def read_test(folder):
+    """(info, table) of a test folder."""
+    folder = Path(folder)
+    return json.loads((folder / INFO).read_text()), steptable.read(folder / TABLE)
+
+
+def observe(folder):
+    """The numbers (uniaxial_analysis.analyse) and curves of one test folder, as the ensemble
+    statistics take them: {"values", "curves", "wall_s"}; curves against the sample's axial
+    strain up to the peak's row and a little past it."""
+    info, table = read_test(folder)
+    u = info["parameters"]["ucs"]
+    values = ua.analyse(table, info["area_m2"], u["stop_fraction"], u["final_strain"])
+    stress, platen, axial, lateral = ua.curves(table, info["area_m2"])
+    rising = np.maximum.accumulate(axial)      # the statistics' grid needs a rising strain
+    return {"values": values,
+            "curves": {"strain": rising, "stress_pa": stress, "lateral": lateral,
+                       "intact_fraction": table["bonds"] / table["bonds"][0]},
+            "platen_strain": platen,
+            "unbalanced": table["unbalanced"], "wall_s": info["wall_time_s"], "dt": info["dt"]}
+
+
+def run_members(groups, params, seeds, variants, out):
+    """Each member's pack and bonds once (stages.prepare_members), then the test of every
+    variant {label: parameters} on it, in out/member_<i>/<label>/. Returns on world rank 0
+    {label: [observe() of each member, in seed order]} (None elsewhere); each observation
+    also carries its seed, group and set-up time."""
+    prepared = stages.prepare_members(groups, params, seeds, out)
+    runner = groups.runner
+    done = {}
+    for i, (d0, setup) in prepared.items():
+        folder = stages.member_folder(out, i)
+        for label, vp in variants.items():
+            vp = deepcopy(vp)
+            vp["pack"]["seed"] = seeds[i]
+            run_test(runner.quiet(), vp, folder / "bond" / "bonded.data", d0, folder / label)
+            if runner.root:
+                o = observe(folder / label)
+                o.update(seed=seeds[i], group=groups.index, setup_s=setup)
+                done[(label, i)] = o
+                v = o["values"]
+                runner.say(f"member {i} (seed {seeds[i]}) {label}: UCS {v['ucs_pa']:.4g} Pa "
+                           f"at strain {v['strain_at_peak']:.3g}"
+                           + ("" if v["peak_is_real"] else " (no peak: stopped at final_strain)")
+                           + f", E {v['youngs_modulus_tangent_pa']:.4g} Pa, nu "
+                           f"{v['poisson_ratio_tangent']:.3g}, unbalanced "
+                           f"{v['unbalanced_loading_median']:.2g}, {v['steps']} steps in "
+                           f"{o['wall_s']:.1f} s")
+    gathered = groups.gather(done)
+    if gathered is None:
+        return None
+    return {label: [gathered[(label, i)] for i in range(len(seeds))] for label in variants}
+
+
+def member_rows(observations):
+    """One CSV row per member: seed, group, times and every number of its test."""
+    return [{"member": i, "seed": o["seed"], "group": o["group"], "setup_s": o["setup_s"],
+             "test_s": o["wall_s"], **o["values"]} for i, o in enumerate(observations)]
+
+
+def properties(observations):
+    """The statistics (mean, std, 95 % intervals) of every observable, the quasi-static checks
+    and the mean curves with their bands on a strain grid up to the smallest peak strain."""
+    stats = {name: st.statistics([o["values"][name] for o in observations])
+             for name in {**OBSERVABLES, **DIAGNOSTICS} if name not in ("quasi_static",
+                                                                       "peak_is_real")}
+    top = min(o["values"]["strain_at_peak"] for o in observations)
+    grid = np.linspace(0.0, top, st.GRID_POINTS)
+    bands = st.curve_bands(observations, grid)
+    return {"statistics": stats, "strain": grid, "curves": bands,
+            "all_quasi_static": all(o["values"]["quasi_static"] for o in observations),
+            "all_real_peaks": all(o["values"]["peak_is_real"] for o in observations)}
+
+
+def write_report(out, params, observations, extra):
+    """ucs.json (parameters, every member's numbers, the statistics, mean curves), members.csv
+    and ucs.png; returns the report."""
+    from . import study_plots     # matplotlib: loaded only to draw
+    props = properties(observations)
+    report = {"parameters": params, **extra, "members": member_rows(observations),
+              "statistics": props["statistics"], "all_quasi_static": props["all_quasi_static"],
+              "all_real_peaks": props["all_real_peaks"],
+              "quasi_static_criterion": DIAGNOSTICS["quasi_static"],
+              "strain": props["strain"],
+              "curves": {name: {k: v for k, v in band.items() if k != "members"}
+                         for name, band in props["curves"].items()}}
+    write_json(Path(out) / "ucs.json", st.jsonable(report))
+    write_rows(Path(out) / "members.csv", member_rows(observations))
+    study_plots.uniaxial(observations, props, OBSERVABLES, Path(out) / "ucs.png")
+    return report
+
+
+def rate_variants(params, factors, dampings):
+    """The test at rate x f for each f and each damping coefficient: {label: parameters}."""
+    variants = {}
+    for alpha in dampings:
+        for f in factors:
+            p = deepcopy(params)
+            p["ucs"]["rate"] = params["ucs"]["rate"] * f
+            p["ucs"]["damping"] = alpha
+            variants[f"rate_x{f:g}_damping{alpha:g}"] = p
+    return variants
+
+
+def ladder(groups, params, count, factors, dampings, out):
+    """The test at each rate factor and damping on the same `count` packs; for each damping,
+    each rate against the slowest of that damping in units of its pack-to-pack std (paired,
+    statistics.compare), and each rate's steps. Writes out/ucs_rates.json and .csv; returns the
+    comparison {damping: comparison} on world rank 0 (None elsewhere)."""
+    variants = rate_variants(params, factors, dampings)
+    seeds = mb.seeds(params, count)
+    began = time.perf_counter()
+    results = run_members(groups, params, seeds, variants, out)
+    if results is None:
+        return None
+    gate = ("youngs_modulus_tangent_pa", "poisson_ratio_tangent", "ucs_pa")
+    comparisons, rows = {}, []
+    slowest = min(factors)
+    for alpha in dampings:
+        labels = [f"rate_x{f:g}_damping{alpha:g}" for f in factors]
+        reference = f"rate_x{slowest:g}_damping{alpha:g}"
+        found = {label: [_numbers(o) for o in results[label]] for label in labels}
+        comparison = st.compare(found, reference, gate)
+        comparisons[alpha] = comparison
+        for label, f in zip(labels, factors):
+            v = comparison["variants"][label]
+            row = {"damping": alpha, "rate": params["ucs"]["rate"] * f,
+                   "steps_mean": float(np.mean([o["values"]["steps"] for o in results[label]])),
+                   "test_s_mean": v["wall_s_mean"], "within_gate": v["within_gate"]}
+            for name, e in v["observables"].items():
+                row[f"{name}_mean"] = e["mean"]
+                row[f"{name}_error_sigma"] = e["error_sigma"]
+                row[f"{name}_error_se_sigma"] = e["error_se_sigma"]
+            row["all_quasi_static"] = all(o["values"]["quasi_static"] for o in results[label])
+            rows.append(row)
+    write_rows(Path(out) / "ucs_rates.csv", rows)
+    write_json(Path(out) / "ucs_rates.json", st.jsonable({
+        "parameters": params, "factors": list(factors), "dampings": list(dampings),
+        "members": count, "ranks": groups.world.size, "rows": rows,
+        "wall_time_s": time.perf_counter() - began,
+        "per_member": {label: member_rows(obs) for label, obs in results.items()}}))
+    return comparisons
+
+
+def _numbers(observation):
+    """An observation with its numeric observables only (the statistics' compare takes
+    numbers), without curves: the rates compare numbers."""
+    values = {name: observation["values"][name] for name in OBSERVABLES}
+    values["unbalanced_loading_median"] = observation["values"]["unbalanced_loading_median"]
+    return {"values": values, "curves": {"strain": np.array([0.0, 1.0])},
+            "wall_s": observation["wall_s"]}
+
+
+def steps_estimate(params, height, dt):
+    """Steps a test to final_strain takes (the ramp included) for a sample of this height."""
+    u = params["ucs"]
+    speed = 0.5 * u["rate"] * height
+    ramp = 2.0 * u["ramp_strain"] / u["rate"]
+    travel = 0.5 * u["final_strain"] * height
+    return math.ceil((travel / speed + 0.5 * ramp) / dt)

@@ -1,0 +1,197 @@
+"""The pieces of a quasi-static test: the ramped platens, local damping against its formula and
+in the energy ledger, the unbalanced-force ratio against hand counts and on a pack at rest and
+in motion, and the best-fit strain of an affine displacement."""
+
+import math
+
+import numpy as np
+import pytest
+
+from lmpscripts import create, fails_with, run, runs_ok, styles, two_spheres
+from spheres import by_id, system
+
+K = 1000.0
+
+
+def test_a_ramped_platen_reaches_its_speed_smoothly_and_keeps_its_path_through_a_restart(
+        tmp_path):
+    """c0 ramp V T: the inward travel is V T (u^3 - u^4/2), u = t/T, then V (t - T/2): speed
+    and acceleration without jumps. Split by a restart file, the path goes on unchanged (the
+    time origin is in the file); [2n+3] is the largest mean platen force so far."""
+    v, ramp, dt = 2e-3, 0.05, 1e-3
+
+    def script(steps, restart=None):
+        head = (f"units si\natom_style hybrid sphere bond\nread_restart {restart}\n"
+                if restart else two_spheres())
+        return head + styles() + f"""
+fix move all nve
+fix walls all wall/bondgran 1000 zlo -0.00105 ramp {v} {ramp} zhi 0.00105 ramp {v} {ramp}
+timestep {dt}
+variable zlo equal f_walls[3]
+variable zhi equal f_walls[4]
+variable peak equal f_walls[7]
+variable mean equal 0.5*(f_walls[1]+f_walls[2])
+fix out all print 1 "$(step) $(v_zlo:%.17g) $(v_zhi:%.17g) $(v_mean:%.17g) $(v_peak:%.17g)" append path.txt screen no
+run {steps}
+""" + ("write_restart half.restart\n" if not restart else "")
+
+    runs_ok(tmp_path, script(60))
+    whole = np.loadtxt(tmp_path / "path.txt")
+    t = whole[:, 0] * dt
+    u = np.minimum(t / ramp, 1.0)
+    travel = np.where(t < ramp, v * ramp * u ** 3 * (1 - 0.5 * u), v * (t - 0.5 * ramp))
+    np.testing.assert_allclose(whole[:, 1], -0.00105 + travel, rtol=0, atol=1e-16)
+    np.testing.assert_allclose(whole[:, 2], 0.00105 - travel, rtol=0, atol=1e-16)
+    speed = np.diff(whole[:, 1]) / dt
+    assert speed[0] < 1e-3 * v and abs(speed[-1] - v) < 1e-9          # from rest to V
+    assert np.max(np.abs(np.diff(speed))) < 1.6 * v * dt / ramp       # no jump: <= 1.5 V/T
+    np.testing.assert_array_equal(whole[:, 4], np.maximum.accumulate(whole[:, 3]))
+    assert whole[-1, 3] > 0                                            # the spheres were hit
+
+    (tmp_path / "path.txt").unlink()
+    runs_ok(tmp_path, script(30))
+    runs_ok(tmp_path, script(30, restart="half.restart"))
+    split = np.loadtxt(tmp_path / "path.txt")
+    split = split[np.unique(split[:, 0], return_index=True)[1]]
+    np.testing.assert_array_equal(split[:, :3], whole[:, :3])
+
+
+@pytest.mark.parametrize("line, message", [
+    ("fix w all wall/bondgran 1000 zlo 0 ramp 1e-3", "needs 'c0 ramp V T'"),
+    ("fix w all wall/bondgran 1000 zlo 0 ramp 1e-3 -1", "ramp time T finite and >= 0"),
+    ("fix d all bondgran/damping 1.0", "must be in [0, 1)"),
+    ("fix d all bondgran/damping", "needs: alpha"),
+])
+def test_bad_ramps_and_dampings(tmp_path, line, message):
+    fails_with(tmp_path, two_spheres() + styles() + line + "\n" + create() + run(), message)
+
+
+def test_damping_must_come_after_the_fixes_that_add_forces(tmp_path):
+    script = two_spheres() + styles() + create() + """
+fix damp all bondgran/damping 0.7
+fix push all addforce 1e-3 0 0
+""" + run()
+    fails_with(tmp_path, script, "define fix push (addforce) before it")
+
+
+def test_damping_force_is_minus_alpha_abs_force_sign_velocity():
+    """F_damp = -alpha |F| sign(v) per component, on the total force, at the half-step velocity;
+    a zero velocity component leaves its force alone."""
+    alpha, force = 0.7, np.array([1e-3, 2e-3, -3e-3])
+    lmp = system([(0.0, 0.0, 0.0, 1e-3), (0.01, 0.0, 0.0, 1e-3)], bond=False, extra=[
+        f"fix push all addforce {force[0]!r} {force[1]!r} {force[2]!r}",
+        f"fix damp all bondgran/damping {alpha}", "velocity all set 1e-4 -2e-4 0"])
+    lmp.command("run 0 post no")
+    f = by_id(lmp, "f")
+    expected = force - alpha * np.abs(force) * np.sign([1e-4, -2e-4, 0.0])
+    np.testing.assert_allclose(f, np.tile(expected, (2, 1)), rtol=1e-14, atol=0)
+    lmp.close()
+
+
+def test_damping_closes_the_energy_ledger():
+    """A stretched, damped dimer: kinetic + potential energy + the energy the damping removed
+    stays the initial energy (to the integration error), while the oscillation dies out."""
+    r, gap, stretch = 1e-3, 1e-4, 2e-4
+    lmp = system([(0.0, 0.0, 0.0, r), (2 * r + gap, 0.0, 0.0, r)], d0=2 * gap, dp=0.0,
+                 tension=1e-2, compression=1e-2)
+    lmp.command(f"set atom 2 x {2 * r + gap + stretch!r}")
+    lmp.commands_string("""
+        fix move all nve
+        fix damp all bondgran/damping 0.3
+        compute kinetic all ke
+        compute potential all pe
+        variable total equal c_kinetic+c_potential+f_damp
+        variable elastic equal c_potential
+        timestep 2e-3
+        thermo_style custom step v_total v_elastic
+        run 0 post no
+        """)
+    start = lmp.extract_variable("total", None, 0)
+    lmp.command("run 3000 post no")
+    end, elastic = lmp.extract_variable("total", None, 0), lmp.extract_variable("elastic", None, 0)
+    lmp.close()
+    assert elastic < 1e-6 * start                       # damped out
+    assert abs(end - start) < 2e-3 * start
+
+
+def test_unbalanced_ratio_counts_spheres_and_interactions():
+    """Two spheres, one stretched bond: both carry its force, one interaction: ratio 1. Three in a
+    row, both bonds stretched alike: the middle one is balanced: ratio 2/3. The same on either
+    newton setting."""
+    r, gap = 1e-3, 1e-4
+    for newton in ("on", "off"):
+        for n, ratio in ((2, 1.0), (3, 2.0 / 3.0)):
+            atoms = [((2 * r + gap) * i, 0.0, 0.0, r) for i in range(n)]
+            lmp = system(atoms, d0=2 * gap, dp=0.0, newton=newton)
+            for i in range(n):      # each bond stretched by the same 0.1 mm
+                lmp.command(f"set atom {i + 1} x {(2 * r + gap + 1e-4) * i!r}")
+            lmp.commands_string("compute b all bondgran/balance\nrun 0 post no")
+            values = [lmp.extract_compute("b", 0, 1)[k] for k in range(4)]
+            lmp.close()
+            force = K * math.pi * r ** 2 * 1e-4
+            assert values[0] == pytest.approx(ratio, rel=1e-12), (newton, n)
+            assert values[2] == pytest.approx(force, rel=1e-12)
+            assert values[3] == n - 1
+
+
+def test_unbalanced_ratio_is_small_at_rest_and_large_in_motion(small_run, tmp_path):
+    """The small pack between two platens that squeeze it a little: relaxed with damping, its
+    unbalanced-force ratio is below the quasi-static limit; its spheres displaced at random by
+    0.1 mm, out of equilibrium, it is of order 1."""
+    data = small_run / "bond" / "bonded.data"
+    output = runs_ok(tmp_path, f"""
+units si
+atom_style hybrid sphere bond
+boundary m m m
+comm_modify cutoff 0.012
+bondgran/read_data {data} nocoeff
+pair_style bondgran/contact
+pair_coeff * * 1000
+bond_style bondgran
+bond_coeff * 1000 1e-3 1e-3
+neighbor 1e-3 bin
+neigh_modify every 1 delay 0 check yes
+compute radius all property/atom radius
+variable bottom atom z-c_radius
+variable top atom z+c_radius
+compute zb all reduce min v_bottom
+compute zt all reduce max v_top
+thermo_style custom step c_zb c_zt
+run 0 post no
+variable lo equal $(c_zb+3e-4)
+variable hi equal $(c_zt-3e-4)
+fix move all nve
+fix walls all wall/bondgran 1000 zlo ${{lo}} 0 0 zhi ${{hi}} 0 0
+fix damp all bondgran/damping 0.7
+compute b all bondgran/balance
+timestep 3e-3
+thermo_style custom step c_b[1]
+thermo 2000
+run 6000
+print "AT REST $(c_b[1]:%.6g)"
+displace_atoms all random 1e-4 1e-4 1e-4 4928 units box
+run 0
+print "IN MOTION $(c_b[1]:%.6g)"
+""")
+    rest = float(output.split("AT REST ")[1].split()[0])
+    motion = float(output.split("IN MOTION ")[1].split()[0])
+    assert rest < 0.01 and motion > 0.3, (rest, motion)
+
+
+def test_best_fit_strain_is_the_strain_of_an_affine_displacement():
+    """Spheres moved by x = X + G (X - c): compute bondgran/strain gives the symmetric part of
+    G (a rotation, the antisymmetric part, gives none), whatever the origin c."""
+    rng = np.random.default_rng(11)
+    atoms = [(*rng.uniform(-0.02, 0.02, 3), 1e-3) for _ in range(40)]
+    g = np.array([[1e-3, 2e-4, -3e-4], [4e-4, -5e-4, 1e-4], [-2e-4, 6e-4, 2e-3]])
+    lmp = system(atoms, bond=True, d0=1e-9, dp=1.0)      # sets the reference positions
+    x = np.array([a[:3] for a in atoms])
+    moved = x + (x - np.array([0.003, -0.001, 0.002])) @ g.T
+    for i, p in enumerate(moved, start=1):
+        lmp.command(f"set atom {i} x {p[0]!r} y {p[1]!r} z {p[2]!r}")
+    lmp.commands_string("compute e all bondgran/strain\nrun 0 post no")
+    strain = [lmp.extract_compute("e", 0, 1)[k] for k in range(6)]
+    lmp.close()
+    sym = 0.5 * (g + g.T)
+    expected = [sym[0, 0], sym[1, 1], sym[2, 2], sym[0, 1], sym[0, 2], sym[1, 2]]
+    np.testing.assert_allclose(strain, expected, rtol=0, atol=1e-15)

@@ -1,0 +1,170 @@
+"""The uniaxial compression test: its reading against a table with known answers, the affine
+stiffness and the FCC lattice's known E and nu (a static solve of the finite block, and the
+ucs command's own measurement of it), the test on the committed small pack, and the same
+members on one and two ranks."""
+
+import csv
+import json
+import math
+
+import numpy as np
+import pytest
+
+from bondgran import affine, datafile, uniaxial, uniaxial_analysis as ua
+from helpers import SMALL_PACK, SMALL_SCENE, bondgran
+
+K_MODEL = 1000.0
+RADIUS = 2.5e-3
+
+
+def synthetic_table(e=2.0, nu=0.25, peak=0.5, rows=400, unbalanced=0.004):
+    """A ucs.dat table of a linear sample (stress = e x axial strain, lateral = nu x axial)
+    that softens past its peak to 60 % of it; area 1 m^2, height 1 m."""
+    strain_peak = peak / e
+    axial = np.linspace(0.0, 1.5 * strain_peak, rows)
+    stress = np.where(axial <= strain_peak, e * axial,
+                      peak * (1.0 - 0.8 * (axial - strain_peak) / strain_peak))
+    names = ("step time bonds broken_tension broken_compression F_top F_bottom z_top z_bottom "
+             "strain_xx strain_yy strain_zz unbalanced kinetic potential platen_work "
+             "broken_energy damping_energy").split()
+    table = np.zeros(rows, dtype=[(n, float) for n in names])
+    table["step"] = np.arange(rows) * 10
+    table["bonds"] = np.where(axial > 0.8 * strain_peak, 90.0, 100.0)
+    table["broken_tension"] = 100.0 - table["bonds"]
+    table["F_top"] = table["F_bottom"] = stress
+    table["z_bottom"] = 0.5 * axial
+    table["z_top"] = 1.0 - 0.5 * axial
+    table["strain_zz"] = -axial
+    table["strain_xx"] = table["strain_yy"] = nu * axial
+    table["unbalanced"] = unbalanced
+    table["kinetic"], table["potential"] = 1e-6, 1.0
+    return table
+
+
+def test_the_reading_of_a_test_with_known_answers():
+    v = ua.analyse(synthetic_table(), 1.0, 0.85, 0.7)
+    assert v["ucs_pa"] == pytest.approx(0.5, rel=1e-12)
+    assert v["strain_at_peak"] == pytest.approx(0.25, rel=1e-2)
+    assert v["peak_is_real"]
+    for name in ("youngs_modulus_tangent_pa", "youngs_modulus_secant_pa",
+                 "youngs_modulus_platens_pa"):
+        assert v[name] == pytest.approx(2.0, rel=1e-9), name
+    assert v["poisson_ratio_tangent"] == pytest.approx(0.25, rel=1e-9)
+    assert v["poisson_ratio_secant"] == pytest.approx(0.25, rel=1e-9)
+    lo, hi = v["fit_stress_range_pa"]
+    assert 0.2 <= lo < 0.21 and 0.29 < hi <= 0.3          # 50 % +- 10 % of the peak
+    assert v["broken_tension_at_peak"] == 10 and v["quasi_static"]
+    assert not ua.analyse(synthetic_table(unbalanced=0.05), 1.0, 0.85, 0.7)["quasi_static"]
+    # a test that reached final_strain, or had no post-peak stop, has no real peak
+    assert not ua.analyse(synthetic_table(), 1.0, 0.85, 0.375)["peak_is_real"]
+    assert not ua.analyse(synthetic_table(), 1.0, 0.0, 0.7)["peak_is_real"]
+
+
+def fcc_cell_bonds(a):
+    """The 24 nearest-neighbour bonds of one periodic FCC cell (4 spheres, volume a^3), each
+    as two points."""
+    basis = np.array([[0, 0, 0], [0.5, 0.5, 0], [0.5, 0, 0.5], [0, 0.5, 0.5]]) * a
+    half = np.array([[0.5, 0.5, 0], [0.5, -0.5, 0], [0.5, 0, 0.5], [0.5, 0, -0.5],
+                     [0, 0.5, 0.5], [0, 0.5, -0.5]]) * a
+    ends = np.array([(p, p + d) for p in basis for d in half]).reshape(-1, 3)
+    return ends, np.arange(len(ends)).reshape(-1, 2)
+
+
+def test_affine_stiffness_of_the_fcc_lattice_is_its_known_answer():
+    """C11 = 2K/a, C12 = C44 = K/a; along [100] E = 4K/(3a), nu = 1/3."""
+    a = 2 * math.sqrt(2) * RADIUS
+    points, bonds = fcc_cell_bonds(a)
+    c = affine.stiffness_tensor(points, np.full(len(points), RADIUS), bonds, K_MODEL, a ** 3)
+    spring = K_MODEL * math.pi * RADIUS ** 2
+    assert c[0, 0] == pytest.approx(2 * spring / a, rel=1e-12)
+    assert c[0, 1] == pytest.approx(spring / a, rel=1e-12)
+    assert c[3, 3] == pytest.approx(spring / a, rel=1e-12)
+    e, nu = affine.moduli(c)
+    e0, nu0 = affine.fcc_answer(K_MODEL, RADIUS)
+    assert e == pytest.approx(e0, rel=1e-12) and nu == pytest.approx(nu0, rel=1e-12)
+
+
+def static_moduli(cells):
+    positions, _ = affine.fcc_block(cells, RADIUS)
+    stress, strain = affine.static_block(positions, RADIUS, K_MODEL, K_MODEL)
+    return stress / -strain[2, 2], 0.5 * (strain[0, 0] + strain[1, 1]) / -strain[2, 2]
+
+
+def test_a_finite_fcc_block_converges_to_the_lattice():
+    """The exact static answer of blocks of 4 and 8 cells: the surface's share falls as 1/n, so
+    E(n) = E - c/n, and the extrapolation 2 E(8) - E(4) is the lattice's E; nu is 1/3 already."""
+    e0, nu0 = affine.fcc_answer(K_MODEL, RADIUS)
+    (e4, nu4), (e8, nu8) = static_moduli(4), static_moduli(8)
+    assert e4 < e8 < e0
+    assert 2 * e8 - e4 == pytest.approx(e0, rel=0.01)
+    assert nu8 == pytest.approx(nu0, rel=0.005) and nu4 == pytest.approx(nu0, rel=0.01)
+
+
+def test_the_ucs_command_measures_the_fcc_block(tmp_path):
+    """The 4-cell block (365 spheres bonded to their 12 neighbours) in the ucs command, slowly
+    and damped, to a strain of 0.004 without a break: its E and nu are the static block's, read
+    the ucs command's way (stress over the layer's cross-section)."""
+    positions, _ = affine.fcc_block(4, RADIUS)
+    n = len(positions)
+    datafile.write(tmp_path / "fcc.data", "FCC block of 4 cells", (positions.min(axis=0) - 0.02,
+                   positions.max(axis=0) + 0.02), np.arange(1, n + 1), positions,
+                   np.full(n, RADIUS), 1000.0)
+    bondgran("--quiet", "ucs", "--pack", tmp_path / "fcc.data", "--out", tmp_path / "out",
+             *[a for s in ("bond.d0=1e-9", "bond.dp=1e-9", "material.tension=1",
+                           "material.compression=1", "ucs.final_strain=0.004",
+                           "ucs.rate=0.00025", "ucs.stop_fraction=0", "ucs.ramp_strain=0.0005")
+               for a in ("--set", s)])
+    from scipy.spatial import cKDTree
+    neighbours = len(cKDTree(positions).query_pairs(2 * RADIUS * (1 + 1e-9)))
+    assert json.loads((tmp_path / "out" / "bond" / "bond.json").read_text())["bonds"] == \
+        neighbours
+    info, table = uniaxial.read_test(tmp_path / "out" / "test")
+    v = ua.analyse(table, affine.fcc_top_area(4, RADIUS), 0.0, 0.004)
+    e, nu = static_moduli(4)
+    assert v["quasi_static"]
+    assert v["youngs_modulus_tangent_pa"] == pytest.approx(e, rel=0.015)
+    assert v["poisson_ratio_tangent"] == pytest.approx(nu, rel=0.01)
+    assert table["bonds"][-1] == table["bonds"][0]
+
+
+def test_ucs_on_the_committed_small_pack(tmp_path):
+    """The ucs command on a pack of one's own: the test's folder, the report, and its numbers
+    as the reading of its own table gives them; the run stopped where it says."""
+    out = tmp_path / "ucs"
+    proc = bondgran("--quiet", "ucs", "--config", SMALL_SCENE, "--pack", SMALL_PACK,
+                    "--set", "ucs.rate=0.005", "--out", out)
+    for name in ("ucs.json", "members.csv", "ucs.png", "test/ucs.dat", "test/breaks.txt",
+                 "test/snap.lammpstrj", "test/bonds.dump", "test/test.json"):
+        assert (out / name).exists(), name
+    report = json.loads((out / "ucs.json").read_text())
+    member = report["members"][0]
+    info, table = uniaxial.read_test(out / "test")
+    again = ua.analyse(table, info["area_m2"], 0.85, 0.7)
+    for name in uniaxial.OBSERVABLES:
+        assert member[name] == pytest.approx(again[name], rel=1e-12), name
+    stress, platen, _, _ = ua.curves(table, info["area_m2"])
+    assert member["ucs_pa"] == stress.max()
+    if member["peak_is_real"]:
+        assert platen[-1] < 0.7 and stress[-1] < 0.9 * stress.max()
+    else:
+        assert platen[-1] >= 0.7
+    assert "UCS, the peak stress" in proc.stdout
+    assert ("every test quasi-static" in proc.stdout) == member["quasi_static"]
+    rows = list(csv.DictReader(open(out / "members.csv")))
+    assert float(rows[0]["ucs_pa"]) == pytest.approx(member["ucs_pa"], rel=1e-9)
+
+
+def test_ucs_members_are_the_same_on_one_and_two_ranks(tmp_path):
+    sets = ["--set", "pack.N=1000", "--set", "pack.side=0.0342", "--set", "ucs.rate=0.01"]
+    reports = {}
+    for n in (1, 2):
+        bondgran("--quiet", "ucs", "--np", n, "--members", 2, *sets, "--out", tmp_path / f"np{n}")
+        reports[n] = json.loads((tmp_path / f"np{n}" / "ucs.json").read_text())
+    one, two = reports[1]["members"], reports[2]["members"]
+    assert [m["group"] for m in two] == [0, 1]
+    for a, b in zip(one, two):
+        for name in uniaxial.OBSERVABLES:
+            assert a[name] == b[name], name
+    assert one[0]["ucs_pa"] != one[1]["ucs_pa"]
+    s = reports[1]["statistics"]["ucs_pa"]
+    assert s["mean"] == pytest.approx(np.mean([m["ucs_pa"] for m in one]), rel=1e-14)
