@@ -3,10 +3,14 @@ session as a user runs it, with ./bondgran. (pytest.ini puts scripts/ and tests/
 
 import os
 
-import pytest
+# before numpy loads its BLAS: OpenBLAS's threads, spinning for a core while LAMMPS runs in
+# another process, made a sparse solve of 2457 spheres take 259 s instead of 1 s
+os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-from bondgran import engine
-from helpers import SMALL_PACK, SMALL_SCENE, bondgran
+import pytest                                            # noqa: E402
+
+from bondgran import engine                              # noqa: E402
+from helpers import SMALL_PACK, SMALL_SCENE, bondgran    # noqa: E402
 
 
 def pytest_configure(config):

@@ -3,6 +3,7 @@ MDAnalysis (atoms, radii, bonds, fragments), a run as Universe(data, dump) frame
 MDAnalysis imported without its DeprecationWarning."""
 
 import json
+import os
 import subprocess
 import sys
 
@@ -238,3 +239,33 @@ def test_gathered_spheres_outlive_their_lammps_object():
     pack = datafile.read(SMALL_PACK)       # sorted by ID
     np.testing.assert_array_equal(x, pack.positions)
     np.testing.assert_array_equal(2 * r, pack.diameters)
+
+
+OVITO_CHECK = """
+import sys
+from ovito.io import import_file
+data = import_file(sys.argv[1], atom_style="hybrid", atom_substyles=("sphere", "bond"))
+frame = data.compute()
+snap = import_file(sys.argv[2])
+print(frame.particles.count, frame.particles.bonds.count, "Radius" in frame.particles.keys(),
+      snap.source.num_frames, "Radius" in snap.compute(0).particles.keys())
+"""
+
+
+def test_ovito_opens_the_data_files_and_the_dumps(small_run):
+    """OVITO (the PyPI module 'ovito', 3.17 checked) reads a bonded data file given its atom style
+    (particles with Radius, the bonds; the reference section comes last) and the snapshot dump.
+    The module lives in a virtual environment of its own: OVITO_PYTHON names its interpreter
+    (default: this one); the test is skipped where none has it."""
+    python = os.environ.get("OVITO_PYTHON", sys.executable)
+    if subprocess.run([python, "-c", "import ovito"], capture_output=True).returncode != 0:
+        pytest.skip("no OVITO Python module (pip install ovito in a venv, set OVITO_PYTHON)")
+    data = small_run / "bond" / "bonded.data"
+    proc = subprocess.run([python, "-c", OVITO_CHECK, str(data),
+                           str(small_run / "crush" / "snap.lammpstrj")],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    atoms, bonds, radius, frames, dump_radius = proc.stdout.split()
+    expected = datafile.read(data)
+    assert int(atoms) == len(expected.ids) and int(bonds) == len(expected.bonds)
+    assert radius == dump_radius == "True" and int(frames) == 4

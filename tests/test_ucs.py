@@ -141,7 +141,11 @@ def test_ucs_on_the_committed_small_pack(tmp_path):
     info, table = uniaxial.read_test(out / "test")
     again = ua.analyse(table, info["area_m2"], 0.85, 0.7)
     for name in uniaxial.OBSERVABLES:
-        assert member[name] == pytest.approx(again[name], rel=1e-12), name
+        if name in again:
+            assert member[name] == pytest.approx(again[name], rel=1e-12), name
+    e_aff, nu_aff = affine.of_bonded_data(datafile.read(out / "bond" / "bonded.data"), 1000.0)
+    assert member["youngs_modulus_affine_pa"] == pytest.approx(e_aff, rel=1e-12)
+    assert 0.2 < nu_aff < 0.3      # an isotropic network's affine nu is 1/4
     stress, platen, _, _ = ua.curves(table, info["area_m2"])
     assert member["ucs_pa"] == stress.max()
     if member["peak_is_real"]:

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import members as mb, scene as scn, stages, statistics as st, steptable
+from . import affine, datafile, members as mb, scene as scn, stages, statistics as st, steptable
 from . import uniaxial_analysis as ua
 from .engine import INPUTS
 from .results import output_folder, write_json, write_rows
@@ -33,6 +33,10 @@ OBSERVABLES = {
     "ucs_pa": "UCS, the peak stress [Pa]",
     "strain_at_peak": "axial strain of the sample at the peak",
     "youngs_modulus_platens_pa": "E, tangent at 50 % of the peak, platen strain [Pa]",
+    "youngs_modulus_initial_pa": "E, tangent at 2-10 % of the peak [Pa]",
+    "poisson_ratio_initial": "Poisson's ratio, tangent at 2-10 % of the peak",
+    "youngs_modulus_affine_pa": "E_aff, the affine (Voigt) bound of the bond network [Pa]",
+    "poisson_ratio_affine": "nu_aff of the affine bound",
     "platen_strain_at_first_break": "platen strain at the first break",
     "broken_tension_at_peak": "bonds broken in tension at the peak",
     "broken_compression_at_peak": "bonds broken in compression at the peak",
@@ -98,6 +102,9 @@ def observe(folder):
     info, table = read_test(folder)
     u = info["parameters"]["ucs"]
     values = ua.analyse(table, info["area_m2"], u["stop_fraction"], u["final_strain"])
+    e_aff, nu_aff = affine.of_bonded_data(datafile.read(info["data_file"]),
+                                          info["parameters"]["material"]["k"])
+    values.update(youngs_modulus_affine_pa=e_aff, poisson_ratio_affine=nu_aff)
     stress, platen, axial, lateral = ua.curves(table, info["area_m2"])
     rising = np.maximum.accumulate(axial)      # the statistics' grid needs a rising strain
     return {"values": values,

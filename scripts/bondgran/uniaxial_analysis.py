@@ -17,6 +17,9 @@ sample reads, free of the platens' seating and contact springs); lateral strain
   nu        tangent: the slope of lateral against axial strain over the same rows; secant: their
             ratio at 50 % of the peak
   E_platens the tangent on the platens' strain, for comparison
+  initial   E and nu as tangents over the rows with stress within 2-10 % of the peak: the
+            sample's small-strain response, before contacts add to its bonds (compare with the
+            affine bound of its bond network, affine.py)
   quasi-static   the loading branch (rows before the peak with stress >= 10 % of it): median
             unbalanced-force ratio (compute bondgran/balance) <= UNBALANCED_LIMIT and median
             kinetic / elastic energy <= KINETIC_LIMIT
@@ -27,6 +30,7 @@ import numpy as np
 from .analysis import AnalysisError
 
 HALF_WINDOW = 0.1           # the tangent's rows: stress within 50 % +- 10 % of the peak
+INITIAL = (0.02, 0.1)       # the initial tangent's rows: stress within 2-10 % of the peak
 LOADING_FROM = 0.1          # the loading branch of the quasi-static check: stress >= 10 % of it
 UNBALANCED_LIMIT = 0.01     # YADE's usual threshold on the unbalanced-force ratio
 KINETIC_LIMIT = 0.01        # kinetic / elastic energy
@@ -72,6 +76,7 @@ def analyse(table, area, stop_fraction, final_strain):
         raise AnalysisError(f"only {window.size} rows before the peak lie within 50 % +- "
                             f"{100 * HALF_WINDOW:.0f} % of it: the table is too coarse (raise "
                             "ucs.rows)")
+    initial = before[(stress[before] >= INITIAL[0] * peak) & (stress[before] <= INITIAL[1] * peak)]
     half = 0.5 * peak
     axial_half = _at_half(stress, axial, peak_row, half)
     lateral_half = float(np.interp(axial_half, axial[before], lateral[before]))
@@ -91,6 +96,10 @@ def analyse(table, area, stop_fraction, final_strain):
         "poisson_ratio_tangent": _fit(axial[window], lateral[window]),
         "poisson_ratio_secant": lateral_half / axial_half if axial_half > 0 else None,
         "youngs_modulus_platens_pa": _fit(platen[window], stress[window]),
+        "youngs_modulus_initial_pa": _fit(axial[initial], stress[initial])
+        if initial.size >= 3 else None,
+        "poisson_ratio_initial": _fit(axial[initial], lateral[initial])
+        if initial.size >= 3 else None,
         "fit_rows": int(window.size),
         "fit_stress_range_pa": [float(stress[window].min()), float(stress[window].max())],
         "platen_strain_at_first_break": float(platen[first[0]]) if first.size else None,
