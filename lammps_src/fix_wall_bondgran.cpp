@@ -251,42 +251,22 @@ double FixWallBondgran::compute_vector(int n)
   return peak_mean;
 }
 
-/* the touching spheres, for compute bondgran/dt */
+/* the touching spheres, for compute bondgran/dt: a spring to an immovable body each */
 
 void FixWallBondgran::add_springs(BondgranRows &rows)
 {
-  const double t = elapsed();
-  double **x = atom->x;
-  double *radius = atom->radius;
-  for (int w = 0; w < nwall; w++) {
-    const double c = position(w, t);
-    for (int i = 0; i < atom->nlocal; i++) {
-      if (!(atom->mask[i] & groupbit)) continue;
-      if (radius[i] - side[w] * (x[i][dim[w]] - c) <= 0.0) continue;
-      rows.add_fixed(i, BondgranLaw::stiffness(kw, radius[i], radius[i]));
-    }
-  }
+  for_each_touching([&](int i, int, double ka, double) { rows.add_fixed(i, ka); });
 }
 
 /* the forces on the touching spheres, for compute bondgran/balance */
 
 void FixWallBondgran::add_forces(BondgranForces &forces)
 {
-  const double t = elapsed();
-  double **x = atom->x;
-  double *radius = atom->radius;
-  for (int w = 0; w < nwall; w++) {
-    const double c = position(w, t);
-    for (int i = 0; i < atom->nlocal; i++) {
-      if (!(atom->mask[i] & groupbit)) continue;
-      const double overlap = radius[i] - side[w] * (x[i][dim[w]] - c);
-      if (overlap <= 0.0) continue;
-      double f[3] = {0.0, 0.0, 0.0};
-      f[dim[w]] = side[w] * BondgranLaw::force(BondgranLaw::stiffness(kw, radius[i], radius[i]),
-                                               overlap);
-      forces.add_fixed(i, f);
-    }
-  }
+  for_each_touching([&](int i, int w, double ka, double overlap) {
+    double f[3] = {0.0, 0.0, 0.0};
+    f[dim[w]] = side[w] * BondgranLaw::force(ka, overlap);
+    forces.add_fixed(i, f);
+  });
 }
 
 void FixWallBondgran::write_restart(FILE *fp)

@@ -10,7 +10,9 @@ FixStyle(wall/bondgran,FixWallBondgran);
 #ifndef LMP_FIX_WALL_BONDGRAN_H
 #define LMP_FIX_WALL_BONDGRAN_H
 
+#include "atom.h"
 #include "bondgran_diagnostics.h"
+#include "bondgran_law.h"
 #include "fix.h"
 
 #include <string>
@@ -57,6 +59,21 @@ class FixWallBondgran : public Fix, public BondgranDiagnostics {
   double elapsed() const;
   double position(int w, double t);
   double ramped(int w, double t) const;
+  // visit(i, w, ka, overlap) for each owned sphere of the group that touches wall w now
+  template <typename Visit> void for_each_touching(Visit visit)
+  {
+    const double t = elapsed();
+    double **x = atom->x;
+    const double *radius = atom->radius;
+    for (int w = 0; w < nwall; w++) {
+      const double c = position(w, t);
+      for (int i = 0; i < atom->nlocal; i++) {
+        if (!(atom->mask[i] & groupbit)) continue;
+        const double overlap = radius[i] - side[w] * (x[i][dim[w]] - c);
+        if (overlap > 0.0) visit(i, w, BondgranLaw::stiffness(kw, radius[i], radius[i]), overlap);
+      }
+    }
+  }
 };
 
 }    // namespace LAMMPS_NS

@@ -15,7 +15,7 @@ README = Path(__file__).resolve().parents[1] / "README.md"
 
 def readme_example():
     text = README.read_text()
-    start = text.index("A complete input")
+    start = text.index("names only the styles")
     return re.search(r"```\n(.*?)```", text[start:], re.S).group(1)
 
 
@@ -33,9 +33,9 @@ def test_the_readme_example_runs(small_run, tmp_path):
 
 def test_the_readme_python_examples_run(small_run):
     """The MDAnalysis examples of 'Opening the results', on the small scene's results; the
-    one through bondgran.io prints no warning."""
+    one through bondgran.universe prints no warning."""
     text = README.read_text()
-    start = text.index("## Opening the results")
+    start = text.index("## Outputs and how to open them")
     section = text[start:text.index("\n## ", start + 1)]
     plain, ours = re.findall(r"```python\n(.*?)```", section, re.S)
     for code, quiet in ((plain, False), (ours, True)):

@@ -172,3 +172,23 @@ def test_ucs_members_are_the_same_on_one_and_two_ranks(tmp_path):
     assert one[0]["ucs_pa"] != one[1]["ucs_pa"]
     s = reports[1]["statistics"]["ucs_pa"]
     assert s["mean"] == pytest.approx(np.mean([m["ucs_pa"] for m in one]), rel=1e-14)
+
+
+def test_break_limits_given_as_strains_reach_the_bond_style(tmp_path):
+    """material.tension_strain and compression_strain replace the lengths: the input script gets
+    'bond_coeff * k strain et ec', and the ghost cut-off the reach of the longest bond."""
+    from bondgran import scene, stages
+    p = scene.load(None, ["material.tension_strain=0.05", "material.compression_strain=0.08"])
+    geometry = {"dmax": 0.01, "lo": [0, 0, 0], "hi": [0.05, 0.05, 0.05]}
+    v = uniaxial.test_variables(p, "x.data", tmp_path, 1e-4, geometry)
+    assert (v["limits"], v["tension"], v["compression"]) == ("strain", 0.05, 0.08)
+    assert float(v["ghost"]) == pytest.approx(0.0101 * 1.05 + 2 * p["ucs"]["skin"], rel=1e-5)
+    assert stages.compress_variables(p, "crush", "x.data", tmp_path, 1e-4,
+                                     geometry)["limits"] == "strain"
+    with pytest.raises(scene.SceneError, match="give both"):
+        scene.load(None, ["material.tension_strain=0.05"])
+    out = tmp_path / "ucs"
+    bondgran("--quiet", "ucs", "--config", SMALL_SCENE, "--pack", SMALL_PACK, "--out", out,
+             "--set", "material.tension_strain=0.05", "--set", "material.compression_strain=0.08",
+             "--set", "ucs.final_strain=0.02", "--set", "ucs.rate=0.01")
+    assert "bond_coeff * 1000.0 strain 0.05 0.08" in (out / "test" / "ucs.log").read_text()

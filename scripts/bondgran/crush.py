@@ -7,7 +7,6 @@ by pack (run_ladder); the commands of ensemble, loading-rate, size-effect, accur
 calibrate build on it."""
 
 import time
-from copy import deepcopy
 
 import numpy as np
 
@@ -81,32 +80,21 @@ def _energy_ratio(table, start, stop):
 
 def crush_members(groups, prepared, seeds, variants, out):
     """The crush scene of every variant {label: parameters} on each prepared member, in
-    out/member_<i>/<label>/. Returns on world rank 0 {label: [observe() of each member, in seed
-    order]} (None on the other ranks); each observation also carries its seed, group and
-    set-up time."""
-    runner = groups.runner
-    done = {}
-    for i, (d0, setup) in prepared.items():
-        folder = stages.member_folder(out, i)
-        for label, vp in variants.items():
-            vp = deepcopy(vp)
-            vp["pack"]["seed"] = seeds[i]
-            stages.run_compress(runner.quiet(), vp, "crush", folder / "bond" / "bonded.data", d0,
-                                folder / label)
-            if runner.root:
-                o = observe(Run(folder / label))
-                o.update(seed=seeds[i], group=groups.index, setup_s=setup)
-                done[(label, i)] = o
-                v = o["values"]
-                first = ("no break" if v["strain_at_first_break"] is None else
-                         f"first break at strain {v['strain_at_first_break']:.3g}")
-                runner.say(f"member {i} (seed {seeds[i]}) {label}: E = "
-                           f"{v['youngs_modulus_pa']:.4g} Pa, peak {v['peak_stress_pa']:.4g} "
-                           f"Pa, {first}, crush {o['wall_s']:.1f} s")
-    gathered = groups.gather(done)
-    if gathered is None:
-        return None
-    return {label: [gathered[(label, i)] for i in range(len(seeds))] for label in variants}
+    out/member_<i>/<label>/ (stages.test_members): {label: [observe() of each member]} on world
+    rank 0, None elsewhere."""
+    def crush(runner, params, data, d0, folder):
+        stages.run_compress(runner, params, "crush", data, d0, folder)
+
+    return stages.test_members(groups, prepared, seeds, variants, out, crush,
+                               lambda folder: observe(Run(folder)), _describe)
+
+
+def _describe(o):
+    v = o["values"]
+    first = ("no break" if v["strain_at_first_break"] is None else
+             f"first break at strain {v['strain_at_first_break']:.3g}")
+    return (f"E = {v['youngs_modulus_pa']:.4g} Pa, peak {v['peak_stress_pa']:.4g} Pa, {first}, "
+            f"crush {o['wall_s']:.1f} s")
 
 
 def run_members(groups, params, seeds, variants, out):

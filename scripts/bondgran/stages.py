@@ -309,3 +309,28 @@ def prepare_members(groups, params, seeds, out):
                         folder / "bond")
         prepared[i] = (bond["d0"], time.perf_counter() - began)
     return prepared
+
+
+def test_members(groups, prepared, seeds, variants, out, test, observe, describe):
+    """Every variant {label: parameters} of a test on each prepared member (prepare_members),
+    in out/member_<i>/<label>/: test(runner, parameters, bonded data, d0, folder) runs it,
+    observe(folder) reads it (on a group's rank 0) and describe(observation) is its progress
+    line. Returns on world rank 0 {label: [observation of each member, in seed order]} (None
+    elsewhere); each observation also carries its seed, group and set-up time."""
+    runner = groups.runner
+    done = {}
+    for i, (d0, setup) in prepared.items():
+        folder = member_folder(out, i)
+        for label, vp in variants.items():
+            vp = deepcopy(vp)
+            vp["pack"]["seed"] = seeds[i]
+            test(runner.quiet(), vp, folder / "bond" / "bonded.data", d0, folder / label)
+            if runner.root:
+                o = observe(folder / label)
+                o.update(seed=seeds[i], group=groups.index, setup_s=setup)
+                done[(label, i)] = o
+                runner.say(f"member {i} (seed {seeds[i]}) {label}: {describe(o)}")
+    gathered = groups.gather(done)
+    if gathered is None:
+        return None
+    return {label: [gathered[(label, i)] for i in range(len(seeds))] for label in variants}

@@ -120,30 +120,17 @@ def run_members(groups, params, seeds, variants, out):
     {label: [observe() of each member, in seed order]} (None elsewhere); each observation
     also carries its seed, group and set-up time."""
     prepared = stages.prepare_members(groups, params, seeds, out)
-    runner = groups.runner
-    done = {}
-    for i, (d0, setup) in prepared.items():
-        folder = stages.member_folder(out, i)
-        for label, vp in variants.items():
-            vp = deepcopy(vp)
-            vp["pack"]["seed"] = seeds[i]
-            run_test(runner.quiet(), vp, folder / "bond" / "bonded.data", d0, folder / label)
-            if runner.root:
-                o = observe(folder / label)
-                o.update(seed=seeds[i], group=groups.index, setup_s=setup)
-                done[(label, i)] = o
-                v = o["values"]
-                runner.say(f"member {i} (seed {seeds[i]}) {label}: UCS {v['ucs_pa']:.4g} Pa "
-                           f"at strain {v['strain_at_peak']:.3g}"
-                           + ("" if v["peak_is_real"] else " (no peak: stopped at final_strain)")
-                           + f", E {v['youngs_modulus_tangent_pa']:.4g} Pa, nu "
-                           f"{v['poisson_ratio_tangent']:.3g}, unbalanced "
-                           f"{v['unbalanced_loading_median']:.2g}, {v['steps']} steps in "
-                           f"{o['wall_s']:.1f} s")
-    gathered = groups.gather(done)
-    if gathered is None:
-        return None
-    return {label: [gathered[(label, i)] for i in range(len(seeds))] for label in variants}
+    return stages.test_members(groups, prepared, seeds, variants, out, run_test, observe,
+                               _describe)
+
+
+def _describe(o):
+    v = o["values"]
+    return (f"UCS {v['ucs_pa']:.4g} Pa at strain {v['strain_at_peak']:.3g}"
+            + ("" if v["peak_is_real"] else " (no peak: stopped at final_strain)")
+            + f", E {v['youngs_modulus_tangent_pa']:.4g} Pa, nu {v['poisson_ratio_tangent']:.3g}, "
+            f"unbalanced {v['unbalanced_loading_median']:.2g}, {v['steps']} steps in "
+            f"{o['wall_s']:.1f} s")
 
 
 def member_rows(observations):
