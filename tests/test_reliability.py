@@ -262,3 +262,25 @@ def test_4_and_8_ranks_give_the_breaks_and_positions_of_1(small_run, tmp_path, n
     planes_crossed = sum((side[a, d] != side[b, d]) for d in range(3) if grid[d] > 1)
     assert np.any(planes_crossed >= 2)
 
+
+
+def test_resume_continues_on_the_ranks_the_run_ran_on(small_run, tmp_path):
+    """A crush run on 2 ranks, cut back to an earlier restart file: 'resume' without --np
+    re-launches itself on 2 ranks and ends byte-identical; with --np 1 it says the result will
+    not be bit-identical."""
+    out, cut = tmp_path / "run", tmp_path / "cut"
+    args = ["compress", small_run / "bond" / "bonded.data", "--scene", "crush", "--config",
+            SMALL_SCENE, "--restart-every", 200, "--np", 2]
+    bondgran(*args, "--out", out)
+    assert '"ranks": 2' in (out / "run.json").read_text()
+    for copy in (cut, tmp_path / "other"):
+        subprocess.run(["cp", "-r", str(out), str(copy)], check=True)
+        for path in copy.glob("restart.*"):
+            if int(path.suffix[1:]) > 400:
+                path.unlink()
+    proc = bondgran("resume", cut)
+    assert "resuming under mpirun -np 2" in proc.stdout
+    assert digests(cut) == digests(out)
+    proc = bondgran("resume", "--np", 1, tmp_path / "other")
+    assert "WARNING" in proc.stdout and "not be bit-identical" in proc.stdout
+    assert digests(tmp_path / "other") != digests(out)      # as it says

@@ -11,13 +11,12 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import argparse                                                      # noqa: E402
 import sys                                                           # noqa: E402
-from pathlib import Path                                             # noqa: E402
 
 from . import scene                                                  # noqa: E402
 from .analysis import AnalysisError                                  # noqa: E402
 from .commands import (analyses, bench, ensembles, imports, params,  # noqa: E402
                        reports, scenes, ucs)
-from .engine import EngineMissing, mpirun_prefix, subprocess_env     # noqa: E402
+from .engine import EngineMissing, relaunch_under_mpirun             # noqa: E402
 from .packs import PackFormatError                                   # noqa: E402
 from .runfiles import OutputError                                         # noqa: E402
 
@@ -52,22 +51,6 @@ def build_parser():
     return parser
 
 
-def _relaunch_under_mpirun(nprocs):
-    """Re-run this very command under mpirun -np N (without --np)."""
-    argv, skip = [], False
-    for arg in sys.argv[1:]:
-        if skip:
-            skip = False
-        elif arg == "--np":
-            skip = True
-        elif not arg.startswith("--np="):
-            argv.append(arg)
-    command = mpirun_prefix(nprocs) + [sys.executable, "-m", "bondgran"] + argv
-    env = dict(subprocess_env(), PYTHONPATH=os.pathsep.join(filter(None, [
-        str(Path(__file__).resolve().parents[1]), os.environ.get("PYTHONPATH")])))
-    os.execvpe(command[0], command, env)
-
-
 def main(argv=None):
     args = build_parser().parse_args(argv)
     try:
@@ -77,8 +60,8 @@ def main(argv=None):
                 if getattr(args, name, None) is not None:
                     sets.append(f"run.{name}={getattr(args, name)}")
             args.params = scene.load(args.config, sets)
-        if getattr(args, "np", 1) > 1:
-            _relaunch_under_mpirun(args.np)
+        if (getattr(args, "np", None) or 1) > 1:
+            relaunch_under_mpirun(args.np)
         args.func(args)
     except (scene.SceneError, PackFormatError, AnalysisError, EngineMissing,
             OutputError) as exc:

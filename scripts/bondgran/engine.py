@@ -240,6 +240,23 @@ def mpirun_prefix(nprocs):
     return cmd + ["--oversubscribe", "-np", str(nprocs)]
 
 
+def relaunch_under_mpirun(nprocs):
+    """Re-runs this very command line (python3 -m bondgran ..., without --np) under mpirun -np
+    N, replacing this process: what --np N does."""
+    argv, skip = [], False
+    for arg in sys.argv[1:]:
+        if skip:
+            skip = False
+        elif arg == "--np":
+            skip = True
+        elif not arg.startswith("--np="):
+            argv.append(arg)
+    command = mpirun_prefix(nprocs) + [sys.executable, "-m", "bondgran"] + argv
+    env = dict(subprocess_env(), PYTHONPATH=os.pathsep.join(filter(None, [
+        str(Path(__file__).resolve().parents[1]), os.environ.get("PYTHONPATH")])))
+    os.execvpe(command[0], command, env)
+
+
 def error_message(output):
     """The ERROR lines LAMMPS printed, or the output's tail if there are none."""
     lines = [line for line in output.splitlines() if "ERROR" in line]

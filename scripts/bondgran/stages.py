@@ -193,7 +193,7 @@ def run_compress(runner, params, scene, data, d0, out):
             {k: str(v) for k, v in variables.items()},
             "data_file": os.path.relpath(Path(data).resolve(), out.resolve()),
             "pack_lo": geometry["lo"], "pack_hi": geometry["hi"],
-            "platen_travel_m": travel, "platen_final_speed": speed}
+            "platen_travel_m": travel, "platen_final_speed": speed, "ranks": runner.size}
     if runner.root:
         runfiles.write_info(out, info)
     runner.barrier()
@@ -248,6 +248,20 @@ def resume_compress(runner, out):
     if grid and int(np.prod([int(g) for g in grid.groups()])) == runner.size:
         variables["procs"] = " ".join(grid.groups())
     return finish_compress(runner, out, info, variables, f"resume_{step}.log")
+
+
+def recorded_ranks(out):
+    """The rank count a compress run in `out` ran on: run.json's, or (a run killed before it
+    finished) the processor grid of its first log; None if neither says."""
+    info = Path(out) / runfiles.INFO
+    if info.exists():
+        ranks = json.loads(info.read_text()).get("ranks")
+        if ranks:
+            return int(ranks)
+    log = Path(out) / "compress.log"
+    grid = re.search(r"(\d+) by (\d+) by (\d+) MPI processor grid", log.read_text()) \
+        if log.exists() else None
+    return int(np.prod([int(g) for g in grid.groups()])) if grid else None
 
 
 def read_d0(bond_folder):

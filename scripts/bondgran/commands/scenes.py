@@ -3,10 +3,10 @@
 from pathlib import Path
 
 from .. import report, scene as scn, stages
-from ..engine import Runner
+from ..engine import Runner, relaunch_under_mpirun
 from ..results import output_folder
 from ..run import Run
-from .common import (add_dump_every_argument, add_np_argument, add_pack_arguments,
+from .common import (add_dump_every_argument, add_pack_arguments,
                      add_restart_every_argument, lammps_command)
 
 
@@ -58,7 +58,9 @@ def register(commands):
                                           "restart.<step> and continues with the run's own "
                                           "settings (run.json), to the same result as an "
                                           "uninterrupted run.")
-    add_np_argument(res)
+    res.add_argument("--np", type=int, default=None, metavar="N",
+                     help="MPI ranks (default: those the run ran on, which a bit-identical "
+                          "continuation needs)")
     res.add_argument("run", type=Path, help="a compress run folder, e.g. results/reference/crush")
     res.set_defaults(func=cmd_resume)
 
@@ -110,4 +112,17 @@ def cmd_compress(args):
 
 
 def cmd_resume(args):
-    stages.resume_compress(Runner(screen=not args.quiet), args.run)
+    """Resumes on the rank count the run ran on (a bit-identical continuation needs it): without
+    --np, a run begun on N > 1 ranks is re-launched under mpirun -np N; with another --np it
+    resumes there and says that the result will differ in the last digits."""
+    runner = Runner(screen=not args.quiet)
+    ranks = stages.recorded_ranks(args.run)
+    if args.np is None and ranks and ranks > 1 and runner.size == 1:
+        runner.say(f"resume: {args.run} ran on {ranks} ranks: resuming under mpirun -np {ranks}")
+        relaunch_under_mpirun(ranks)
+    if ranks and ranks != runner.size:
+        runner.say(f"resume: WARNING: {args.run} ran on {ranks} rank(s), this resume on "
+                   f"{runner.size}: the forces are summed in another order, so the result will "
+                   "not be bit-identical to the uninterrupted run (resume with --np "
+                   f"{ranks} for that)")
+    stages.resume_compress(runner, args.run)
