@@ -22,6 +22,7 @@
 #include "bondgran_reference.h"
 #include "bondgran_util.h"
 
+#include "atom.h"
 #include "comm.h"
 #include "error.h"
 #include "modify.h"
@@ -38,10 +39,15 @@
 
 using namespace LAMMPS_NS;
 
+namespace {
+bool sphere_bond_rows(LAMMPS *lmp);
+}
+
 void BondgranReadData::command(int narg, char **arg)
 {
   if (narg < 1) error->all(FLERR, "bondgran/read_data needs: FILE [read_data keywords ...]");
-  const std::string problem = comm->me == 0 ? bondgran_check_data_file(arg[0]) : std::string();
+  const std::string problem =
+      comm->me == 0 ? bondgran_check_data_file(arg[0], sphere_bond_rows(lmp)) : std::string();
   BondgranUtil::error_all_if(lmp, !problem.empty(), "bondgran/read_data: " + problem, FLERR);
 
   // before read_data builds the special lists, and the store its section goes to
@@ -57,6 +63,14 @@ void BondgranReadData::command(int narg, char **arg)
 
 namespace {
 
+// Atoms rows of atom_style hybrid sphere bond, 'id type x y z diameter density molecule', and
+// bonds are what this instance reads
+bool sphere_bond_rows(LAMMPS *lmp)
+{
+  return utils::strmatch(lmp->atom->atom_style, "^hybrid") && lmp->atom->radius_flag &&
+      lmp->atom->molecular == Atom::MOLECULAR;
+}
+
 // a row of numbers: the text before any comment starts with a digit, sign or point
 bool is_row(const std::string &text)
 {
@@ -68,6 +82,42 @@ std::string strip(const char *line)
   std::string s(line, strcspn(line, "#"));
   const size_t a = s.find_first_not_of(" \t\r\n"), b = s.find_last_not_of(" \t\r\n");
   return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+// an Atoms row 'id type x y z diameter density molecule [ix iy iz]': finite numbers, a positive
+// ID, diameter and density; else why not
+std::string atoms_row(const std::string &text, long long &id)
+{
+  const std::vector<std::string> words = utils::split_words(text);
+  if (words.size() != 8 && words.size() != 11)
+    return fmt::format("expected 'id type x y z diameter density molecule' (8 values, or 11 "
+                       "with image flags), got {}", words.size());
+  char *end;
+  id = strtoll(words[0].c_str(), &end, 10);
+  if (*end || id <= 0) return "the first value must be a positive atom ID";
+  const char *names[] = {"x", "y", "z", "diameter", "density"};
+  for (int k = 0; k < 5; k++) {
+    const double v = strtod(words[2 + k].c_str(), &end);
+    if (*end || !std::isfinite(v))
+      return fmt::format("{} = {} is not a finite number", names[k], words[2 + k]);
+    if (k >= 3 && !(v > 0.0))
+      return fmt::format("{} = {} must be > 0", names[k], words[2 + k]);
+  }
+  return "";
+}
+
+// a Bonds row 'n type atom1 atom2' with positive atom IDs of two different atoms
+std::string bonds_row(const std::string &text, long long &a, long long &b)
+{
+  const std::vector<std::string> words = utils::split_words(text);
+  if (words.size() != 4)
+    return fmt::format("expected 'n type atom1 atom2' (4 values), got {}", words.size());
+  char *end1, *end2;
+  a = strtoll(words[2].c_str(), &end1, 10);
+  b = strtoll(words[3].c_str(), &end2, 10);
+  if (*end1 || *end2 || a <= 0 || b <= 0) return "the atoms of a bond must be positive atom IDs";
+  if (a == b) return fmt::format("atom {} is bonded to itself", a);
+  return "";
 }
 
 // "ID x y z" with a positive integer ID and three finite numbers, else why not
@@ -91,7 +141,7 @@ std::string reference_row(const std::string &text, long long &id)
 
 }    // namespace
 
-std::string LAMMPS_NS::bondgran_check_data_file(const std::string &file)
+std::string LAMMPS_NS::bondgran_check_data_file(const std::string &file, bool sphere_bond)
 {
   const bool gz = file.size() > 3 && file.compare(file.size() - 3, 3, ".gz") == 0;
   FILE *fp = gz ? popen(("gzip -dc '" + file + "'").c_str(), "r") : fopen(file.c_str(), "r");
@@ -101,18 +151,28 @@ std::string LAMMPS_NS::bondgran_check_data_file(const std::string &file)
   std::map<std::string, long long> expected;
   long long natoms = -1;
   std::string current, problem;
-  long long rows = 0, number = 0;
-  bool in_header = true;
-  std::unordered_set<long long> ids;
+  long long rows = 0, number = 0, section_line = 0, last_row = 0;
+  bool in_header = true, atoms_read = false;
+  std::unordered_set<long long> ids, atom_ids;
+  std::vector<long long> later_bonds;    // atom1 atom2 line of bonds read before the atoms
   std::vector<char> line(1 << 16);
 
   auto close_section = [&]() {
     if (current.empty() || !problem.empty()) return;
     auto it = expected.find(current);
     if (it != expected.end() && rows != it->second)
-      problem = fmt::format("{}: section {} has {} rows, the header announces {}: the file is "
-                            "truncated or malformed (write it again)", file, current, rows,
-                            it->second);
+      problem = fmt::format("{}:{}: section {} (line {}) has {} rows, the header announces {}: "
+                            "the file is truncated or malformed (write it again)", file,
+                            rows < it->second ? last_row + 1 : last_row, current, section_line,
+                            rows, it->second);
+    if (current == "Atoms") atoms_read = true;
+  };
+  auto missing_atom = [&](long long a, long long b, long long at) {
+    for (long long atom : {a, b})
+      if (!atom_ids.count(atom))
+        return fmt::format("{}:{}: section Bonds: a bond to atom {}, which the Atoms section "
+                           "does not have", file, at, atom);
+    return std::string();
   };
 
   while (problem.empty() && fgets(line.data(), (int) line.size(), fp)) {
@@ -148,23 +208,41 @@ std::string LAMMPS_NS::bondgran_check_data_file(const std::string &file)
       in_header = false;
       current = text;
       rows = 0;
+      section_line = last_row = number;
       continue;
     }
     rows++;
+    last_row = number;
+    std::string why;
     if (current == BondgranReference::SECTION) {
       long long id;
-      std::string why = reference_row(text, id);
+      why = reference_row(text, id);
       if (why.empty() && !ids.insert(id).second) why = fmt::format("atom {} has a second row", id);
-      if (!why.empty())
-        problem = fmt::format("{}:{}: section {}: {}: '{}'", file, number, current, why, text);
+    } else if (sphere_bond && current == "Atoms") {
+      long long id;
+      why = atoms_row(text, id);
+      if (why.empty() && !atom_ids.insert(id).second)
+        why = fmt::format("atom {} has a second row", id);
+    } else if (sphere_bond && current == "Bonds") {
+      long long a = 0, b = 0;
+      why = bonds_row(text, a, b);
+      if (why.empty() && atoms_read) {
+        problem = missing_atom(a, b, number);
+      } else if (why.empty()) {
+        later_bonds.insert(later_bonds.end(), {a, b, number});
+      }
     }
+    if (!why.empty() && problem.empty())
+      problem = fmt::format("{}:{}: section {}: {}: '{}'", file, number, current, why, text);
   }
   close_section();
+  for (size_t k = 0; problem.empty() && k < later_bonds.size(); k += 3)
+    problem = missing_atom(later_bonds[k], later_bonds[k + 1], later_bonds[k + 2]);
   const bool failed = gz ? pclose(fp) != 0 : ferror(fp) != 0;
   if (!gz) fclose(fp);
   if (problem.empty() && failed) problem = fmt::format("reading {} failed", file);
   if (problem.empty() && natoms < 0)
-    problem = fmt::format("{}: no 'N atoms' line in the header: not a LAMMPS data file", file);
+    problem = fmt::format("{}: no 'N atoms' header line: not a LAMMPS data file", file);
   return problem;
 }
 
@@ -183,7 +261,7 @@ void BondgranWriteData::command(int narg, char **arg)
   }
   std::string problem;
   if (comm->me == 0) {
-    problem = bondgran_check_data_file(part);
+    problem = bondgran_check_data_file(part, sphere_bond_rows(lmp));
     if (problem.empty() && rename(part.c_str(), file.c_str()) != 0)
       problem = fmt::format("cannot rename {} to {}: {}", part, file, utils::getsyserror());
   }

@@ -17,10 +17,12 @@ CommandStyle(bondgran/write_data,BondgranWriteData);
 
 namespace LAMMPS_NS {
 
-// the first problem of a data file (empty if none), read on the calling rank: sections with
-// fewer or more rows than the header announces, a cut-off last line, malformed or non-finite
-// reference rows
-std::string bondgran_check_data_file(const std::string &file);
+// the first problem of a data file (empty if none), with its file:line, read on the calling
+// rank: sections with fewer or more rows than the header announces, a cut-off last line,
+// malformed or non-finite reference rows; with sphere_bond (atom_style hybrid sphere bond) also
+// Atoms rows with a non-finite value or a diameter or density <= 0, and bonds to an atom the
+// Atoms section lacks or of an atom to itself
+std::string bondgran_check_data_file(const std::string &file, bool sphere_bond);
 
 class BondgranReadData : public Command {
  public:

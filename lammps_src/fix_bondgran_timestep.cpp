@@ -54,8 +54,11 @@ void FixBondgranTimestep::setup(int /*vflag*/)
   if (dt_safety > 0.0 && dt > dt_safety * dt_critical)
     error->all(FLERR, "bond_style bondgran: timestep {} exceeds {} x the critical time step {} "
                       "of the stiffest spring and lightest sphere; velocity Verlet would be "
-                      "unstable or inaccurate. Reduce the timestep, or override with "
-                      "'bond_style bondgran dt/safety none'", dt, dt_safety, dt_critical);
+                      "unstable or inaccurate. Reduce the timestep (bondgran's command line: the "
+                      "scene's dt, e.g. --set crush.dt=..., or --set ucs.dt_fraction=...), or "
+                      "override the check with 'bond_style bondgran dt/safety "
+                      "none' (the command line: --set run.dt_safety=S, a larger fraction)", dt,
+             dt_safety, dt_critical);
 }
 
 double FixBondgranTimestep::compute_scalar()

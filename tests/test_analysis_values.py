@@ -152,6 +152,16 @@ def test_fragments_and_break_map_of_a_known_break_log(synthetic_run, small_run, 
         gone = {(a, b) for s, a, b, _ in rows if s <= int(step)}
         assert found["sizes"] == components(natoms, [p for p in map(tuple, bonds)
                                                      if p not in gone]), step
+    # the analysis's own per-frame counts: pieces of two or more spheres leave the loose ones
+    # out, which the last frame has (the three lowest IDs)
+    from bondgran.frame_analysis import Fragments
+    from bondgran.run import Run
+    result = Fragments(Run(synthetic_run)).run().results
+    for step, n2, n in zip(result.steps, result.fragments_2_or_more, result.fragments):
+        gone = {(a, b) for s, a, b, _ in rows if s <= int(step)}
+        sizes = components(natoms, [p for p in map(tuple, bonds) if p not in gone])
+        assert (n2, n) == (sum(size > 1 for size in sizes), len(sizes)), step
+    assert result.fragments_2_or_more[-1] < result.fragments[-1]
     counts = json.loads((out / "breakmap.json").read_text())
     assert counts["breaks"] == len(rows)
     assert counts["tension"] == int(cut.sum()) and counts["compression"] == int(loner.sum())

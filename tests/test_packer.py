@@ -3,6 +3,7 @@ prescribed spheres, all inside the cube, the porosity their volume sets, overlap
 tolerance, enough near-contacts to bond 6.2 per sphere at a gap well below the sizes, and is
 the same on 1, 2 and 4 ranks."""
 
+import json
 import math
 
 import numpy as np
@@ -13,7 +14,7 @@ from bondgran import datafile, scene
 from helpers import bondgran
 
 N, SIDE = 3334, 0.05          # the reference pack: porosity 0.351
-TOLERANCE = 1e-7
+TOLERANCE = 2e-8              # tighter than the default (1e-7): the keyword is not ignored
 
 
 @pytest.fixture(scope="module")
@@ -65,6 +66,9 @@ def test_statistics_of_the_pack(packs):
     pairs = np.array(sorted(cKDTree(x).query_pairs(2 * r.max() + 2e-4)))
     gap = np.linalg.norm(x[pairs[:, 0]] - x[pairs[:, 1]], axis=1) - r[pairs].sum(axis=1)
     assert -gap.min() <= TOLERANCE
+    assert TOLERANCE < scene.defaults()["pack"]["tolerance"]
+    assert json.loads((packs[1].parent / "pack.json").read_text())["tolerance"] == TOLERANCE
+    assert f"(tolerance {TOLERANCE:.3g})" in (packs[1].parent / "pack.log").read_text()
     # near-contacts: the target 6.2 bonds per sphere (10350) within a gap of 15 % of the
     # smallest radius
     per_sphere = lambda d0: 2 * np.sum(gap <= d0) / N

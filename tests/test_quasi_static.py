@@ -195,3 +195,69 @@ def test_best_fit_strain_is_the_strain_of_an_affine_displacement():
     sym = 0.5 * (g + g.T)
     expected = [sym[0, 0], sym[1, 1], sym[2, 2], sym[0, 1], sym[0, 2], sym[1, 2]]
     np.testing.assert_allclose(strain, expected, rtol=0, atol=1e-15)
+
+
+def test_every_platen_motion_follows_its_law(tmp_path):
+    """c0 v0 a: c0 + s (v0 t + a t^2 / 2), s = +1 for lo, -1 for hi; v_name: the variable's
+    value; the speed between steps is the law's derivative at the half step."""
+    dt, c0, v0, a = 1e-3, -0.02, 3e-3, 0.4
+    script = two_spheres() + styles() + f"""
+variable moving equal 0.021-0.5*step*dt*step*dt
+fix move all nve
+fix walls all wall/bondgran 1000 zlo {c0} {v0} {a} zhi v_moving
+timestep {dt}
+fix out all print 1 "$(step) $(f_walls[3]:%.17g) $(f_walls[4]:%.17g)" file path.txt screen no
+run 40
+"""
+    runs_ok(tmp_path, script)
+    path = np.loadtxt(tmp_path / "path.txt")
+    t = path[:, 0] * dt
+    np.testing.assert_allclose(path[:, 1], c0 + v0 * t + 0.5 * a * t ** 2, rtol=0, atol=1e-17)
+    np.testing.assert_allclose(path[:, 2], 0.021 - 0.5 * t * t, rtol=0, atol=1e-17)
+    speed = np.diff(path[:, 1]) / dt
+    np.testing.assert_allclose(speed, v0 + a * (t[:-1] + 0.5 * dt), rtol=1e-9)
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_platen_forces_are_summed_over_the_ranks(tmp_path, nprocs):
+    """Spheres on both sides of the processor boundary press on each platen: each platen's force
+    is the sum of its k_w pi r^2 overlap over all of them, on 1 and on 2 ranks alike."""
+    r, kw = 1e-3, 1000.0
+    xs = [-0.03, -0.01, 0.01, 0.03]
+    script = "\n".join(["boundary f f f", "units si", "atom_style hybrid sphere bond",
+                        "processors 2 1 1" if nprocs == 2 else "",
+                        "region box block -0.05 0.05 -0.05 0.05 -0.05 0.05",
+                        "create_box 1 box bond/types 1 extra/bond/per/atom 2 "
+                        "extra/special/per/atom 2"]
+                       + [f"create_atoms 1 single {x} 0 {0.0005 * (i + 1)}"
+                          for i, x in enumerate(xs)]
+                       + ["set group all diameter 0.002 density 1000", "mass * 1.0"]) + f"""
+pair_style bondgran/contact
+pair_coeff * * 1000
+bond_style bondgran
+bond_coeff 1 1000 1e-3 1e-3
+comm_modify cutoff 0.01
+fix walls all wall/bondgran {kw} zlo 0.0008 0 0 zhi 0.0014 0 0
+thermo_style custom step f_walls[1] f_walls[2]
+thermo_modify format float %.17g
+run 0 post no
+print "FORCES $(f_walls[1]:%.17g) $(f_walls[2]:%.17g)"
+"""
+    output = runs_ok(tmp_path, script, nprocs=nprocs)
+    lo, hi = (float(v) for v in output.split("FORCES ")[1].split()[:2])
+    z = 0.0005 * np.arange(1, 5)
+    spring = kw * math.pi * r * r
+    assert lo == pytest.approx(spring * np.clip(r - (z - 0.0008), 0, None).sum(), rel=1e-12)
+    assert hi == pytest.approx(spring * np.clip(r - (0.0014 - z), 0, None).sum(), rel=1e-12)
+    assert lo > 0 and hi > 0
+
+
+@pytest.mark.parametrize("overlap, bonds", [(0.99e-4, True), (1.01e-4, False)])
+def test_overlaps_within_dp_bond_and_one_beyond_stops(tmp_path, overlap, bonds):
+    """dp = 0.1 mm: two spheres overlapping by just less bond without a word, just more stop
+    the bond rule with the pair named."""
+    script = two_spheres(x2=0.002 - overlap) + styles() + create(dp=1e-4) + run()
+    if bonds:
+        assert "1 bonds among 2 atoms" in runs_ok(tmp_path, script)
+    else:
+        fails_with(tmp_path, script, "atoms 1 and 2 overlap by")

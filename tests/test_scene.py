@@ -2,13 +2,14 @@
 run as a user would: ./bondgran run."""
 
 import json
+import subprocess
 
 import numpy as np
 import pytest
 
 from bondgran import analysis, packs, plots, spherecsv
 from bondgran.run import Run
-from helpers import SMALL_SCENE as CONFIG, bondgran
+from helpers import SMALL_PACK, SMALL_SCENE, SMALL_SCENE as CONFIG, bondgran
 
 
 @pytest.fixture(scope="module")
@@ -152,3 +153,31 @@ def test_malformed_csv_rows_are_refused_with_their_line(tmp_path, row, message):
     with pytest.raises(packs.PackFormatError, match=message) as info:
         spherecsv.read_spheres(path)
     assert "bad.csv:3:" in str(info.value)
+
+
+def test_a_run_into_an_earlier_runs_folder_does_not_mix_their_results(small_run, tmp_path):
+    """A run of the crush alone into a copy of a run of both scenes would leave the old literal
+    scene beside new results: refused, nothing changed."""
+    out = tmp_path / "copy"
+    subprocess.run(["cp", "-r", str(small_run), str(out)], check=True)
+    before = sorted(p.name for p in out.iterdir())
+    proc = bondgran("run", "--scenes", "crush", "--config", SMALL_SCENE, "--pack", SMALL_PACK,
+                    "--out", out, check=False)
+    assert proc.returncode != 0
+    assert "holds an earlier run's literal" in proc.stderr
+    assert sorted(p.name for p in out.iterdir()) == before
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--pack", "pack.xyz"], "pack.xyz: not a pack format bondgran reads ('.xyz')"),
+    (["--pack", "notdata.data"], "notdata.data: no 'N atoms' header line"),
+    (["--config", "conf.yaml"], "conf.yaml: a scene file is TOML (.toml) or JSON (.json"),
+])
+def test_wrong_input_files_are_named_as_given(tmp_path, args, message):
+    for name in ("pack.xyz", "notdata.data", "conf.yaml"):
+        (tmp_path / name).write_text("key: value\n")
+    args = [str(tmp_path / a) if a in ("pack.xyz", "notdata.data", "conf.yaml") else a
+            for a in args]
+    proc = bondgran("run", *args, "--out", tmp_path / "out", check=False)
+    assert proc.returncode != 0 and message in proc.stderr, proc.stderr
+    assert "pack/pack.data" not in proc.stderr

@@ -209,6 +209,10 @@ def load(path=None, sets=None):
     params = defaults()
     if path is not None:
         path = Path(path)
+        if path.suffix not in (".toml", ".json"):
+            kind = path.suffix or "a file without an extension"
+            raise SceneError(f"{path}: a scene file is TOML (.toml) or JSON (.json; a result "
+                             f"JSON such as summary.json works), not {kind}")
         text = path.read_text()
         try:
             data = tomllib.loads(text) if path.suffix == ".toml" else json.loads(text)

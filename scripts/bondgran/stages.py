@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import geometry as geo, packfiles, packs, runfiles, scene as scn, spherecsv
+from . import datafile, geometry as geo, packfiles, packs, runfiles, scene as scn, spherecsv
 from .engine import PREAMBLE
 from .results import output_folder, write_json, write_text
 
@@ -55,6 +55,7 @@ def run_pack(runner, params, out):
         "diameter_min": 2 * r.min(), "diameter_max": 2 * r.max(),
         "diameter_mean": 2 * r.mean(), "mean_d3": float(np.mean((2 * r) ** 3)),
         "mean_d3_expected": scn.mean_d3(pk),
+        "tolerance": pk["tolerance"] if pk["method"] == "geometric" else None,
         "wall_time_s": wall, "ranks": runner.size,
     }
     if runner.root:
@@ -288,8 +289,20 @@ def prepare_pack(runner, params, out, source=None, unit=None, bonds="gap"):
     elif bonds == "file":
         raise packs.PackFormatError(f"{source}: --bonds file needs a .geo pack (a data "
                                      "file's bonds are used as they are by 'compress')")
+    elif source.suffix.lower() not in (".data", ".lmp", ".gz", ""):
+        raise packs.PackFormatError(f"{source}: not a pack format bondgran reads "
+                                    f"('{source.suffix}'): a CSV id,x,y,z,r (.csv), a GenGeo "
+                                    "geometry file (.geo, with --unit) or a LAMMPS data file "
+                                    "(.data)")
     elif source.resolve() != (out / "pack" / "pack.data").resolve():
-        # the run folder keeps its pack, as it does one it made
+        # the run folder keeps its pack, as it does one it made; a file that is no data file is
+        # named as the user gave it, not as its copy
+        try:
+            datafile.atom_count(source)
+        except (ValueError, UnicodeDecodeError):
+            raise packs.PackFormatError(f"{source}: no 'N atoms' header line: not a LAMMPS data "
+                                        "file (packs are read from .csv, .geo and data files)") \
+                from None
         if runner.root:
             write_text(out / "pack" / "pack.data", source.read_text())
         runner.barrier()

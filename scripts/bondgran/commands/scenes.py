@@ -6,6 +6,7 @@ from .. import report, scene as scn, stages
 from ..engine import Runner, relaunch_under_mpirun
 from ..results import output_folder
 from ..run import Run
+from ..runfiles import OutputError
 from .common import (add_dump_every_argument, add_pack_arguments,
                      add_restart_every_argument, lammps_command)
 
@@ -68,6 +69,13 @@ def register(commands):
 
 def cmd_run(args):
     runner = Runner(screen=not args.quiet)
+    stale = [scene for scene in scn.SCENES if scene not in args.scenes
+             and (args.out / scene).exists() and (args.out / "summary.json").exists()]
+    if stale:
+        raise OutputError(f"{args.out} holds an earlier run's {', '.join(stale)}, which this run "
+                          f"(--scenes {' '.join(args.scenes)}) would leave beside its own "
+                          "results as if they belonged together: give another --out, or remove "
+                          "the folder first")
     out = output_folder(args.out)
     pack_data, pack_summary, file_pack = stages.prepare_pack(runner, args.params, out, args.pack,
                                                              args.unit, args.bonds)
