@@ -7,6 +7,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 packages=(lammps liblammps-dev python3-lammps openmpi-bin libopenmpi-dev python3-mpi4py
           python3-numpy python3-scipy python3-matplotlib python3-mdanalysis python3-pytest
+          python3-venv python3-setuptools
           cmake make g++ xz-utils)
 # installed without their recommended packages: python3-meshio's (VTK output) bring
 # python3-netcdf4, whose import by MDAnalysis prints a numpy binary-size RuntimeWarning

@@ -6,11 +6,12 @@ members on one and two ranks."""
 import csv
 import json
 import math
+import re
 
 import numpy as np
 import pytest
 
-from bondgran import affine, datafile, uniaxial, uniaxial_analysis as ua
+from bondgran import affine, datafile, engine, scene, uniaxial, uniaxial_analysis as ua
 from helpers import SMALL_PACK, SMALL_SCENE, bondgran
 
 K_MODEL = 1000.0
@@ -177,7 +178,7 @@ def test_ucs_members_are_the_same_on_one_and_two_ranks(tmp_path):
 def test_break_limits_given_as_strains_reach_the_bond_style(tmp_path):
     """material.tension_strain and compression_strain replace the lengths: the input script gets
     'bond_coeff * k strain et ec', and the ghost cut-off the reach of the longest bond."""
-    from bondgran import scene, stages
+    from bondgran import stages
     p = scene.load(None, ["material.tension_strain=0.05", "material.compression_strain=0.08"])
     geometry = {"dmax": 0.01, "lo": [0, 0, 0], "hi": [0.05, 0.05, 0.05]}
     v = uniaxial.test_variables(p, "x.data", tmp_path, 1e-4, geometry)
@@ -192,3 +193,30 @@ def test_break_limits_given_as_strains_reach_the_bond_style(tmp_path):
              "--set", "material.tension_strain=0.05", "--set", "material.compression_strain=0.08",
              "--set", "ucs.final_strain=0.02", "--set", "ucs.rate=0.01")
     assert "bond_coeff * 1000.0 strain 0.05 0.08" in (out / "test" / "ucs.log").read_text()
+
+
+def test_the_input_script_alone_runs_the_scene_defaults(tmp_path, small_run):
+    """inputs/ucs.in without Python runs the scene's [ucs] defaults (a user of LAMMPS alone gets
+    the quasi-static test), and -var ramp, dt and steps, unset by default, override them."""
+    script = (uniaxial.INPUTS / "ucs.in").read_text()
+    declared = dict(re.findall(r"^variable\s+(\w+)\s+index\s+(\S+)", script, re.M))
+    defaults = scene.load(None, [])["ucs"]
+    for name in ("rate", "ramp_strain", "final_strain", "stop_fraction", "damping",
+                 "dt_fraction", "rows", "skin"):
+        assert float(declared[name]) == defaults[name], name
+    assert not {"ramp", "dt", "steps"} & set(declared)
+    data = small_run / "bond" / "bonded.data"
+    logs = {}
+    for case, extra in {"defaults": {}, "set": {"ramp": 0, "dt": 1e-3}}.items():
+        out = tmp_path / case
+        out.mkdir()
+        engine.run_subprocess(uniaxial.SCRIPT, {"data": data, "out": out, "steps": 20, **extra},
+                              log=out / "ucs.log")
+        logs[case] = (out / "ucs.log").read_text()
+        table = np.genfromtxt(out / "ucs.dat", names=True)
+        assert len(table) == 21
+        assert table["damping_energy"][-1] > 0
+    ramp = 2 * defaults["ramp_strain"] / defaults["rate"]
+    assert f"strain rate {defaults['rate']} 1/s after a ramp of {ramp:g} s" in logs["defaults"]
+    assert "after a ramp of 0 s); dt = 0.001 s" in logs["set"]
+    assert "fix damp all bondgran/damping 0.7" in logs["defaults"]

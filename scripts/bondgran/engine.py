@@ -61,8 +61,10 @@ def _require_build():
 
 def _check_declared(script, variables):
     """A -var the script does not declare would be ignored by LAMMPS without a word."""
-    declared = set(re.findall(r"^\s*variable\s+(\S+)\s+index\b", Path(script).read_text(),
-                              re.M))
+    text = Path(script).read_text()
+    # an optional one the script asks about with is_defined() counts as declared
+    declared = set(re.findall(r"^\s*variable\s+(\S+)\s+index\b", text, re.M)
+                   + re.findall(r"is_defined\(variable,\s*(\w+)\)", text))
     unknown = sorted(set(variables or {}) - declared)
     if unknown:
         raise ValueError(f"{script} declares no 'variable NAME index' for -var "

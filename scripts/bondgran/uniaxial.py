@@ -56,12 +56,10 @@ def test_variables(params, data, out, d0, geometry):
     """The -var values of ucs.in for the sample in `data` (geometry: stages.pack_geometry)."""
     u, mat = params["ucs"], params["material"]
     limits, tension, compression = scn.break_limits(mat)
-    # the ramp takes the time in which the platens, speeding up, reach ramp_strain: at the full
-    # speed they reach a strain of rate x t, while ramping half of that
-    ramp = 2.0 * u["ramp_strain"] / u["rate"]
     return {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"], "kw": mat["kw"],
             "limits": limits, "tension": tension, "compression": compression,
-            "rate": repr(u["rate"]), "ramp": repr(ramp), "final_strain": u["final_strain"],
+            "rate": repr(u["rate"]), "ramp_strain": u["ramp_strain"],
+            "final_strain": u["final_strain"],
             "stop_fraction": u["stop_fraction"], "damping": u["damping"],
             "dt_fraction": u["dt_fraction"], "rows": u["rows"], "skin": u["skin"],
             "ghost": f"{stages.ghost_cutoff(mat, geometry['dmax'], d0, u['skin']):.6g}",
