@@ -70,18 +70,8 @@ void BondgranPack::command(int narg, char **arg)
       mine.push_back((double) atom->tag[i]);
       mine.push_back(atom->radius[i]);
     }
-  const int nprocs = comm->nprocs;
-  int nsend = (int) mine.size();
-  std::vector<int> counts(nprocs), displs(nprocs);
-  MPI_Gather(&nsend, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  int ntotal = 0;
-  for (int p = 0; p < nprocs; p++) {
-    displs[p] = ntotal;
-    ntotal += counts[p];
-  }
-  std::vector<double> all(comm->me == 0 ? ntotal : 0);
-  MPI_Gatherv(mine.data(), nsend, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-              MPI_DOUBLE, 0, world);
+  const std::vector<double> all = BondgranUtil::gather(lmp, mine, false);
+  int ntotal = (int) all.size();
   MPI_Bcast(&ntotal, 1, MPI_INT, 0, world);
   const int n = ntotal / 2;
 
