@@ -10,9 +10,10 @@
 
    with F the sphere's total force and v its velocity at the half step (velocity Verlet's
    v(t + dt/2), the velocity the central-difference codes use). It removes kinetic energy in
-   proportion to the force, with no viscosity scale and no drag on a sphere in uniform motion;
-   it is a way to reach a quasi-static state in fewer steps, not physics, so results obtained
-   with it must agree with slow undamped loading (see the README's uniaxial compression).
+   proportion to the force, with no viscosity scale and no drag on a sphere in uniform motion.
+   It is how the model reaches a quasi-static state at all: undamped, it dissipates nothing,
+   and slower loading does not approach the damped result (doc/ucs.md, the rate ladder); the
+   damped one depends neither on alpha nor on the rate once converged.
 
    Global scalar: the energy the damping has removed since the fix was defined (>= 0), for the
    energy ledger (kinetic + potential + released by breaks - platen work + this = const). The
