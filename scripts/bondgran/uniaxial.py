@@ -8,7 +8,6 @@ bonds.dump, ucs.log and test.json (the parameters, the -var values, the sample's
 cross-section, the wall time, the ranks)."""
 
 import json
-import math
 import time
 from copy import deepcopy
 from pathlib import Path
@@ -229,11 +228,3 @@ def _numbers(observation):
     return {"values": values, "curves": {"strain": np.array([0.0, 1.0])},
             "wall_s": observation["wall_s"]}
 
-
-def steps_estimate(params, height, dt):
-    """Steps a test to final_strain takes (the ramp included) for a sample of this height."""
-    u = params["ucs"]
-    speed = 0.5 * u["rate"] * height
-    ramp = 2.0 * u["ramp_strain"] / u["rate"]
-    travel = 0.5 * u["final_strain"] * height
-    return math.ceil((travel / speed + 0.5 * ramp) / dt)
