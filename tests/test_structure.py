@@ -11,7 +11,9 @@ from pathlib import Path
 from bondgran.engine import INPUTS, LAUNCHER, ROOT
 
 PACKAGE = ROOT / "scripts" / "bondgran"
-LONGEST_CHAIN = 7       # modules, __main__ included
+# modules, __main__ included: __main__, a command, a lab test (uniaxial, tension, triaxial), labtest,
+# stages, packfiles, datafile, results
+LONGEST_CHAIN = 8
 
 
 def test_the_package_installs_into_a_venv_and_runs(tmp_path):

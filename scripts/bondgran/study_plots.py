@@ -183,11 +183,12 @@ def size_effect(summaries, path):
     plt.close(fig)
 
 
-def uniaxial(observations, props, observables, path):
-    """The uniaxial compression test on an ensemble: stress and lateral strain against the
-    sample's axial strain (each member, the mean with its 95 % band up to the smallest peak
-    strain), the peaks marked, the tangent fits at 50 % of the peak drawn; the unbalanced-force
-    ratio of each member (the quasi-static check)."""
+def loading(observations, props, peak_name, peak_label, kind, path):
+    """A uniaxial test (compression or tension) on an ensemble: stress and lateral strain
+    against the sample's axial strain (each member, the mean with its 95 % band up to the
+    smallest peak strain), the peaks (observable peak_name, called peak_label) marked, the
+    tangent fits at 50 % of the peak drawn; the unbalanced-force ratio of each member (the
+    quasi-static check). kind: "compressive" or "tensile", the sign the axes count positive."""
     from .uniaxial_analysis import UNBALANCED_LIMIT
     stats = props["statistics"]
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.4), constrained_layout=True)
@@ -196,19 +197,21 @@ def uniaxial(observations, props, observables, path):
         c, v = o["curves"], o["values"]
         label = "members" if k == 0 else None
         axes[0].plot(c["strain"], c["stress_pa"], color="0.6", lw=0.7, label=label)
-        axes[0].plot(v["strain_at_peak"], v["ucs_pa"], "kv", ms=5,
-                     label="peak (UCS)" if k == 0 else None)
+        axes[0].plot(v["strain_at_peak"], v[peak_name], "kv", ms=5,
+                     label=f"peak ({peak_label})" if k == 0 else None)
         axes[1].plot(c["strain"], c["lateral"], color="0.6", lw=0.7, label=label)
-    for ax, name, unit in ((axes[0], "stress_pa", "stress [Pa]"),
-                           (axes[1], "lateral", "lateral strain")):
+    lateral_label = "lateral strain (widening > 0)" if kind == "compressive" else \
+        "lateral strain (narrowing > 0)"
+    for ax, name, unit in ((axes[0], "stress_pa", f"{kind} stress [Pa]"),
+                           (axes[1], "lateral", lateral_label)):
         band = bands[name]
         ax.fill_between(grid, band["ci_lo"], band["ci_hi"], color="C0", alpha=0.3,
                         label="mean, 95 % interval")
         ax.plot(grid, band["mean"], "C0-", lw=1.5)
-        ax.set_xlabel("axial strain of the sample")
+        ax.set_xlabel(f"axial {kind} strain of the sample")
         ax.set_ylabel(unit)
     e, nu, peak = (stats[n]["mean"] for n in ("youngs_modulus_tangent_pa",
-                                              "poisson_ratio_tangent", "ucs_pa"))
+                                              "poisson_ratio_tangent", peak_name))
     # the tangents through the mean curve at half the mean peak
     half = 0.5 * peak
     at = float(np.interp(half, bands["stress_pa"]["mean"], grid))
@@ -218,7 +221,7 @@ def uniaxial(observations, props, observables, path):
                  label=f"tangent at 50 % of the peak: E = {e:.3g} Pa")
     axes[1].plot(span, lateral + nu * (span - at), "C3--", lw=1.2,
                  label=f"tangent at 50 % of the peak: nu = {nu:.3f}")
-    axes[0].set_title(f"UCS {peak:.3g} Pa (mean of {len(observations)} packs)")
+    axes[0].set_title(f"{peak_label} {peak:.3g} Pa (mean of {len(observations)} packs)")
     axes[1].set_title("lateral against axial strain")
     for ax in axes[:2]:
         ax.legend(fontsize=8, loc="upper left")
@@ -227,7 +230,7 @@ def uniaxial(observations, props, observables, path):
         axes[2].semilogy(c["strain"], np.maximum(o["unbalanced"], 1e-12), lw=0.7)
     axes[2].axhline(UNBALANCED_LIMIT, color="k", ls=":", lw=1,
                     label=f"quasi-static limit {UNBALANCED_LIMIT}")
-    axes[2].set_xlabel("axial strain of the sample")
+    axes[2].set_xlabel(f"axial {kind} strain of the sample")
     axes[2].set_ylabel("unbalanced-force ratio")
     axes[2].set_title("quasi-static check")
     axes[2].legend(fontsize=8)

@@ -7,20 +7,18 @@ A test folder holds ucs.dat (a row every few steps), breaks.txt, the final snap.
 bonds.dump, ucs.log and test.json (the parameters, the -var values, the sample's bounds and
 cross-section, the wall time, the ranks)."""
 
-import json
 import time
 from copy import deepcopy
 from pathlib import Path
 
 import numpy as np
 
-from . import affine, datafile, members as mb, scene as scn, stages, statistics as st, steptable
+from . import affine, datafile, labtest, members as mb, scene as scn, stages, statistics as st
 from . import uniaxial_analysis as ua
 from .engine import INPUTS
-from .results import output_folder, write_json, write_rows
+from .results import write_json, write_rows
 
 TABLE = "ucs.dat"
-INFO = "test.json"
 SCRIPT = INPUTS / "ucs.in"
 
 # what a user reads off the test: name -> meaning (unit)
@@ -65,31 +63,9 @@ def test_variables(params, data, out, d0, geometry):
             "dt_safety": params["run"]["dt_safety"]}
 
 
-def run_test(runner, params, data, d0, out):
-    """inputs/ucs.in on the bonded sample `data` (its bond stage's gap d0) into out/; returns
-    the test's info (also out/test.json)."""
-    out = output_folder(out)
-    geometry = stages.pack_geometry(runner, data)
-    lo, hi = geometry["lo"], geometry["hi"]
-    variables = test_variables(params, data, out, d0, geometry)
-    lmp, wall = runner.script(SCRIPT.name, variables, out / "ucs.log")
-    dt = lmp.extract_global("dt")
-    lmp.close()
-    info = {"test": "uniaxial compression", "parameters": params,
-            "variables": {k: str(v) for k, v in variables.items()},
-            "data_file": str(Path(data).resolve()), "pack_lo": lo, "pack_hi": hi,
-            "area_m2": (hi[0] - lo[0]) * (hi[1] - lo[1]), "height_m": hi[2] - lo[2],
-            "dt": dt, "wall_time_s": wall, "ranks": runner.size}
-    if runner.root:
-        write_json(out / INFO, info)
-    runner.barrier()
-    return info
-
-
 def read_test(folder):
     """(info, table) of a test folder."""
-    folder = Path(folder)
-    return json.loads((folder / INFO).read_text()), steptable.read(folder / TABLE)
+    return labtest.read_test(folder, TABLE)
 
 
 def observe(folder):
@@ -111,16 +87,6 @@ def observe(folder):
             "unbalanced": table["unbalanced"], "wall_s": info["wall_time_s"], "dt": info["dt"]}
 
 
-def run_members(groups, params, seeds, variants, out):
-    """Each member's pack and bonds once (stages.prepare_members), then the test of every
-    variant {label: parameters} on it, in out/member_<i>/<label>/. Returns on world rank 0
-    {label: [observe() of each member, in seed order]} (None elsewhere); each observation
-    also carries its seed, group and set-up time."""
-    prepared = stages.prepare_members(groups, params, seeds, out)
-    return stages.test_members(groups, prepared, seeds, variants, out, run_test, observe,
-                               _describe)
-
-
 def _describe(o):
     v = o["values"]
     return (f"UCS {v['ucs_pa']:.4g} Pa at strain {v['strain_at_peak']:.3g}"
@@ -130,42 +96,32 @@ def _describe(o):
             f"{o['wall_s']:.1f} s")
 
 
-def member_rows(observations):
-    """One CSV row per member: seed, group, times and every number of its test."""
-    return [{"member": i, "seed": o["seed"], "group": o["group"], "setup_s": o["setup_s"],
-             "test_s": o["wall_s"], **o["values"]} for i, o in enumerate(observations)]
+def _plot(observations, props, path):
+    from . import study_plots     # matplotlib: loaded only to draw
+    study_plots.loading(observations, props, "ucs_pa", "UCS", "compressive", path)
 
 
-def properties(observations):
-    """The statistics (mean, std, 95 % intervals) of every observable, the quasi-static checks
-    and the mean curves with their bands on a strain grid up to the smallest peak strain."""
-    stats = {name: st.statistics([o["values"][name] for o in observations])
-             for name in {**OBSERVABLES, **DIAGNOSTICS} if name not in ("quasi_static",
-                                                                       "peak_is_real")}
-    top = min(o["values"]["strain_at_peak"] for o in observations)
-    grid = np.linspace(0.0, top, st.GRID_POINTS)
-    bands = st.curve_bands(observations, grid)
-    return {"statistics": stats, "strain": grid, "curves": bands,
-            "all_quasi_static": all(o["values"]["quasi_static"] for o in observations),
-            "all_real_peaks": all(o["values"]["peak_is_real"] for o in observations)}
+TEST = labtest.LabTest(
+    name="uniaxial compression", report="ucs", script=SCRIPT.name, table=TABLE,
+    variables=test_variables, observe=observe, describe=_describe, observables=OBSERVABLES,
+    diagnostics=DIAGNOSTICS, plot=_plot)
+
+
+def run_test(runner, params, data, d0, out):
+    """inputs/ucs.in on the bonded sample `data` (its bond stage's gap d0) into out/; returns
+    the test's info (also out/test.json)."""
+    return labtest.run_test(TEST, runner, params, data, d0, out)
+
+
+def run_members(groups, params, seeds, variants, out):
+    """Each member's pack and bonds once, then the test of every variant {label: parameters}
+    on it (labtest.run_members)."""
+    return labtest.run_members(TEST, groups, params, seeds, variants, out)
 
 
 def write_report(out, params, observations, extra):
-    """ucs.json (parameters, every member's numbers, the statistics, mean curves), members.csv
-    and ucs.png; returns the report."""
-    from . import study_plots     # matplotlib: loaded only to draw
-    props = properties(observations)
-    report = {"parameters": params, **extra, "members": member_rows(observations),
-              "statistics": props["statistics"], "all_quasi_static": props["all_quasi_static"],
-              "all_real_peaks": props["all_real_peaks"],
-              "quasi_static_criterion": DIAGNOSTICS["quasi_static"],
-              "strain": props["strain"],
-              "curves": {name: {k: v for k, v in band.items() if k != "members"}
-                         for name, band in props["curves"].items()}}
-    write_json(Path(out) / "ucs.json", st.jsonable(report))
-    write_rows(Path(out) / "members.csv", member_rows(observations))
-    study_plots.uniaxial(observations, props, OBSERVABLES, Path(out) / "ucs.png")
-    return report
+    """ucs.json, members.csv and ucs.png (labtest.write_report); returns the report."""
+    return labtest.write_report(TEST, out, params, observations, extra, "strain_at_peak")
 
 
 def rate_variants(params, factors, dampings):
@@ -216,7 +172,7 @@ def ladder(groups, params, count, factors, dampings, out):
         "parameters": params, "factors": list(factors), "dampings": list(dampings),
         "members": count, "ranks": groups.world.size, "rows": rows,
         "wall_time_s": time.perf_counter() - began,
-        "per_member": {label: member_rows(obs) for label, obs in results.items()}}))
+        "per_member": {label: labtest.member_rows(obs) for label, obs in results.items()}}))
     return comparisons
 
 

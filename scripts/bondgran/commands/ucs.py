@@ -5,7 +5,7 @@ ladder, which says at what strain rate the test is quasi-static."""
 import time
 from pathlib import Path
 
-from .. import members, stages, uniaxial
+from .. import labtest, members, stages, uniaxial
 from ..engine import Runner
 from ..results import output_folder
 from .common import add_member_arguments, add_pack_arguments, lammps_command, start_groups
@@ -91,14 +91,7 @@ def cmd_ucs(args):
         return
     extra["wall_time_s"] = time.perf_counter() - began
     report = uniaxial.write_report(args.out, args.params, observations, extra)
-    for name, meaning in uniaxial.OBSERVABLES.items():
-        s = report["statistics"][name]
-        if s["mean"] is None:       # e.g. no bond broke
-            world.say(f"ucs: {meaning}: none")
-            continue
-        spread = (f" +- {s['std']:.2g} (95 % of the mean {s['ci'][0]:.4g} .. {s['ci'][1]:.4g})"
-                  if s["ci"] else "")
-        world.say(f"ucs: {meaning}: {s['mean']:.4g}{spread}")
+    labtest.say_properties(world, uniaxial.TEST, report)
     world.say("ucs: " + ("every test quasi-static" if report["all_quasi_static"] else
                          "NOT every test was quasi-static (see members.csv: "
                          "unbalanced_loading_median): slow the loading (ucs.rate) or damp it "
