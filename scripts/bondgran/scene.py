@@ -98,6 +98,35 @@ PARAMETERS = {
                  "final_strain"),
         "skin": (2e-3, "+", "length", "uniaxial compression: neighbour skin [m]"),
     },
+    "tension": {
+        "rate": (1.25e-3, "+", "strain rate", "direct tension: nominal strain rate of the grips "
+                 "[1/s] (each moves at rate x H0 / 2; the ramp, damping, time step and skin "
+                 "are ucs.*'s)"),
+        "grip": (0.2, "+", None, "direct tension: each grip holds the spheres within this "
+                 "fraction of the height from its end"),
+        "final_strain": (0.5, "+", None, "direct tension: stop at this grip strain at the "
+                         "latest"),
+        "stop_fraction": (0.5, "0+", None, "direct tension: stop once the stress has fallen "
+                          "below this fraction of its peak after a bond broke (0: never)"),
+        "rows": (2000, "int+", None, "direct tension: rows of tension.dat over a test to "
+                 "final_strain"),
+    },
+    "triaxial": {
+        "relax": (1.0, "+", None, "triaxial: servo relaxation factor in (0, 1]: the share of "
+                  "the force miss a lateral wall corrects each step (the axial rate, ramp, "
+                  "damping, time step and skin are ucs.*'s)"),
+        "servo_speed": (100.0, "+", None, "triaxial: the servo walls' speed limit, as a "
+                        "multiple of the axial platens' speed"),
+        "final_strain": (0.6, "+", None, "triaxial: stop at this axial platen strain at the "
+                         "latest"),
+        "stop_fraction": (0.85, "0+", None, "triaxial: stop once the deviator stress has "
+                          "fallen below this fraction of its peak after a bond broke"),
+        "consolidate_tolerance": (0.005, "+", None, "triaxial: consolidation ends once every "
+                                  "wall's stress is within this fraction of sigma3 (and the "
+                                  "unbalanced-force ratio below 0.01)"),
+        "rows": (2000, "int+", None, "triaxial: rows of triaxial.dat's loading over a test to "
+                 "final_strain"),
+    },
     "run": {
         "restart_every": (0, "int0+", None, "write a restart file every this many steps (0: none)"),
         "dump_every": (0, "int0+", None, "snapshots every this many steps as well as at 10, 50, "
@@ -249,9 +278,16 @@ def validate(p):
     if p["ucs"]["damping"] >= 1.0:
         raise SceneError(f"ucs.damping = {p['ucs']['damping']}: local damping must be below 1 "
                          "(at 1 it would reverse the force)")
-    if p["ucs"]["stop_fraction"] >= 1.0:
-        raise SceneError(f"ucs.stop_fraction = {p['ucs']['stop_fraction']}: must be below 1 (a "
-                         "fraction of the peak stress)")
+    for section in ("ucs", "tension", "triaxial"):
+        if p[section]["stop_fraction"] >= 1.0:
+            raise SceneError(f"{section}.stop_fraction = {p[section]['stop_fraction']}: must be "
+                             "below 1 (a fraction of the peak stress)")
+    if p["triaxial"]["relax"] > 1.0:
+        raise SceneError(f"triaxial.relax = {p['triaxial']['relax']}: the servo's relaxation "
+                         "factor must be in (0, 1] (above 1 it overshoots the target)")
+    if p["tension"]["grip"] >= 0.4:
+        raise SceneError(f"tension.grip = {p['tension']['grip']}: two grips of this share of "
+                         "the height leave a gauge of less than 20 % of it; keep it below 0.4")
 
 
 def mean_d3(pack):

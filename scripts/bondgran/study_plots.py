@@ -236,3 +236,42 @@ def loading(observations, props, peak_name, peak_label, kind, path):
     axes[2].legend(fontsize=8)
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def triaxial(results, props, envelope, path):
+    """The triaxial test on an ensemble at several confinements: the deviator and the
+    volumetric strain against the axial strain (mean with its 95 % band per confinement,
+    members thin), and the peaks' sigma1 against sigma3 with the Mohr-Coulomb envelope."""
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.4), constrained_layout=True)
+    for n, sigma3 in enumerate(sorted(results)):
+        colour, grid, bands = f"C{n}", props[sigma3]["strain"], props[sigma3]["curves"]
+        for o in results[sigma3]:
+            c = o["curves"]
+            axes[0].plot(c["strain"], c["deviator_pa"], color=colour, lw=0.4, alpha=0.5)
+            axes[1].plot(c["strain"], c["volumetric"], color=colour, lw=0.4, alpha=0.5)
+        for ax, name in ((axes[0], "deviator_pa"), (axes[1], "volumetric")):
+            band = bands[name]
+            ax.fill_between(grid, band["ci_lo"], band["ci_hi"], color=colour, alpha=0.3)
+            ax.plot(grid, band["mean"], color=colour, lw=1.5,
+                    label=f"sigma3 = {sigma3:g} Pa" if ax is axes[0] else None)
+        peaks = [o["values"]["sigma1_peak_pa"] for o in results[sigma3]]
+        axes[2].plot([sigma3] * len(peaks), peaks, "o", color=colour, ms=4, alpha=0.7)
+    axes[0].set_ylabel("deviator stress sigma1 - sigma3 [Pa]")
+    axes[1].set_ylabel("volumetric strain (contraction > 0)")
+    for ax in axes[:2]:
+        ax.set_xlabel("axial strain since the loading began")
+    axes[0].legend(fontsize=8, loc="upper left")
+    top = max(results)
+    s3 = np.array([0.0, 1.1 * top])
+    axes[2].plot(s3, envelope["sigma_c_pa"] + envelope["slope"] * s3, "k--", lw=1,
+                 label=(f"Mohr-Coulomb: c = {envelope['cohesion_pa']:.3g} Pa, "
+                        f"phi = {envelope['friction_angle_deg']:.1f} deg"
+                        if envelope["cohesion_pa"] is not None else
+                        f"sigma1 = {envelope['sigma_c_pa']:.3g} + {envelope['slope']:.2f} sigma3"))
+    axes[2].set_xlabel("confining stress sigma3 [Pa]")
+    axes[2].set_ylabel("sigma1 at the peak [Pa]")
+    axes[2].set_xlim(left=0)
+    axes[2].legend(fontsize=8, loc="upper left")
+    axes[2].set_title("strength envelope (each pack a point)")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

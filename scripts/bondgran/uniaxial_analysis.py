@@ -63,19 +63,28 @@ def _at_half(stress, strain, peak_row, level):
 def analyse(table, area, stop_fraction, final_strain):
     """The test's numbers (see the module's notes) from a ucs.dat table; stop_fraction and
     final_strain: the test's (it stopped before final_strain only past a real peak)."""
+    values = read_loading(*curves(table, area), table, stop_fraction, final_strain)
+    values["ucs_pa"] = values.pop("peak_pa")
+    return values
+
+
+def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_strain):
+    """The numbers of a loading to past a peak (the module's notes; the peak as peak_pa) from
+    its curves, each counted positive in the test's own sense (compression or tension), and
+    the table's columns bonds, broken_tension, broken_compression, unbalanced, kinetic,
+    potential and step; tension.py and triaxial.py read theirs with it too."""
     if len(table) < 5:
         raise AnalysisError(f"the test's table has {len(table)} rows; it needs at least 5")
-    stress, platen, axial, lateral = curves(table, area)
     peak_row = int(np.argmax(stress))
     peak = float(stress[peak_row])
     if not peak > 0:
-        raise AnalysisError("the platens never loaded the sample (the largest stress is 0)")
+        raise AnalysisError("the test never loaded the sample (the largest stress is 0)")
     before = np.arange(peak_row + 1)
     window = before[np.abs(stress[before] / peak - 0.5) <= HALF_WINDOW]
     if window.size < 3:
         raise AnalysisError(f"only {window.size} rows before the peak lie within 50 % +- "
                             f"{100 * HALF_WINDOW:.0f} % of it: the table is too coarse (raise "
-                            "ucs.rows)")
+                            "the test's rows: ucs.rows, tension.rows, triaxial.rows)")
     initial = before[(stress[before] >= INITIAL[0] * peak) & (stress[before] <= INITIAL[1] * peak)]
     half = 0.5 * peak
     axial_half = _at_half(stress, axial, peak_row, half)
@@ -89,7 +98,7 @@ def analyse(table, area, stop_fraction, final_strain):
     past_peak = bool(stop_fraction > 0 and platen[-1] < final_strain * (1 - 1e-9)
                      and peak_row < len(stress) - 1)
     return {
-        "ucs_pa": peak, "peak_is_real": past_peak,
+        "peak_pa": peak, "peak_is_real": past_peak,
         "strain_at_peak": float(axial[peak_row]), "platen_strain_at_peak": float(platen[peak_row]),
         "youngs_modulus_tangent_pa": _fit(axial[window], stress[window]),
         "youngs_modulus_secant_pa": half / axial_half if axial_half > 0 else None,

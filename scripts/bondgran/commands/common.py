@@ -2,7 +2,7 @@
 
 from pathlib import Path
 
-from .. import members, stages
+from .. import labtest, members, stages
 from ..engine import Runner
 from ..packfiles import LENGTH_UNITS
 from ..results import output_folder
@@ -82,6 +82,37 @@ def add_pack_arguments(parser, bonds):
                             help="gap: no bonds in the pack, the bond stage's gap rule makes "
                                  "them (default); file: a .geo file's connections are the "
                                  "bonds (rest length = distance in the file)")
+
+
+def add_own_pack_arguments(parser):
+    """--pack (a pack of one's own instead of an ensemble) and --unit of the lab tests."""
+    parser.add_argument("--pack", type=Path,
+                        help="test this pack instead of an ensemble: a CSV id,x,y,z,r (m), a "
+                             "GenGeo .geo file (with --unit) or a data file (atom_style hybrid "
+                             "sphere bond without bonds); the gap rule of the bond stage "
+                             "bonds it")
+    add_pack_arguments(parser, bonds=False)
+
+
+def bond_own_pack(args):
+    """The pack of --pack bonded by the gap rule in --out: (runner, bonded data file, d0)."""
+    runner = Runner(screen=not args.quiet)
+    out = output_folder(args.out)
+    data, _, _ = stages.prepare_pack(runner, args.params, out, args.pack, args.unit)
+    bond = stages.run_bond(runner, args.params, data, out / "bond")
+    return runner, out / "bond" / "bonded.data", bond["d0"]
+
+
+def own_pack_test(args, test, folder="test", extra=None):
+    """A lab test (labtest.LabTest) of one given pack: its bonds by the gap rule, then the test
+    in --out/<folder>; (runner, [the observation]) on world rank 0 ([None] elsewhere)."""
+    runner, data, d0 = bond_own_pack(args)
+    labtest.run_test(test, runner, args.params, data, d0, args.out / folder, extra)
+    if not runner.root:
+        return runner, [None]
+    o = test.observe(args.out / folder)
+    o.update(seed=None, group=0, setup_s=0.0)
+    return runner, [o]
 
 
 def add_restart_every_argument(parser):

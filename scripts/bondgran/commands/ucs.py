@@ -5,10 +5,9 @@ ladder, which says at what strain rate the test is quasi-static."""
 import time
 from pathlib import Path
 
-from .. import labtest, members, stages, uniaxial
-from ..engine import Runner
-from ..results import output_folder
-from .common import add_member_arguments, add_pack_arguments, lammps_command, start_groups
+from .. import labtest, members, uniaxial
+from .common import add_member_arguments, add_own_pack_arguments, lammps_command, \
+    own_pack_test, start_groups
 
 
 def register(commands):
@@ -27,12 +26,7 @@ def register(commands):
                     "Writes ucs.json, members.csv, ucs.png and each test's folder. See "
                     "doc/ucs.md.")
     add_member_arguments(test)
-    test.add_argument("--pack", type=Path,
-                      help="test this pack instead of an ensemble: a CSV id,x,y,z,r (m), a "
-                           "GenGeo .geo file (with --unit) or a data file (atom_style hybrid "
-                           "sphere bond without bonds); the gap rule of the bond stage "
-                           "bonds it")
-    add_pack_arguments(test, bonds=False)
+    add_own_pack_arguments(test)
     test.add_argument("--out", type=Path, default=Path("results/ucs"),
                       help="output folder (default results/ucs)")
     test.set_defaults(func=cmd_ucs)
@@ -54,26 +48,11 @@ def register(commands):
     rates.set_defaults(func=cmd_ucs_rates)
 
 
-def _own_pack(args):
-    """The test of one given pack: its bonds by the gap rule, then the test; the observation
-    of world rank 0 (None elsewhere)."""
-    runner = Runner(screen=not args.quiet)
-    out = output_folder(args.out)
-    data, _, _ = stages.prepare_pack(runner, args.params, out, args.pack, args.unit)
-    bond = stages.run_bond(runner, args.params, data, out / "bond")
-    uniaxial.run_test(runner, args.params, out / "bond" / "bonded.data", bond["d0"],
-                      out / "test")
-    if not runner.root:
-        return runner, None
-    o = uniaxial.observe(out / "test")
-    o.update(seed=None, group=0, setup_s=0.0)
-    return runner, [o]
-
-
 def cmd_ucs(args):
     began = time.perf_counter()
     if args.pack is not None:
-        world, observations = _own_pack(args)
+        world, observations = own_pack_test(args, uniaxial.TEST)
+        observations = observations if world.root else None
         extra = {"pack": str(args.pack), "ranks": world.size}
     else:
         groups = start_groups(args)

@@ -1,0 +1,149 @@
+"""tension, triaxial: the other laboratory tests users calibrate on, beside ucs: direct tension
+(tensile strength, E in tension, where the sample broke) and confined compression at several
+confining stresses (peaks, E, nu, the Mohr-Coulomb envelope), on an ensemble of packs with 95 %
+intervals, or on a pack of one's own."""
+
+import time
+from pathlib import Path
+
+from .. import labtest, members, tension, triaxial
+from .common import add_member_arguments, add_own_pack_arguments, lammps_command, \
+    own_pack_test, start_groups
+
+
+def register(commands):
+    pull = lammps_command(
+        commands, "tension", help="direct tension to past the peak: tensile strength, E in "
+                                  "tension, where it broke, with 95 %% intervals over packs",
+        description="The spheres within tension.grip x the height of each end are rigid grips "
+                    "(no lateral motion, as glued end caps) that move apart at the strain rate "
+                    "tension.rate after a smooth ramp; the gauge between them moves freely with "
+                    "local damping (ucs.damping), until the stress has fallen below "
+                    "tension.stop_fraction of its peak. Tensile strength = the peak pull / "
+                    "cross-section; E and Poisson's ratio from the gauge's own best-fit strain "
+                    "at 50 % of the peak; the failure plane is where the largest share of the "
+                    "crossing bonds broke (flagged when it lies at a grip). Writes tension.json, "
+                    "members.csv, tension.png and each test's folder. See doc/tension.md.")
+    add_member_arguments(pull)
+    add_own_pack_arguments(pull)
+    pull.add_argument("--out", type=Path, default=Path("results/tension"),
+                      help="output folder (default results/tension)")
+    pull.set_defaults(func=cmd_tension)
+
+    cell = lammps_command(
+        commands, "triaxial", help="confined compression at several confining stresses: "
+                                   "peaks, E, nu and the Mohr-Coulomb envelope with 95 %% "
+                                   "intervals over packs",
+        description="Six servo walls consolidate the sample to the confining stress sigma3; "
+                    "then the axial platens move in at ucs.rate while the four lateral walls "
+                    "go on holding sigma3 (servo: triaxial.relax, triaxial.servo_speed), until "
+                    "the deviator has fallen below triaxial.stop_fraction of its peak or the "
+                    "strain reaches triaxial.final_strain. Each test reports how closely the "
+                    "lateral stress held sigma3; the peaks at the confinements give the "
+                    "strength envelope sigma1 = sigma_c + m sigma3, i.e. the cohesion and "
+                    "friction angle, for each pack and over packs. Writes triaxial.json, "
+                    "members.csv, triaxial.png and each test's folder. See doc/triaxial.md.")
+    add_member_arguments(cell)
+    add_own_pack_arguments(cell)
+    cell.add_argument("--sigma3", type=float, nargs="+", default=list(triaxial.CONFINEMENTS),
+                      metavar="PA", help="confining stresses [Pa], at least two for the "
+                                         "envelope (default "
+                                         + " ".join(f"{s:g}" for s in triaxial.CONFINEMENTS)
+                                         + ")")
+    cell.add_argument("--out", type=Path, default=Path("results/triaxial"),
+                      help="output folder (default results/triaxial)")
+    cell.set_defaults(func=cmd_triaxial)
+
+
+def _ensemble_extra(groups, args):
+    return {"ranks": groups.world.size, "groups": groups.count,
+            "ranks_per_member": args.ranks_per_member}
+
+
+def cmd_tension(args):
+    began = time.perf_counter()
+    if args.pack is not None:
+        world, observations = own_pack_test(args, tension.TEST)
+        extra = {"pack": str(args.pack), "ranks": world.size}
+        observations = observations if world.root else None
+    else:
+        groups = start_groups(args)
+        world = groups.world
+        seeds = members.seeds(args.params, args.members)
+        world.say(f"tension: {args.members} packs (seeds {seeds[0]}..{seeds[-1]}), strain rate "
+                  f"{args.params['tension']['rate']:g} 1/s, grips of "
+                  f"{args.params['tension']['grip']:g} x the height, on {groups.count} "
+                  "group(s)")
+        results = labtest.run_members(tension.TEST, groups, args.params, seeds,
+                                      {"tension": args.params}, args.out)
+        observations = results["tension"] if results else None
+        extra = _ensemble_extra(groups, args)
+    if observations is None:
+        return
+    extra["wall_time_s"] = time.perf_counter() - began
+    report = labtest.write_report(tension.TEST, args.out, args.params, observations, extra,
+                                  "strain_at_peak")
+    labtest.say_properties(world, tension.TEST, report)
+    at_grip = sum(not o["values"]["broke_in_gauge"] for o in observations)
+    world.say("tension: " + ("every test quasi-static" if report["all_quasi_static"] else
+                             "NOT every test was quasi-static (members.csv: "
+                             "unbalanced_loading_median): slow the loading (tension.rate)")
+              + ("" if report["all_real_peaks"] else "; NOT every test reached a peak before "
+                 "tension.final_strain")
+              + (f"; {at_grip} of {len(observations)} broke at a grip (their strength is the "
+                 "sample's with its grips: a lower bound)" if at_grip else
+                 "; every sample broke in its gauge"))
+    world.say(f"tension: tension.json, members.csv and tension.png in {args.out}")
+
+
+def cmd_triaxial(args):
+    began = time.perf_counter()
+    confinements = sorted(set(args.sigma3))
+    if len(confinements) < 2 or min(confinements) <= 0:
+        raise SystemExit("triaxial: --sigma3 needs at least two different confining stresses, "
+                         f"each > 0 (got {' '.join(f'{s:g}' for s in args.sigma3)})")
+    if args.pack is not None:
+        results = {}
+        for s in confinements:
+            world, found = own_pack_test(args, triaxial.TEST, triaxial.label(s),
+                                         {"sigma3": repr(float(s))})
+            results[s] = found
+        extra = {"pack": str(args.pack), "ranks": world.size}
+        results = results if world.root else None
+    else:
+        groups = start_groups(args)
+        world = groups.world
+        seeds = members.seeds(args.params, args.members)
+        world.say(f"triaxial: {args.members} packs (seeds {seeds[0]}..{seeds[-1]}) at sigma3 = "
+                  + ", ".join(f"{s:g}" for s in confinements) + " Pa, axial strain rate "
+                  f"{args.params['ucs']['rate']:g} 1/s, on {groups.count} group(s)")
+        results = triaxial.run_members(groups, args.params, seeds, confinements, args.out)
+        extra = _ensemble_extra(groups, args)
+    if results is None:
+        return
+    extra["wall_time_s"] = time.perf_counter() - began
+    report = triaxial.write_report(args.out, args.params, results, extra)
+    for s in confinements:
+        stats = report["by_confinement"][f"{s:g}"]["statistics"]
+        world.say(f"triaxial: sigma3 {s:g} Pa: " + ", ".join(
+            f"{meaning.split(' [')[0]} {stats[name]['mean']:.4g}"
+            + (f" ({stats[name]['ci'][0]:.4g} .. {stats[name]['ci'][1]:.4g})"
+               if stats[name]["ci"] else "")
+            for name, meaning in triaxial.OBSERVABLES.items()
+            if name in ("sigma1_peak_pa", "youngs_modulus_tangent_pa", "poisson_ratio_tangent")))
+    for name, meaning in triaxial.ENVELOPE.items():
+        s = report["envelope"][name]
+        if s["mean"] is None:
+            world.say(f"triaxial: {meaning}: none (the peaks grow slower than sigma3)")
+            continue
+        world.say(f"triaxial: {meaning}: {s['mean']:.4g}"
+                  + (f" (95 % of the mean {s['ci'][0]:.4g} .. {s['ci'][1]:.4g})" if s["ci"]
+                     else ""))
+    world.say("triaxial: " + ("the lateral stress held sigma3 within 2 % up to every peak"
+                              if report["all_lateral_held"] else
+                              "the lateral stress missed sigma3 by more than 2 % before a "
+                              "peak (members.csv: lateral_miss_to_peak): raise "
+                              "triaxial.servo_speed or slow the loading (ucs.rate)")
+              + ("; every test quasi-static" if report["all_quasi_static"] else
+                 "; NOT every test was quasi-static"))
+    world.say(f"triaxial: triaxial.json, members.csv and triaxial.png in {args.out}")

@@ -1,0 +1,236 @@
+"""The direct tension and triaxial tests: their readings against tables with known answers, the
+Mohr-Coulomb envelope of known peaks, the failure plane of a known crack, and the commands on
+the committed small pack (the grips hold and move as prescribed; the servo holds sigma3 on an
+elastic pack; the numbers are those of the tables' own reading); the input scripts alone run
+the scene's defaults."""
+
+import json
+import math
+import re
+
+import numpy as np
+import pytest
+
+from bondgran import breaklog, datafile, dumpfile, engine, scene, tension, triaxial
+from bondgran import uniaxial_analysis as ua
+from bondgran.analysis import AnalysisError
+from helpers import SMALL_PACK, SMALL_SCENE, bondgran
+
+# --- known answers -------------------------------------------------------------------------
+
+
+def loading(e, nu, peak, rows=400):
+    """Strain and stress of a linear sample (stress = e x strain, lateral = nu x strain) that
+    softens past its peak to 60 % of it."""
+    strain_peak = peak / e
+    strain = np.linspace(0.0, 1.5 * strain_peak, rows)
+    stress = np.where(strain <= strain_peak, e * strain,
+                      peak * (1.0 - 0.8 * (strain - strain_peak) / strain_peak))
+    return strain, stress, nu * strain
+
+
+def columns(names, rows):
+    table = np.zeros(rows, dtype=[(n, float) for n in names.split()])
+    table["step"] = np.arange(rows) * 10
+    table["bonds"] = 100.0
+    table["unbalanced"] = 0.004
+    table["kinetic"], table["potential"] = 1e-6, 1.0
+    return table
+
+
+def tension_table(e=2.0, nu=0.2, peak=0.3):
+    """A tension.dat table of the linear sample: area 1 m^2, height 1 m, the grips' strain
+    0.6 x the gauge's (rigid grips)."""
+    strain, stress, lateral = loading(e, nu, peak)
+    table = columns("step time bonds broken_tension broken_compression F_top F_bottom z_top "
+                    "z_bottom strain_xx strain_yy strain_zz unbalanced kinetic potential",
+                    len(strain))
+    table["F_top"] = table["F_bottom"] = stress
+    table["z_top"], table["z_bottom"] = 1.0 + 0.3 * strain, -0.3 * strain
+    table["strain_zz"] = strain
+    table["strain_xx"] = table["strain_yy"] = -lateral
+    table["broken_tension"] = np.where(strain > 0.8 * peak / e, 10.0, 0.0)
+    return table
+
+
+def test_the_reading_of_a_tension_test_with_known_answers():
+    table = tension_table()
+    values = ua.read_loading(*tension.curves(table, 1.0), table, 0.5, 0.5)
+    assert values["peak_pa"] == pytest.approx(0.3, rel=1e-3)
+    assert values["youngs_modulus_tangent_pa"] == pytest.approx(2.0, rel=1e-9)
+    assert values["youngs_modulus_secant_pa"] == pytest.approx(2.0, rel=1e-9)
+    assert values["poisson_ratio_tangent"] == pytest.approx(0.2, rel=1e-9)
+    assert values["youngs_modulus_platens_pa"] == pytest.approx(2.0 / 0.6, rel=1e-9)
+    assert values["strain_at_peak"] == pytest.approx(0.15, rel=1e-2)
+    assert values["peak_is_real"]
+
+
+def triaxial_table(sigma3=0.1, e=2.0, nu=0.3, peak=0.5, consolidation=0.02):
+    """A triaxial.dat table: 5 consolidation rows, then the linear sample's loading with the
+    deviator e x strain; the lateral walls hold sigma3 exactly on the area they span."""
+    strain, deviator, lateral = loading(e, nu, peak)
+    n = len(strain)
+    table = columns("stage step time bonds broken_tension broken_compression F_xlo F_xhi F_ylo "
+                    "F_yhi F_zlo F_zhi x_lo x_hi y_lo y_hi z_lo z_hi strain_xx strain_yy "
+                    "strain_zz unbalanced kinetic potential", n + 5)
+    table["stage"] = [1] * 5 + [2] * n
+    axial = np.concatenate([np.linspace(0, consolidation, 5), consolidation + strain])
+    widening = np.concatenate([np.linspace(0, -consolidation, 5), -consolidation + lateral])
+    table["strain_zz"] = -axial
+    table["strain_xx"] = table["strain_yy"] = widening
+    side = 1.0 + widening
+    height = 1.0 - axial
+    table["x_lo"], table["x_hi"] = -0.5 * side, 0.5 * side
+    table["y_lo"], table["y_hi"] = -0.5 * side, 0.5 * side
+    table["z_lo"], table["z_hi"] = -0.5 * height, 0.5 * height
+    for face in ("F_xlo", "F_xhi", "F_ylo", "F_yhi"):
+        table[face] = sigma3 * side * height
+    sigma1 = np.concatenate([np.full(5, sigma3), sigma3 + deviator])
+    table["F_zlo"] = table["F_zhi"] = sigma1 * side * side
+    table["broken_tension"][5:] = np.where(strain > 0.8 * peak / e, 10.0, 0.0)
+    return table
+
+
+def test_the_reading_of_a_triaxial_test_with_known_answers():
+    values = triaxial.analyse(triaxial_table(), 0.1, 0.85, 0.6)
+    assert values["peak_deviator_pa"] == pytest.approx(0.5, rel=1e-3)
+    assert values["sigma1_peak_pa"] == pytest.approx(0.6, rel=1e-3)
+    assert values["youngs_modulus_tangent_pa"] == pytest.approx(2.0, rel=1e-9)
+    assert values["poisson_ratio_tangent"] == pytest.approx(0.3, rel=1e-9)
+    assert values["volumetric_strain_at_peak"] == pytest.approx(0.25 * (1 - 2 * 0.3), rel=1e-2)
+    assert values["consolidation_axial_strain"] == pytest.approx(0.02, rel=1e-12)
+    assert values["lateral_miss_max"] < 1e-12 and values["lateral_held"]
+    missed = triaxial_table()
+    missed["F_xhi"][200] *= 1.03        # one row 3 % off before the peak
+    assert not triaxial.analyse(missed, 0.1, 0.85, 0.6)["lateral_held"]
+    with pytest.raises(AnalysisError, match="no loading rows"):
+        triaxial.analyse(triaxial_table()[:5], 0.1, 0.85, 0.6)
+
+
+@pytest.mark.parametrize("phi, c", [(30.0, 0.1), (12.0, 0.25), (0.0, 0.2)])
+def test_the_envelope_of_known_peaks_is_mohr_coulomb(phi, c):
+    s = math.sin(math.radians(phi))
+    m, sigma_c = (1 + s) / (1 - s), 2 * c * math.cos(math.radians(phi)) / (1 - s)
+    sigma3 = np.array([0.025, 0.05, 0.1, 0.2])
+    fit = triaxial.mohr_coulomb(sigma3, sigma_c + m * sigma3)
+    assert fit["friction_angle_deg"] == pytest.approx(phi, abs=1e-9)
+    assert fit["cohesion_pa"] == pytest.approx(c, rel=1e-9)
+    assert fit["slope"] == pytest.approx(m, rel=1e-9)
+    weaker = triaxial.mohr_coulomb(sigma3, 0.5 + 0.5 * sigma3)     # grows slower than sigma3
+    assert weaker["friction_angle_deg"] is None and weaker["slope"] == pytest.approx(0.5)
+    with pytest.raises(AnalysisError, match="two confinements"):
+        triaxial.mohr_coulomb([0.1, 0.1], [0.5, 0.6])
+
+
+def test_the_failure_plane_is_where_the_crossing_bonds_broke():
+    """A column of 11 spheres 1 apart in z, bonded in a chain and to their second neighbours:
+    the bonds across z = 5.5 broke, so does the plane between spheres 6 and 7."""
+    ids = np.arange(1, 12)
+    z = np.arange(11, dtype=float)
+    bonds = np.array([(i, i + 1) for i in ids[:-1]] + [(i, i + 2) for i in ids[:-2]])
+    data = datafile.DataFile(step=0, box=None, ids=ids, positions=np.c_[0 * z, 0 * z, z],
+                             diameters=np.ones(11), densities=np.ones(11), bonds=bonds,
+                             reference=None, types=None, molecules=None, velocities=None)
+    broken = [(6, 7), (5, 7), (6, 8)]
+    log = breaklog.BreakLog([(1, b, a, 1, 0, 0, 5.5, 1e-3, 0) for a, b in broken],
+                            ("step", "atom1", "atom2", "kind", "x", "y", "z", "stretch",
+                             "energy"), {"tension": 1, "compression": 2})
+    plane, share, zs, shares = tension.failure_plane(data, log, (0, 1.0, 10.0, 10), 91)
+    assert 5.0 < plane < 6.0 and share == 1.0
+    assert shares[(zs > 6.0) & (zs < 7.0)].max() == pytest.approx(1 / 3)
+
+
+# --- the commands on the committed small pack ----------------------------------------------
+
+
+def test_tension_on_the_committed_small_pack_with_grips_that_hold(tmp_path):
+    """The tension command on a pack of one's own: its files, its numbers as the reading of its
+    own table gives them; the grips moved as rigid bodies by the travel the table reports (no
+    lateral motion), and no bond inside a grip broke."""
+    out = tmp_path / "tension"
+    proc = bondgran("--quiet", "tension", "--config", SMALL_SCENE, "--pack", SMALL_PACK,
+                    "--set", "tension.rate=0.005", "--out", out)
+    for name in ("tension.json", "members.csv", "tension.png", "test/tension.dat",
+                 "test/breaks.txt", "test/grips.txt", "test/snap.lammpstrj", "test/test.json"):
+        assert (out / name).exists(), name
+    member = json.loads((out / "tension.json").read_text())["members"][0]
+    o = tension.observe(out / "test")
+    for name in tension.OBSERVABLES:
+        assert member[name] == pytest.approx(o["values"][name], rel=1e-12), name
+    _, table = tension.labtest.read_test(out / "test", tension.TABLE)
+    stress = 0.5 * (table["F_top"] + table["F_bottom"]) / json.loads(
+        (out / "test" / "test.json").read_text())["area_m2"]
+    assert member["tensile_strength_pa"] == stress.max() > 0
+    assert "tensile strength, the peak pull / cross-section" in proc.stdout
+
+    start = datafile.read(out / "bond" / "bonded.data")
+    end = dumpfile.read(out / "test" / "snap.lammpstrj")[-1].columns
+    z0, bottom, top, _ = np.loadtxt(out / "test" / "grips.txt")
+    travel = table["z_top"][-1] - table["z_top"][0]
+    assert travel > 0
+    shift = np.c_[end["x"], end["y"], end["z"]] - start.positions
+    for group, sign in ((start.positions[:, 2] <= bottom, -1), (start.positions[:, 2] >= top, 1)):
+        assert group.sum() > 10
+        np.testing.assert_allclose(shift[group, :2], 0.0, atol=1e-15)
+        np.testing.assert_allclose(shift[group, 2], sign * travel, rtol=1e-9)
+    z_of = dict(zip(start.ids.tolist(), start.positions[:, 2]))
+    log = breaklog.read(out / "test" / "breaks.txt")
+    assert len(log) > 0
+    ends = np.array([[z_of[a], z_of[b]] for a, b in zip(log.column("atom1").astype(int),
+                                                        log.column("atom2").astype(int))])
+    assert not np.any((ends <= bottom).all(axis=1) | (ends >= top).all(axis=1))
+
+
+def test_the_servo_holds_sigma3_on_an_elastic_pack_on_one_and_two_ranks(tmp_path):
+    """Bonds that cannot break: through consolidation and loading every lateral wall's stress
+    stays within 2 % of sigma3 (every table row), nothing breaks; on 2 ranks (the pack over
+    both: the walls' forces summed over ranks) the numbers agree with 1 rank's."""
+    reports = {}
+    for nprocs in (1, 2):
+        out = tmp_path / f"np{nprocs}"
+        bondgran("--quiet", "triaxial", "--np", nprocs, "--pack", SMALL_PACK,
+                 "--config", SMALL_SCENE, "--sigma3", "0.05", "0.1",
+                 "--out", out, "--set", "material.tension=1", "--set", "material.compression=1",
+                 "--set", "triaxial.final_strain=0.05", "--set", "ucs.rate=0.005")
+        reports[nprocs] = json.loads((out / "triaxial.json").read_text())
+        for row in reports[nprocs]["members"]:
+            assert row["lateral_miss_max"] <= 0.02, row
+            assert row["broken_tension_final"] == row["broken_compression_final"] == 0
+            assert row["consolidation_miss"] <= 0.005
+            assert row["youngs_modulus_tangent_pa"] > 0
+        assert reports[nprocs]["all_lateral_held"]
+    for a, b in zip(reports[1]["members"], reports[2]["members"]):
+        assert a["steps"] == b["steps"] and a["consolidation_steps"] == b["consolidation_steps"]
+        # the consolidation to round-off; the loading's round-off grows (local damping's
+        # sign(v) flips amplify it) to ~1e-3 over 2000 steps
+        assert a["consolidation_miss"] == pytest.approx(b["consolidation_miss"], rel=1e-7)
+        for name in ("sigma1_peak_pa", "youngs_modulus_tangent_pa", "poisson_ratio_tangent"):
+            assert a[name] == pytest.approx(b[name], rel=5e-3), name
+        assert a["lateral_miss_max"] == pytest.approx(b["lateral_miss_max"], abs=1e-3)
+
+
+def test_the_input_scripts_alone_run_the_scene_defaults(tmp_path, small_run):
+    """inputs/tension.in and triaxial.in declare the scene's defaults, and run without Python."""
+    defaults = scene.load(None, [])
+    expected = {"tension.in": {**{k: defaults["tension"][k] for k in (
+                    "rate", "grip", "final_strain", "stop_fraction", "rows")},
+                    **{k: defaults["ucs"][k] for k in ("ramp_strain", "damping",
+                                                       "dt_fraction", "skin")}},
+                "triaxial.in": {**{k: defaults["triaxial"][k] for k in (
+                    "relax", "servo_speed", "final_strain", "stop_fraction",
+                    "consolidate_tolerance", "rows")},
+                    **{k: defaults["ucs"][k] for k in ("rate", "ramp_strain", "damping",
+                                                       "dt_fraction", "skin")}}}
+    data = small_run / "bond" / "bonded.data"
+    for script, values in expected.items():
+        path = engine.INPUTS / script
+        declared = dict(re.findall(r"^variable\s+(\w+)\s+index\s+(\S+)", path.read_text(), re.M))
+        for name, value in values.items():
+            assert float(declared[name]) == value, (script, name)
+        out = tmp_path / script
+        out.mkdir()
+        extra = {"sigma3": 0.05, "consolidate_steps": 30} if script == "triaxial.in" else {}
+        engine.run_subprocess(path, {"data": data, "out": out, "steps": 20, **extra},
+                              log=out / "log")
+        table = np.genfromtxt(next(out.glob("*.dat")), names=True)
+        assert len(table) >= 21
