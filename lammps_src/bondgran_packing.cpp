@@ -1,4 +1,5 @@
-/* bondgran: dense random pack of prescribed spheres in a cube. See bondgran_packing.h. */
+/* bondgran: dense random pack of prescribed spheres in a cube or a cylinder. See
+   bondgran_packing.h. */
 
 #include "bondgran_packing.h"
 
@@ -50,7 +51,7 @@ struct Support {
 
 class Packer {
  public:
-  Packer(int n, const double *radius, double side, double tolerance);
+  Packer(int n, const double *radius, const Region &region, double tolerance);
   void place(std::uint64_t seed);
   void relax(const std::function<void(double)> &progress);
   int settle();
@@ -62,8 +63,10 @@ class Packer {
 
  private:
   int n;
-  double side, tol, skin, mean_radius;
-  std::vector<double> x, r, hi, xb;    // hi: highest centre coordinate, side - r
+  Region reg;
+  double side, tol, skin, mean_radius;    // side: the longest edge of the region's box
+  int u, v;                            // a cylinder's two radial axes (its axis is reg.axis)
+  std::vector<double> x, r, xb;
   std::vector<int> id;                 // index given to pack() of each sphere
   // a pair of the list: contact distance, and the larger sphere's share of a push (the
   // smaller sphere's share of the volume)
@@ -78,19 +81,41 @@ class Packer {
   void build_list();
   double sweep(double omega, double &sum);
   bool list_stale() const;
-  void inside(int i)
+  // the highest centre coordinate of sphere i along d
+  double hi(int i, int d) const { return reg.extent[d] - r[i]; }
+  // the point q moved to the nearest place where sphere i lies inside the region
+  void clamp(int i, double *q) const
   {
-    for (int d = 0; d < 3; d++) x[3 * i + d] = std::min(std::max(x[3 * i + d], r[i]), hi[i]);
+    for (int d = 0; d < 3; d++) q[d] = std::min(std::max(q[d], r[i]), hi(i, d));
+    if (reg.axis < 0) return;
+    const double du = q[u] - 0.5 * reg.extent[u], dv = q[v] - 0.5 * reg.extent[v];
+    const double rho = std::sqrt(du * du + dv * dv), room = 0.5 * reg.extent[u] - r[i];
+    if (rho > room) {
+      q[u] = 0.5 * reg.extent[u] + du * (room / rho);
+      q[v] = 0.5 * reg.extent[v] + dv * (room / rho);
+    }
   }
+  // whether sphere i at q lies inside the region, give or take slack
+  bool fits(int i, const double *q, double slack) const
+  {
+    for (int d = 0; d < 3; d++)
+      if (q[d] < r[i] - slack || q[d] > hi(i, d) + slack) return false;
+    if (reg.axis < 0) return true;
+    const double du = q[u] - 0.5 * reg.extent[u], dv = q[v] - 0.5 * reg.extent[v];
+    const double room = 0.5 * reg.extent[u] - r[i] + slack;
+    return du * du + dv * dv <= room * room;
+  }
+  void inside(int i) { clamp(i, &x[3 * i]); }
   int touch_three(const Support *s, double q[2][3]) const;
 };
 
-Packer::Packer(int n_, const double *radius, double side_, double tolerance) :
-    sweeps(0), builds(0), n(n_), side(side_), tol(tolerance), skin(0.0), mean_radius(0.0),
-    x(3 * n_), r(radius, radius + n_), hi(n_), id(n_)
+Packer::Packer(int n_, const double *radius, const Region &region, double tolerance) :
+    sweeps(0), builds(0), n(n_), reg(region), tol(tolerance), skin(0.0), mean_radius(0.0),
+    u((region.axis + 1) % 3), v((region.axis + 2) % 3), x(3 * n_), r(radius, radius + n_),
+    id(n_)
 {
+  side = std::max(reg.extent[0], std::max(reg.extent[1], reg.extent[2]));
   for (int i = 0; i < n; i++) {
-    hi[i] = side - r[i];
     id[i] = i;
     mean_radius += r[i] / n;
   }
@@ -99,12 +124,14 @@ Packer::Packer(int n_, const double *radius, double side_, double tolerance) :
   skin = 0.2 * mean_radius;
 }
 
-// centres uniformly at random with every sphere inside the cube
+// centres uniformly at random with every sphere inside the region (in a cylinder: points of
+// its box drawn until one fits; a box takes the first)
 void Packer::place(std::uint64_t seed)
 {
   std::mt19937_64 rng(seed);
-  for (int i = 0; i < n; i++)
-    for (int d = 0; d < 3; d++) x[3 * i + d] = r[i] + uniform(rng) * (hi[i] - r[i]);
+  for (int i = 0; i < n; i++) do {
+      for (int d = 0; d < 3; d++) x[3 * i + d] = r[i] + uniform(rng) * (hi(i, d) - r[i]);
+    } while (reg.axis >= 0 && !fits(i, &x[3 * i], 0.0));
 }
 
 // spheres in the order of cells of about a diameter, so that list entries and sweeps touch
@@ -125,18 +152,16 @@ void Packer::renumber()
     start[cell[i] + 1]++;
   }
   for (int c = 0; c < nc * nc * nc; c++) start[c + 1] += start[c];
-  std::vector<double> x2(3 * n), r2(n), hi2(n);
+  std::vector<double> x2(3 * n), r2(n);
   std::vector<int> id2(n);
   for (int i = 0; i < n; i++) {
     const int k = start[cell[i]]++;
     for (int d = 0; d < 3; d++) x2[3 * k + d] = x[3 * i + d];
     r2[k] = r[i];
-    hi2[k] = hi[i];
     id2[k] = id[i];
   }
   x.swap(x2);
   r.swap(r2);
-  hi.swap(hi2);
   id.swap(id2);
 }
 
@@ -365,18 +390,27 @@ int Packer::settle()
       s.gap = std::sqrt(dx * dx + dy * dy + dz * dz) - s.D;
       (s.gap <= contact ? touching : loose).push_back(s);
     }
-    for (int d = 0; d < 3; d++)
+    // the flat walls (a cylinder's curved wall counts as a contact but is no support: the
+    // placement knows planes and spheres; a sphere touching it keeps its place if loose)
+    for (int d = 0; d < 3; d++) {
+      if (reg.axis >= 0 && d != reg.axis) continue;
       for (int high = 0; high < 2; high++) {
         Support s;
         s.wall = true;
         s.axis = d;
-        s.w = high ? hi[i] : r[i];
+        s.w = high ? hi(i, d) : r[i];
         s.gap = std::fabs(xi[d] - s.w);
         if (s.gap <= contact) touching.push_back(s);
         else if (s.gap < 2.0 * reach) loose.push_back(s);
       }
+    }
+    bool curved = false;
+    if (reg.axis >= 0) {
+      const double du = xi[u] - 0.5 * reg.extent[u], dv = xi[v] - 0.5 * reg.extent[v];
+      curved = 0.5 * reg.extent[u] - r[i] - std::sqrt(du * du + dv * dv) <= contact;
+    }
     const int ntouch = (int) touching.size();
-    if (ntouch >= 3) continue;
+    if (ntouch + curved >= 3 || curved) continue;
 
     // the nearest loose supports; ties by the order above, so the choice is the same everywhere
     std::stable_sort(loose.begin(), loose.end(),
@@ -396,9 +430,7 @@ int Packer::settle()
         const double dx = q[k][0] - xi[0], dy = q[k][1] - xi[1], dz = q[k][2] - xi[2];
         const double dsq = dx * dx + dy * dy + dz * dz;
         if (dsq >= bestsq) continue;
-        bool free = true;
-        for (int d = 0; d < 3 && free; d++)
-          free = q[k][d] >= r[i] - slack && q[k][d] <= hi[i] + slack;
+        bool free = fits(i, q[k], slack);
         for (int p = start[i]; p < start[i + 1] && free; p++) {
           const int m = neigh[p];
           const double ex = q[k][0] - x[3 * m], ey = q[k][1] - x[3 * m + 1],
@@ -422,7 +454,8 @@ int Packer::settle()
         for (int s1 = s0 + 1; s1 < nall; s1++)
           for (int s2 = s1 + 1; s2 < nall; s2++) consider(s0, s1, s2);
     if (!found) continue;
-    for (int d = 0; d < 3; d++) x[3 * i + d] = std::min(std::max(best[d], r[i]), hi[i]);
+    clamp(i, best);
+    for (int d = 0; d < 3; d++) x[3 * i + d] = best[d];
     moved++;
   }
   return moved;
@@ -454,25 +487,45 @@ Stats BondgranPacking::pack(int n, const double *radius, double side, std::uint6
                             double tolerance, double *x,
                             const std::function<void(double)> &progress)
 {
-  if (n < 0 || n > (1 << 28) || !(side > 0.0) || !std::isfinite(side) || !(tolerance > 0.0) ||
-      !std::isfinite(tolerance))
-    throw std::invalid_argument("BondgranPacking::pack: needs 0 <= n <= 2^28, a finite side > 0 "
-                                "and a finite tolerance > 0");
-  double volume = 0.0;
+  Region cube;
+  for (int d = 0; d < 3; d++) cube.extent[d] = side;
+  cube.axis = -1;
+  return pack(n, radius, cube, seed, tolerance, x, progress);
+}
+
+Stats BondgranPacking::pack(int n, const double *radius, const Region &region,
+                            std::uint64_t seed, double tolerance, double *x,
+                            const std::function<void(double)> &progress)
+{
+  const double *L = region.extent;
+  bool finite = true;
+  for (int d = 0; d < 3; d++) finite = finite && L[d] > 0.0 && std::isfinite(L[d]);
+  if (n < 0 || n > (1 << 28) || !finite || !(tolerance > 0.0) || !std::isfinite(tolerance) ||
+      region.axis < -1 || region.axis > 2)
+    throw std::invalid_argument("BondgranPacking::pack: needs 0 <= n <= 2^28, finite extents > 0, "
+                                "a finite tolerance > 0 and a cylinder axis of -1 (none), 0, 1 "
+                                "or 2");
+  const int u = (region.axis + 1) % 3, v = (region.axis + 2) % 3;
+  if (region.axis >= 0 && L[u] != L[v])
+    throw std::invalid_argument("BondgranPacking::pack: a cylinder's box must be as wide as it "
+                                "is deep (its diameter) across its axis");
+  double smallest = std::min(L[0], std::min(L[1], L[2])), volume = 0.0;
   for (int i = 0; i < n; i++) {
-    if (!(radius[i] > 0.0) || !(2.0 * radius[i] <= side)) {
+    if (!(radius[i] > 0.0) || !(2.0 * radius[i] <= smallest)) {
       char message[200];
       snprintf(message, sizeof(message), "BondgranPacking::pack: radius %d = %.6g is not in "
-               "(0, side / 2]", i, radius[i]);
+               "(0, %.6g], half the region's smallest extent", i, radius[i], 0.5 * smallest);
       throw std::invalid_argument(message);
     }
     volume += 4.18879020478639098 * radius[i] * radius[i] * radius[i];    // 4 pi / 3 r^3
   }
-  if (volume >= side * side * side)
-    throw std::invalid_argument("BondgranPacking::pack: the spheres hold more than the cube");
+  const double room = region.axis < 0 ? L[0] * L[1] * L[2]
+                                      : 0.785398163397448310 * L[u] * L[v] * L[region.axis];
+  if (volume >= room)
+    throw std::invalid_argument("BondgranPacking::pack: the spheres hold more than the region");
 
   Stats stats;
-  Packer packer(n, radius, side, tolerance);
+  Packer packer(n, radius, region, tolerance);
   packer.place(seed);
   stats.rattlers = 0;
   if (n > 1) {

@@ -1,4 +1,5 @@
-/* bondgran: dense random pack of prescribed spheres in a cube (plain C++11, no LAMMPS headers).
+/* bondgran: dense random pack of prescribed spheres in a cube, a box or a cylinder (plain C++11,
+   no LAMMPS headers).
 
    Input: the radii (kept as given, any size law), the cube side L, a seed and an overlap
    tolerance. Output: centres with every sphere inside [0, L]^3 (walls are hard: each centre
@@ -54,6 +55,13 @@ namespace BondgranPacking {
     int rattlers;          // loose spheres moved into contact with three neighbours or walls
   };
 
+  // the region: the box [0, extent[0]] x [0, extent[1]] x [0, extent[2]], or (axis 0, 1 or 2)
+  // the cylinder inscribed in it along that axis, its diameter the box's two other extents
+  struct Region {
+    double extent[3];
+    int axis;    // -1: the box itself
+  };
+
   // Packs n spheres of the given radii (> 0, 2 r <= side) into [0, side]^3 and writes centre i
   // to x[3i..3i+2]. tolerance (> 0): largest overlap accepted. progress, if given, is called
   // every so often with the fraction done, non-decreasing, ending with 1. Throws
@@ -61,6 +69,10 @@ namespace BondgranPacking {
   // removed (a solid fraction above what these spheres can reach).
   Stats pack(int n, const double *radius, double side, std::uint64_t seed, double tolerance,
              double *x, const std::function<void(double)> &progress = nullptr);
+  // the same in a region: the box, or the cylinder in it (a sphere's centre then at least its
+  // radius from the curved wall and from both end faces)
+  Stats pack(int n, const double *radius, const Region &region, std::uint64_t seed,
+             double tolerance, double *x, const std::function<void(double)> &progress = nullptr);
 
 }    // namespace BondgranPacking
 }    // namespace LAMMPS_NS

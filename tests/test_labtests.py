@@ -1,8 +1,8 @@
-"""The direct tension and triaxial tests: their readings against tables with known answers, the
-Mohr-Coulomb envelope of known peaks, the failure plane of a known crack, and the commands on
-the committed small pack (the grips hold and move as prescribed; the servo holds sigma3 on an
-elastic pack; the numbers are those of the tables' own reading); the input scripts alone run
-the scene's defaults."""
+"""The direct tension, Brazilian and triaxial tests: their readings against tables with known
+answers, the elastic disc's known means, the Mohr-Coulomb envelope of known peaks, the failure
+plane of a known crack, and the commands on small packs (the grips hold and move as prescribed;
+the servo holds sigma3 on an elastic pack; the disc's centre stress is measured; the numbers are
+those of the tables' own reading); the input scripts alone run the scene's defaults."""
 
 import json
 import math
@@ -11,7 +11,7 @@ import re
 import numpy as np
 import pytest
 
-from bondgran import breaklog, datafile, dumpfile, engine, scene, tension, triaxial
+from bondgran import brazilian, breaklog, datafile, dumpfile, engine, scene, tension, triaxial
 from bondgran import uniaxial_analysis as ua
 from bondgran.analysis import AnalysisError
 from helpers import SMALL_PACK, SMALL_SCENE, bondgran
@@ -140,7 +140,69 @@ def test_the_failure_plane_is_where_the_crossing_bonds_broke():
     assert shares[(zs > 6.0) & (zs < 7.0)].max() == pytest.approx(1 / 3)
 
 
-# --- the commands on the committed small pack ----------------------------------------------
+def test_the_elastic_disc_means_obey_the_mean_value_property():
+    """sigma_x + sigma_z of the plane elastic solution is harmonic, so its mean over any circle
+    about the centre is its value there, (1 - 3) 2F / (pi D t): m_x - m_z = -2 at every radius;
+    at the centre m_x = 1 (ISRM's 2F / (pi D t)) and m_z = 3; both fall off as the circle
+    grows."""
+    means = [brazilian.elastic_centre_means(c) for c in (0.01, 0.05, 0.15, 0.3)]
+    for m_x, m_z in means:
+        assert m_x - m_z == pytest.approx(-2.0, abs=2e-3)
+    assert means[0] == pytest.approx((1.0, 3.0), abs=1e-3)
+    assert means[3][0] < means[2][0] < means[1][0] < means[0][0]
+
+
+def disc_table(sxx_ratio=0.6, rows=300, first=200, peak_row=250):
+    """A brazilian.dat table of a disc D = 2, t = 1 (2F / (pi D t) = F / pi): the load rises
+    linearly, the first bond breaks at row `first`, the peak at `peak_row`, then the load falls;
+    the centre's stresses are sxx_ratio and 1 times the elastic solution's means."""
+    table = columns("step time bonds broken_tension broken_compression F_top F_bottom z_top "
+                    "z_bottom sxx_centre szz_centre unbalanced kinetic potential", rows)
+    k = np.arange(rows)
+    load = np.where(k <= peak_row, 1e-3 * k, 1e-3 * peak_row * (1 - 0.02 * (k - peak_row)))
+    table["F_top"] = table["F_bottom"] = load
+    table["z_bottom"], table["z_top"] = 1e-3 * k, 2.0 - 1e-3 * k
+    table["broken_tension"] = np.where(k >= first, k - first + 1, 0)
+    m_x, m_z = brazilian.elastic_centre_means(0.15)
+    table["sxx_centre"] = sxx_ratio * m_x * load / math.pi
+    table["szz_centre"] = -m_z * load / math.pi
+    return table
+
+
+def test_the_reading_of_a_brazilian_test_with_known_answers():
+    disc = (1.0, 1.0, 2.0, 1.0, 0.3, 100)
+    v = brazilian.analyse(disc_table(), disc, 0.15, 0.5, 0.4)
+    assert v["bts_pa"] == pytest.approx(0.25 / math.pi, rel=1e-12)
+    assert v["bts_at_first_break_pa"] == pytest.approx(0.2 / math.pi, rel=1e-12)
+    assert v["platen_strain_at_peak"] == pytest.approx(0.25, rel=1e-12)
+    assert v["centre_tension_ratio"] == pytest.approx(0.6, rel=1e-12)
+    assert v["centre_compression_ratio"] == pytest.approx(1.0, rel=1e-12)
+    assert v["peak_is_real"] and v["broken_tension_at_peak"] == 51
+    log = breaklog.BreakLog([(10 + i, 1, 2, 1, 1.0 + 0.01 * i, 0, 1.0, 1e-3, 0) for i in range(12)]
+                            + [(400, 1, 2, 1, 1.0, 0, 1.95, 1e-3, 0)],
+                            ("step", "atom1", "atom2", "kind", "x", "y", "z", "stretch",
+                             "energy"), {"tension": 1, "compression": 2})
+    where = brazilian.where_it_cracked(log, disc, 100)
+    assert where["first_breaks_distance"] == pytest.approx(0.045, rel=1e-9)
+    assert where["breaks_in_centre_at_peak"] == 1.0 and where["split_from_centre"]
+    under_a_platen = breaklog.BreakLog(np.asarray(log) + [0, 0, 0, 0, 0, 0, 0.9, 0, 0],
+                                       log.columns, log.kinds)
+    far = brazilian.where_it_cracked(under_a_platen, disc, 500)
+    assert far["first_breaks_distance"] > 0.9 and not far["split_from_centre"]
+    assert far["breaks_in_centre_at_peak"] == 0.0
+
+
+def test_the_disc_keeps_the_scene_solid_fraction():
+    p = brazilian.disc_params(scene.load(None, []))
+    pk = p["pack"]
+    assert (pk["side"], pk["thickness"]) == (0.1, 0.05)
+    assert scene.expected_porosity(pk) == pytest.approx(
+        scene.expected_porosity(scene.defaults()["pack"]), abs=1e-4)
+    with pytest.raises(scene.SceneError, match="no thicker than"):
+        brazilian.disc_params(scene.load(None, ["brazilian.diameter=0.03"]))
+
+
+# --- the commands on small packs -----------------------------------------------------------
 
 
 def test_tension_on_the_committed_small_pack_with_grips_that_hold(tmp_path):
@@ -210,7 +272,8 @@ def test_the_servo_holds_sigma3_on_an_elastic_pack_on_one_and_two_ranks(tmp_path
 
 
 def test_the_input_scripts_alone_run_the_scene_defaults(tmp_path, small_run):
-    """inputs/tension.in and triaxial.in declare the scene's defaults, and run without Python."""
+    """inputs/tension.in, triaxial.in and brazilian.in declare the scene's defaults, and run
+    without Python."""
     defaults = scene.load(None, [])
     expected = {"tension.in": {**{k: defaults["tension"][k] for k in (
                     "rate", "grip", "final_strain", "stop_fraction", "rows")},
@@ -220,6 +283,10 @@ def test_the_input_scripts_alone_run_the_scene_defaults(tmp_path, small_run):
                     "relax", "servo_speed", "final_strain", "stop_fraction",
                     "consolidate_tolerance", "rows")},
                     **{k: defaults["ucs"][k] for k in ("rate", "ramp_strain", "damping",
+                                                       "dt_fraction", "skin")}},
+                "brazilian.in": {**{k: defaults["brazilian"][k] for k in (
+                    "rate", "final_strain", "stop_fraction", "centre_fraction", "rows")},
+                    **{k: defaults["ucs"][k] for k in ("ramp_strain", "damping",
                                                        "dt_fraction", "skin")}}}
     data = small_run / "bond" / "bonded.data"
     for script, values in expected.items():
@@ -234,3 +301,39 @@ def test_the_input_scripts_alone_run_the_scene_defaults(tmp_path, small_run):
                               log=out / "log")
         table = np.genfromtxt(next(out.glob("*.dat")), names=True)
         assert len(table) >= 21
+
+
+def test_brazilian_on_a_small_disc(tmp_path):
+    """A disc of 5 cm (the reference scene at half the size: spheres and break limits) packed by
+    the project's packer, bonded and loaded: the files, BTS = 2 F_peak / (pi D t) of its own table, the central
+    region's vertical stress near the elastic solution's (the stress measure works), the breaks
+    where the report says they began."""
+    disc = tmp_path / "disc"
+    sets = ["--set", "pack.dmin=0.001", "--set", "pack.dmax=0.005"]      # the scene at half size
+    bondgran("--quiet", "pack", "--set", "pack.side=0.05", "--set", "pack.thickness=0.025",
+             "--set", "pack.N=5000", *sets, "--out", disc)
+    out = tmp_path / "bts"
+    proc = bondgran("--quiet", "brazilian", "--pack", disc / "pack.data", *sets,
+                    "--set", "material.tension=5e-4", "--set", "material.compression=5e-4",
+                    "--set", "brazilian.rate=0.0025", "--out", out)
+    for name in ("brazilian.json", "members.csv", "brazilian.png", "test/brazilian.dat",
+                 "test/disc.txt", "test/breaks.txt", "test/test.json"):
+        assert (out / name).exists(), name
+    member = json.loads((out / "brazilian.json").read_text())["members"][0]
+    _, table = brazilian.labtest.read_test(out / "test", brazilian.TABLE)
+    xc, zc, diameter, thickness, a, count = np.loadtxt(out / "test" / "disc.txt")
+    # the spheres' extent: the rim is touched at the platens' line by chance, not exactly
+    assert diameter == pytest.approx(0.05, rel=3e-3)
+    assert thickness == pytest.approx(0.025, rel=3e-3)
+    assert a == pytest.approx(0.15 * diameter) and count > 50
+    load = 0.5 * (table["F_top"] + table["F_bottom"])
+    assert member["bts_pa"] == pytest.approx(2 * load.max() / (math.pi * diameter * thickness),
+                                             rel=1e-12)
+    # the central region's stresses have the elastic solution's signs and size (519 spheres:
+    # the ratios scatter; the reference disc's are 1.07 and 0.61, doc/brazilian.md)
+    assert 0.6 < member["centre_compression_ratio"] < 1.5
+    assert 0.3 < member["centre_tension_ratio"] < 2.0
+    log = breaklog.read(out / "test" / "breaks.txt")
+    first = np.median(np.hypot(log.column("x")[:10] - xc, log.column("z")[:10] - zc))
+    assert member["first_breaks_distance"] == pytest.approx(first / (diameter / 2), rel=1e-9)
+    assert "BTS = 2 F_peak / (pi D t)" in proc.stdout

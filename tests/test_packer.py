@@ -74,3 +74,54 @@ def test_statistics_of_the_pack(packs):
     per_sphere = lambda d0: 2 * np.sum(gap <= d0) / N
     assert per_sphere(1e-6) > 4.5
     assert per_sphere(1.5e-4) > 6.2
+
+
+DISC = {"side": 0.04, "thickness": 0.025, "N": 6703, "dmin": 0.001, "dmax": 0.005}
+
+
+@pytest.fixture(scope="module")
+def discs(tmp_path_factory):
+    """A disc (D = 4 cm, t = 2.5 cm, the reference size law at half the sizes: porosity 0.35)
+    packed on 1 and 2 ranks."""
+    tmp = tmp_path_factory.mktemp("disc")
+    sets = [a for key, value in DISC.items() for a in ("--set", f"pack.{key}={value}")]
+    made = {}
+    for nprocs in (1, 2):
+        out = tmp / f"np{nprocs}"
+        bondgran("--quiet", "pack", "--np", nprocs, *sets, "--set",
+                 f"pack.tolerance={TOLERANCE}", "--out", out)
+        made[nprocs] = out / "pack.data"
+    return made
+
+
+def test_a_disc_is_packed_as_the_cube_is(discs):
+    """pack.thickness > 0: every sphere inside the cylinder (axis y), the porosity the sizes
+    set, overlaps below the tolerance, as many near-contacts per sphere as the cube's test asks,
+    a solid fraction without a hole or a crowd away from the curved wall, and the same pack on
+    1 and 2 ranks."""
+    assert atoms_rows(discs[2]) == atoms_rows(discs[1])
+    data = datafile.read(discs[1])
+    x, r = data.positions, data.diameters / 2
+    radius, t = DISC["side"] / 2, DISC["thickness"]
+    rho = np.hypot(x[:, 0] - radius, x[:, 2] - radius)
+    assert np.all(rho + r <= radius + 1e-15)
+    assert np.all(x[:, 1] - r >= -1e-15) and np.all(x[:, 1] + r <= t + 1e-15)
+    params = dict(scene.defaults()["pack"], **DISC)
+    solid = np.sum(math.pi / 6 * (2 * r) ** 3)
+    assert 1 - solid / (math.pi * radius ** 2 * t) == pytest.approx(
+        scene.expected_porosity(params), abs=0.005)
+    pairs = np.array(sorted(cKDTree(x).query_pairs(2 * r.max() + 2e-4)))
+    gap = np.linalg.norm(x[pairs[:, 0]] - x[pairs[:, 1]], axis=1) - r[pairs].sum(axis=1)
+    assert -gap.min() <= TOLERANCE
+    n = len(r)
+    assert 2 * np.sum(gap <= 1e-6) / n > 4.5
+    assert 2 * np.sum(gap <= 0.15 * DISC["dmin"] / 2) / n > 6.2
+    # the solid fraction of the spheres centred in rings one largest diameter wide, away from
+    # the curved wall, within 0.05 of each other
+    volume = math.pi / 6 * (2 * r) ** 3
+    inner = np.arange(0.0, radius - DISC["dmax"], DISC["dmax"])
+    fractions = [volume[(rho >= a) & (rho < a + DISC["dmax"])].sum()
+                 / (math.pi * ((a + DISC["dmax"]) ** 2 - a ** 2) * t) for a in inner]
+    assert max(fractions) - min(fractions) < 0.05, fractions
+    assert "in a cylinder of diameter 0.04 and thickness 0.025 (axis y)" in \
+        (discs[1].parent / "pack.log").read_text()

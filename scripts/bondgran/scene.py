@@ -36,7 +36,10 @@ PARAMETERS = {
                    "walls squeeze a loose cloud (slow, rank-dependent)"),
         "N": (3334, "int+", None, "number of spheres"),
         "seed": (20261213, "int+", None, "random seed of the pack"),
-        "side": (0.05, "+", "length", "cube side [m]"),
+        "side": (0.05, "+", "length", "cube side [m] (a disc's diameter)"),
+        "thickness": (0.0, "0+", "length", "0: the pack fills the cube; > 0: a disc (a cylinder "
+                      "with its axis along y) of diameter pack.side and this thickness [m], as "
+                      "the Brazilian test packs"),
         "dmin": (0.002, "+", "length", "smallest diameter [m]"),
         "dmax": (0.01, "+", "length", "largest diameter [m]"),
         "q": (3.65, "+", None, "exponent of the number distribution n(d) ~ d^-q"),
@@ -109,6 +112,22 @@ PARAMETERS = {
         "stop_fraction": (0.5, "0+", None, "direct tension: stop once the stress has fallen "
                           "below this fraction of its peak after a bond broke (0: never)"),
         "rows": (2000, "int+", None, "direct tension: rows of tension.dat over a test to "
+                 "final_strain"),
+    },
+    "brazilian": {
+        "diameter": (0.1, "+", "length", "Brazilian test: the disc's diameter D [m] (its "
+                     "spheres: the pack's size law at the pack's solid fraction)"),
+        "thickness_ratio": (0.5, "+", None, "Brazilian test: the disc's thickness / D"),
+        "rate": (1.25e-3, "+", "strain rate", "Brazilian test: nominal strain rate of the "
+                 "diameter [1/s] (each platen moves at rate x D / 2; the ramp, damping, time "
+                 "step and skin are ucs.*'s)"),
+        "final_strain": (0.4, "+", None, "Brazilian test: stop at this platen strain at the "
+                         "latest"),
+        "stop_fraction": (0.5, "0+", None, "Brazilian test: stop once the load has fallen "
+                          "below this fraction of its peak after a bond broke"),
+        "centre_fraction": (0.15, "+", None, "Brazilian test: radius of the central region "
+                            "whose stress is checked against the elastic solution / D"),
+        "rows": (2000, "int+", None, "Brazilian test: rows of brazilian.dat over a test to "
                  "final_strain"),
     },
     "triaxial": {
@@ -260,13 +279,23 @@ def validate(p):
     if pk["dmax"] >= pk["side"] / 2:
         raise SceneError(f"pack.dmax = {pk['dmax']} must be well below half the cube side "
                          f"{pk['side']}")
+    if pk["thickness"] > 0:
+        if pk["thickness"] > pk["side"] or pk["dmax"] >= pk["thickness"] / 2:
+            raise SceneError(f"pack.thickness = {pk['thickness']}: a disc must be no thicker than "
+                             f"its diameter pack.side = {pk['side']} and at least twice "
+                             f"pack.dmax = {pk['dmax']}")
+        if pk["method"] != "geometric":
+            raise SceneError("pack.thickness > 0 (a disc) needs pack.method = geometric: the "
+                             "squeeze packs cubes")
     if pk["q"] == 1.0:
         raise SceneError("pack.q = 1 is not supported (the quantile function needs q != 1)")
     porosity = expected_porosity(pk)
     if porosity <= 0:
         raise SceneError(f"pack: {pk['N']} spheres of d in [{pk['dmin']}, {pk['dmax']}] m, "
-                         f"n(d) ~ d^-{pk['q']} hold {1 - porosity:.3g} times the cube of side "
-                         f"{pk['side']} m: lower pack.N or pack.dmax, or raise pack.side")
+                         f"n(d) ~ d^-{pk['q']} hold {1 - porosity:.3g} times the "
+                         + (f"cube of side {pk['side']} m" if pk["thickness"] == 0 else
+                            f"disc of diameter {pk['side']} m and thickness {pk['thickness']} m")
+                         + ": lower pack.N or pack.dmax, or raise pack.side")
     # Limits that break bonds at t = 0: rest lengths are the initial centre distances, so every
     # bond starts at l - l0 = 0 and any positive limit holds at t = 0 (limits are checked > 0
     # above; the C++ style refuses bonds that start beyond their limits, e.g. with a rest length
@@ -278,7 +307,10 @@ def validate(p):
     if p["ucs"]["damping"] >= 1.0:
         raise SceneError(f"ucs.damping = {p['ucs']['damping']}: local damping must be below 1 "
                          "(at 1 it would reverse the force)")
-    for section in ("ucs", "tension", "triaxial"):
+    if p["brazilian"]["thickness_ratio"] > 1.0 or p["brazilian"]["centre_fraction"] >= 0.5:
+        raise SceneError("brazilian.thickness_ratio must be at most 1 and "
+                         "brazilian.centre_fraction below 0.5 (a region inside the disc)")
+    for section in ("ucs", "tension", "triaxial", "brazilian"):
         if p[section]["stop_fraction"] >= 1.0:
             raise SceneError(f"{section}.stop_fraction = {p[section]['stop_fraction']}: must be "
                              "below 1 (a fraction of the peak stress)")
@@ -301,8 +333,15 @@ def mean_d3(pack):
     return moment(3) / moment(0)
 
 
+def pack_volume(pack):
+    """The volume the pack fills: the cube, or the disc of diameter side and its thickness."""
+    if pack["thickness"] > 0:
+        return math.pi / 4.0 * pack["side"] ** 2 * pack["thickness"]
+    return pack["side"] ** 3
+
+
 def expected_porosity(pack):
-    return 1.0 - pack["N"] * math.pi / 6.0 * mean_d3(pack) / pack["side"] ** 3
+    return 1.0 - pack["N"] * math.pi / 6.0 * mean_d3(pack) / pack_volume(pack)
 
 
 def platen_travel(scene):

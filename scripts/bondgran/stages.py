@@ -35,9 +35,12 @@ def run_pack(runner, params, out):
     output_folder(out)
     how = ("geometric (bondgran/pack)" if pk["method"] == "geometric" else
            f"squeeze {pk['t_squeeze']} s + relax {pk['t_relax']} s")
+    where = (f"a disc of diameter {pk['side']} m, thickness {pk['thickness']} m"
+             if pk["thickness"] > 0 else f"a cube of side {pk['side']} m")
     runner.say(f"pack: {pk['N']} spheres, d in [{pk['dmin']}, {pk['dmax']}] m, "
-               f"n(d) ~ d^-{pk['q']}, {how}")
+               f"n(d) ~ d^-{pk['q']}, in {where}, {how}")
     variables = {"method": pk["method"], "N": pk["N"], "seed": pk["seed"], "side": pk["side"],
+                 "thickness": pk["thickness"],
                  "dmin": pk["dmin"], "dmax": pk["dmax"], "q": pk["q"],
                  "density": pk["density"], "out": out / "pack.data"}
     if pk["method"] == "geometric":
@@ -50,7 +53,9 @@ def run_pack(runner, params, out):
     lmp.close()
     summary = {
         "spheres": len(r),
-        "porosity_in_cube": geo.porosity_in_cube(x, r, pk["side"]),
+        # a disc's spheres all lie inside it: the porosity is their volume's share
+        "porosity_in_cube": geo.porosity_in_cube(x, r, pk["side"]) if pk["thickness"] == 0
+        else 1.0 - float(np.sum(4.0 / 3.0 * np.pi * r ** 3)) / scn.pack_volume(pk),
         "porosity_expected": scn.expected_porosity(pk),
         "diameter_min": 2 * r.min(), "diameter_max": 2 * r.max(),
         "diameter_mean": 2 * r.mean(), "mean_d3": float(np.mean((2 * r) ** 3)),
@@ -61,7 +66,7 @@ def run_pack(runner, params, out):
     if runner.root:
         write_json(out / "pack.json", summary)
         spherecsv.write(out / "spheres.csv", x, r)
-    runner.say(f"pack: {summary['spheres']} spheres, porosity in the cube "
+    runner.say(f"pack: {summary['spheres']} spheres, porosity "
                f"{summary['porosity_in_cube']:.4f} (expected {summary['porosity_expected']:.4f})"
                f" in {wall:.1f} s")
     return summary

@@ -275,3 +275,59 @@ def triaxial(results, props, envelope, path):
     axes[2].set_title("strength envelope (each pack a point)")
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def brazilian(observations, props, path):
+    """The Brazilian test on an ensemble: 2F / (pi D t) against the platen strain (members,
+    mean with its 95 % band, peaks); the crack pattern of the first disc (its bond breaks by
+    kind, in the disc's plane); the central region's stresses against the elastic solution's
+    before the first break (each disc), with the 1:1 line."""
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.6), constrained_layout=True)
+    grid, band = props["strain"], props["curves"]["stress_pa"]
+    for k, o in enumerate(observations):
+        c, v = o["curves"], o["values"]
+        axes[0].plot(c["strain"], c["stress_pa"], color="0.6", lw=0.7,
+                     label="discs" if k == 0 else None)
+        axes[0].plot(v["platen_strain_at_peak"], v["bts_pa"], "kv", ms=5,
+                     label="peak (BTS)" if k == 0 else None)
+    axes[0].fill_between(grid, band["ci_lo"], band["ci_hi"], color="C0", alpha=0.3,
+                         label="mean, 95 % interval")
+    axes[0].plot(grid, band["mean"], "C0-", lw=1.5)
+    bts = props["statistics"]["bts_pa"]["mean"]
+    axes[0].set_title(f"BTS {bts:.3g} Pa (mean of {len(observations)} discs)")
+    axes[0].set_xlabel("platen strain (D0 - gap) / D0")
+    axes[0].set_ylabel("2 F / (pi D t) [Pa]")
+    axes[0].legend(fontsize=8, loc="upper left")
+
+    first = observations[0]
+    radius = 0.5 * first["disc"][2] * MM
+    b = first["breaks"]
+    axes[1].add_patch(plt.Circle((0, 0), radius, fill=False, color="k", lw=0.8))
+    for kind, colour, name in ((True, "C3", "tension"), (False, "C0", "compression")):
+        chosen = b["tension"] == kind
+        axes[1].plot(b["x"][chosen] * MM, b["z"][chosen] * MM, ".", color=colour, ms=2,
+                     alpha=0.5, label=f"{name} ({int(chosen.sum())})")
+    axes[1].set_aspect("equal")
+    axes[1].set_xlim(-1.1 * radius, 1.1 * radius)
+    axes[1].set_ylim(-1.1 * radius, 1.1 * radius)
+    axes[1].set_xlabel("x from the disc's centre [mm]")
+    axes[1].set_ylabel("z from the disc's centre [mm] (load along z)")
+    axes[1].set_title("bond breaks of the first disc by the end")
+    axes[1].legend(fontsize=8, loc="upper right", markerscale=4)
+
+    top = 0.0
+    for k, o in enumerate(observations):
+        c = o["centre"]
+        m = c["before_first_break"]
+        axes[2].plot(c["elastic_x_pa"][m], c["sxx_pa"][m], "C3-", lw=0.7,
+                     label="horizontal tension" if k == 0 else None)
+        axes[2].plot(c["elastic_z_pa"][m], c["szz_pa"][m], "C0-", lw=0.7,
+                     label="vertical compression" if k == 0 else None)
+        top = max(top, float(c["elastic_z_pa"][m].max(initial=0.0)))
+    axes[2].plot([0, top], [0, top], "k:", lw=1, label="the elastic solution")
+    axes[2].set_xlabel("elastic solution's mean over the central region [Pa]")
+    axes[2].set_ylabel("measured mean stress of the central region [Pa]")
+    axes[2].set_title("the centre before the first break")
+    axes[2].legend(fontsize=8, loc="upper left")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

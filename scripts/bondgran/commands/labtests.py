@@ -1,12 +1,13 @@
-"""tension, triaxial: the other laboratory tests users calibrate on, beside ucs: direct tension
-(tensile strength, E in tension, where the sample broke) and confined compression at several
-confining stresses (peaks, E, nu, the Mohr-Coulomb envelope), on an ensemble of packs with 95 %
-intervals, or on a pack of one's own."""
+"""tension, brazilian, triaxial: the other laboratory tests users calibrate on, beside ucs:
+direct tension (tensile strength, E in tension, where the sample broke), the Brazilian disc
+(BTS, the crack pattern, the centre's stress against the elastic solution) and confined
+compression at several confining stresses (peaks, E, nu, the Mohr-Coulomb envelope), on an
+ensemble of packs with 95 % intervals, or on a pack of one's own."""
 
 import time
 from pathlib import Path
 
-from .. import labtest, members, tension, triaxial
+from .. import brazilian, labtest, members, tension, triaxial
 from .common import add_member_arguments, add_own_pack_arguments, lammps_command, \
     own_pack_test, start_groups
 
@@ -29,6 +30,25 @@ def register(commands):
     pull.add_argument("--out", type=Path, default=Path("results/tension"),
                       help="output folder (default results/tension)")
     pull.set_defaults(func=cmd_tension)
+
+    disc = lammps_command(
+        commands, "brazilian", help="the Brazilian disc test: BTS, the crack pattern and the "
+                                    "centre's stress against the elastic solution, with 95 %% "
+                                    "intervals over discs",
+        description="A disc of diameter brazilian.diameter and thickness "
+                    "brazilian.thickness_ratio x D, packed by the project's packer in a "
+                    "cylinder with the scene's size law and solid fraction, bonded by the gap "
+                    "rule, stands on its rim between two flat platens that move in at the "
+                    "strain rate brazilian.rate (ucs.* ramp and damping) until the load has "
+                    "fallen below brazilian.stop_fraction of its peak. BTS = 2 F_peak / (pi D "
+                    "t); the mean stress of the spheres in a central cylinder against the "
+                    "elastic solution before the first break. Writes brazilian.json, "
+                    "members.csv, brazilian.png and each test's folder. See doc/brazilian.md.")
+    add_member_arguments(disc)
+    add_own_pack_arguments(disc)
+    disc.add_argument("--out", type=Path, default=Path("results/brazilian"),
+                      help="output folder (default results/brazilian)")
+    disc.set_defaults(func=cmd_brazilian)
 
     cell = lammps_command(
         commands, "triaxial", help="confined compression at several confining stresses: "
@@ -147,3 +167,43 @@ def cmd_triaxial(args):
               + ("; every test quasi-static" if report["all_quasi_static"] else
                  "; NOT every test was quasi-static"))
     world.say(f"triaxial: triaxial.json, members.csv and triaxial.png in {args.out}")
+
+
+def cmd_brazilian(args):
+    began = time.perf_counter()
+    if args.pack is not None:
+        world, observations = own_pack_test(args, brazilian.TEST)
+        extra = {"pack": str(args.pack), "ranks": world.size}
+        observations = observations if world.root else None
+    else:
+        params = brazilian.disc_params(args.params)
+        groups = start_groups(args)
+        world = groups.world
+        seeds = members.seeds(params, args.members)
+        pk = params["pack"]
+        world.say(f"brazilian: {args.members} discs (seeds {seeds[0]}..{seeds[-1]}) of diameter "
+                  f"{pk['side']:g} m and thickness {pk['thickness']:g} m, {pk['N']} spheres "
+                  f"each, strain rate {params['brazilian']['rate']:g} 1/s, on {groups.count} "
+                  "group(s)")
+        results = labtest.run_members(brazilian.TEST, groups, params, seeds,
+                                      {"brazilian": params}, args.out)
+        observations = results["brazilian"] if results else None
+        extra = _ensemble_extra(groups, args)
+        args.params = params
+    if observations is None:
+        return
+    extra["wall_time_s"] = time.perf_counter() - began
+    report = labtest.write_report(brazilian.TEST, args.out, args.params, observations, extra,
+                                  "platen_strain_at_peak")
+    labtest.say_properties(world, brazilian.TEST, report)
+    world.say("brazilian: " + ("every test quasi-static" if report["all_quasi_static"] else
+                               "NOT every test was quasi-static (members.csv: "
+                               "unbalanced_loading_median): slow the loading (brazilian.rate)")
+              + ("" if report["all_real_peaks"] else "; NOT every test reached a peak before "
+                 "brazilian.final_strain")
+              + ("; every disc split from its centre" if report["all_split_from_centre"] else
+                 f"; {sum(not o['values']['split_from_centre'] for o in observations)} of "
+                 f"{len(observations)} discs began to crack away from the centre (under the "
+                 "platens): BTS = 2F/(pi D t) assumes a central split, so it is then not the "
+                 "material's splitting tensile strength"))
+    world.say(f"brazilian: brazilian.json, members.csv and brazilian.png in {args.out}")
