@@ -11,9 +11,9 @@ from pathlib import Path
 from bondgran.engine import INPUTS, LAUNCHER, ROOT
 
 PACKAGE = ROOT / "scripts" / "bondgran"
-# modules, __main__ included: __main__, a command, a lab test (uniaxial, tension, triaxial), labtest,
-# stages, packfiles, datafile, results
-LONGEST_CHAIN = 8
+# modules, __main__ included: __main__, a command, labcalibrate (the calibration to the lab
+# tests), a lab test (uniaxial, tension, ...), labtest, stages, runfiles, breaklog, results
+LONGEST_CHAIN = 9
 
 
 def test_the_package_installs_into_a_venv_and_runs(tmp_path):

@@ -14,8 +14,8 @@ import sys                                                           # noqa: E40
 
 from . import scene                                                  # noqa: E402
 from .analysis import AnalysisError                                  # noqa: E402
-from .commands import (analyses, bench, ensembles, imports, labtests,  # noqa: E402
-                       params, reports, scenes, ucs)
+from .commands import (analyses, bench, calibration, ensembles, imports,  # noqa: E402
+                       labtests, params, reports, scenes, ucs)
 from .engine import EngineMissing, relaunch_under_mpirun             # noqa: E402
 from .packs import PackFormatError                                   # noqa: E402
 from .runfiles import OutputError                                         # noqa: E402
@@ -34,7 +34,7 @@ is importable only from /usr/bin/python3). In parallel: --np 2, or
 PYTHONPATH=scripts mpirun -np 2 /usr/bin/python3 -m bondgran ... (mpi4py)."""
 
 # in the order of './bondgran --help'
-COMMANDS = (scenes, imports, ucs, labtests, ensembles, reports, bench, analyses, params)
+COMMANDS = (scenes, imports, ucs, labtests, calibration, ensembles, reports, bench, analyses, params)
 
 
 def build_parser():

@@ -331,3 +331,29 @@ def brazilian(observations, props, path):
     axes[2].legend(fontsize=8, loc="upper left")
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def reach(rows, bonds_per_sphere, ratios, path):
+    """What the model can reach: UCS / T and Poisson's ratio (means over the packs) over bonds
+    per sphere and tension / compression limit ratios, each cell annotated with its value."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
+    for ax, name, label in ((axes[0], "ucs_over_tensile_mean", "UCS / tensile strength"),
+                            (axes[1], "poisson_ratio_tangent_mean", "Poisson's ratio (UCS test)")):
+        grid = np.full((len(bonds_per_sphere), len(ratios)), np.nan)
+        for r in rows:
+            grid[bonds_per_sphere.index(r["bonds_per_sphere"]),
+                 ratios.index(r["limit_ratio"])] = r[name]
+        image = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis")
+        for i in range(grid.shape[0]):
+            for j in range(grid.shape[1]):
+                if np.isfinite(grid[i, j]):
+                    ax.text(j, i, f"{grid[i, j]:.2f}", ha="center", va="center", fontsize=8,
+                            color="w")
+        ax.set_xticks(range(len(ratios)), [f"{r:g}" for r in ratios])
+        ax.set_yticks(range(len(bonds_per_sphere)), [f"{b:g}" for b in bonds_per_sphere])
+        ax.set_xlabel("tension / compression break limit")
+        ax.set_ylabel("bonds per sphere")
+        fig.colorbar(image, ax=ax, label=label)
+        ax.set_title(label)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

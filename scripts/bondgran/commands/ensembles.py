@@ -1,18 +1,17 @@
-"""ensemble, loading-rate, size-effect, calibrate: the crush on an ensemble of packs, its
-variants compared pack by pack, and the calibration of the model's parameters to targets."""
+"""ensemble, loading-rate, size-effect: the crush on an ensemble of packs and its variants
+compared pack by pack (its calibration: commands/calibration.py)."""
 
 import time
 from pathlib import Path
 
-from .. import calibrate, crush, members, scene as scn, stages, statistics as st, studies
-from ..results import write_json, write_rows, write_text
+from .. import crush, members, statistics as st, studies
+from ..results import write_json, write_rows
 from .common import add_member_arguments, lammps_command, start_groups
 
 
 def register(commands):
     _register_ensemble(commands)
     _register_studies(commands)
-    _register_calibrate(commands)
 
 
 def _register_ensemble(commands):
@@ -139,83 +138,3 @@ def cmd_size_effect(args):
             f"{row['youngs_modulus_pa_std']:.2g} Pa, peak {row['peak_stress_pa_mean']:.4g} +- "
             f"{row['peak_stress_pa_std']:.2g} Pa, {row['wall_s']:.0f} s")
     groups.world.say(f"size-effect: size_effect.json/.csv/.png in {args.out}")
-
-def _register_calibrate(commands):
-    cal = lammps_command(
-        commands, "calibrate", help="k, k_c, k_w and break limits for a target E and strength "
-                                    "(or first-break strain), with a check run",
-        description="Finds the stiffness factor lambda (k, k_c, k_w; the crush made "
-                    "dynamically similar: accel x lambda, dt / sqrt(lambda)) and the limit "
-                    "factor mu (both break limits) whose crush ensemble has the target E and "
-                    "strength (the peak stress) or, with --first-break-strain, the target "
-                    "strain at first break; writes the calibrated scene (calibrated.toml, for "
-                    "--config) and calibration.json, then crushes one fresh pack (seed "
-                    "pack.seed + K) with it and reports whether each target lies within the "
-                    "ensemble's 95 % prediction interval for one more pack.")
-    cal.add_argument("--E", type=float, required=True, metavar="PA",
-                     help="target apparent Young's modulus [Pa] (StressStrain's default fit)")
-    cal.add_argument("--strength", type=float, required=True, metavar="PA",
-                     help="target peak nominal stress [Pa]")
-    cal.add_argument("--first-break-strain", type=float, metavar="Z",
-                     help="target nominal strain at the first break: sets the limits instead "
-                          "of --strength, whose value is then only checked")
-    cal.add_argument("--iterations", type=int, default=6, metavar="N",
-                     help="ensembles evaluated at most in the search for mu (default 6)")
-    add_member_arguments(cal)
-    cal.add_argument("--out", type=Path, default=Path("results/calibrate"),
-                     help="output folder (default results/calibrate)")
-    cal.set_defaults(func=cmd_calibrate)
-
-
-def cmd_calibrate(args):
-    for name in ("E", "strength", "first_break_strain"):
-        value = getattr(args, name)
-        if value is not None and not value > 0:
-            raise scn.SceneError(f"--{name.replace('_', '-')} {value}: must be > 0")
-    groups = start_groups(args)
-    world = groups.world
-    targets = {"E": args.E, "strength": args.strength,
-               "first_break_strain": args.first_break_strain}
-    seeds = members.seeds(args.params, args.members)
-    prepared = stages.prepare_members(groups, args.params, seeds, args.out)
-
-    def crush_ensemble(label, params):
-        results = crush.crush_members(groups, prepared, seeds, {label: params}, args.out)
-        return groups.share(results)[label]
-
-    search = calibrate.Search(crush_ensemble, args.params, targets)
-    mu, observations, lam = calibrate.search_mu(search, args.iterations)
-    calibrated = scn.merge(calibrate.scaled(args.params, lam, mu), {})
-    stats = calibrate.scaled_statistics(observations, lam, crush.OBSERVABLES)
-    world.say(f"calibrate: lambda = {lam:.5g}, mu = {mu:.5g}: k = {calibrated['material']['k']:.5g}"
-              f" N/m^3, tension/compression limits {calibrated['material']['tension']:.4g} / "
-              f"{calibrated['material']['compression']:.4g} m")
-    fresh = [args.params["pack"]["seed"] + args.members]
-    check = crush.run_members(groups, calibrated, fresh, {"check": calibrated},
-                              args.out / "check")
-    if not world.root:
-        return
-    values = check["check"][0]["values"]
-    verdicts = calibrate.verdicts(targets, stats, values)
-    for name, verdict in verdicts.items():
-        s, got, value = stats[calibrate.TARGETS[name]], verdict["check_run"], verdict["target"]
-        world.say(f"calibrate: {name} target {value:.4g}, ensemble {s['mean']:.4g} +- "
-                  f"{s['std']:.2g} (95 % for one more pack {s['pi'][0]:.4g} .. {s['pi'][1]:.4g}),"
-                  f" check run on seed {fresh[0]}: "
-                  + ("no value" if got is None else f"{got:.4g}")
-                  + ("" if verdict["check_in_interval"] else "  OUTSIDE"))
-    header = (f"bondgran calibrate --E {args.E} --strength {args.strength}"
-              + (f" --first-break-strain {args.first_break_strain}"
-                 if args.first_break_strain is not None else "")
-              + f"\nlambda = {lam:.8g} (k, kc, kw, crush.accel; crush.dt / sqrt), "
-                f"mu = {mu:.8g} (tension, compression)")
-    write_text(args.out / "calibrated.toml", scn.to_toml(calibrated, header))
-    write_json(args.out / "calibration.json", st.jsonable({
-        "parameters": args.params, "calibrated_parameters": calibrated, "targets": targets,
-        "lambda": lam, "mu": mu, "members": args.members,
-        "search": [{"mu": m, **{name: st.statistics([o["values"][name] for o in obs])
-                                for name in calibrate.TARGETS.values()}}
-                   for m, obs in search.evaluated],
-        "calibrated_statistics": stats, "check_seed": fresh[0],
-        "check": {"values": values}, "verdicts": verdicts}))
-    world.say(f"calibrate: calibrated.toml (use with --config) and calibration.json in {args.out}")

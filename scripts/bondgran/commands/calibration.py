@@ -1,0 +1,244 @@
+"""calibrate, reach: the stiffness and break limits for target properties, on the quasi-static
+tests (E, UCS, tensile strength) or on the crush (E and its strength), with a check run on a
+fresh pack; and what the model can reach (UCS / tensile strength and Poisson's ratio over bonds
+per sphere and limit ratios)."""
+
+import json
+import time
+from pathlib import Path
+
+from .. import calibrate, crush, labcalibrate, members, scene as scn, stages, statistics as st
+from ..results import write_json, write_rows, write_text
+from .common import add_member_arguments, lammps_command, start_groups
+
+
+def register(commands):
+    _register_calibrate(commands)
+    register_reach(commands)
+
+
+def _register_calibrate(commands):
+    cal = lammps_command(
+        commands, "calibrate", help="k, k_c, k_w and break limits for a target E, UCS and "
+                                    "tensile strength (the quasi-static tests), or E and the "
+                                    "crush's strength, with a check run",
+        description="With --ucs and --tensile: finds the stiffness factor lambda (k, k_c, k_w; "
+                    "the tests' rates x sqrt(lambda)) and the tension and compression limit "
+                    "factors mu_t, mu_c whose uniaxial compression and direct tension tests, "
+                    "on --members packs, give the target E (tangent at 50 % of the UCS test's "
+                    "peak), UCS and tensile strength (a Broyden search in the limits on UCS/E "
+                    "and T/E); says whether the target UCS/T lies within what the model "
+                    "reaches (reach.json of './bondgran reach', if --reach names it), writes "
+                    "calibrated.toml and calibration.json, and runs both tests on a fresh pack "
+                    "as a check (doc/calibration.md). With --strength instead: the crush's "
+                    "calibration, which finds the stiffness factor lambda (k, k_c, k_w; the crush made "
+                    "dynamically similar: accel x lambda, dt / sqrt(lambda)) and the limit "
+                    "factor mu (both break limits) whose crush ensemble has the target E and "
+                    "strength (the peak stress) or, with --first-break-strain, the target "
+                    "strain at first break; writes the calibrated scene (calibrated.toml, for "
+                    "--config) and calibration.json, then crushes one fresh pack (seed "
+                    "pack.seed + K) with it and reports whether each target lies within the "
+                    "ensemble's 95 % prediction interval for one more pack.")
+    cal.add_argument("--E", type=float, required=True, metavar="PA",
+                     help="target apparent Young's modulus [Pa] (StressStrain's default fit)")
+    cal.add_argument("--ucs", type=float, metavar="PA",
+                     help="target uniaxial compressive strength [Pa] (with --tensile: the "
+                          "calibration to the quasi-static tests)")
+    cal.add_argument("--tensile", type=float, metavar="PA",
+                     help="target direct tensile strength [Pa]")
+    cal.add_argument("--reach", type=Path, metavar="JSON",
+                     help="reach.json of './bondgran reach': say whether the target UCS / "
+                          "tensile strength lies within what the model reached")
+    cal.add_argument("--strength", type=float, metavar="PA",
+                     help="the crush's calibration: target peak nominal stress of the crush "
+                          "[Pa]")
+    cal.add_argument("--first-break-strain", type=float, metavar="Z",
+                     help="target nominal strain at the first break: sets the limits instead "
+                          "of --strength, whose value is then only checked")
+    cal.add_argument("--iterations", type=int, default=6, metavar="N",
+                     help="ensembles evaluated at most in the search for mu (default 6)")
+    add_member_arguments(cal)
+    cal.add_argument("--out", type=Path, default=Path("results/calibrate"),
+                     help="output folder (default results/calibrate)")
+    cal.set_defaults(func=cmd_calibrate)
+
+
+def cmd_calibrate(args):
+    lab = args.ucs is not None or args.tensile is not None
+    if lab == (args.strength is not None) or (lab and (args.ucs is None or args.tensile is None)):
+        raise scn.SceneError("calibrate needs --E with either --ucs and --tensile (the "
+                             "quasi-static tests) or --strength (the crush)")
+    if lab:
+        return cmd_calibrate_tests(args)
+    for name in ("E", "strength", "first_break_strain"):
+        value = getattr(args, name)
+        if value is not None and not value > 0:
+            raise scn.SceneError(f"--{name.replace('_', '-')} {value}: must be > 0")
+    groups = start_groups(args)
+    world = groups.world
+    targets = {"E": args.E, "strength": args.strength,
+               "first_break_strain": args.first_break_strain}
+    seeds = members.seeds(args.params, args.members)
+    prepared = stages.prepare_members(groups, args.params, seeds, args.out)
+
+    def crush_ensemble(label, params):
+        results = crush.crush_members(groups, prepared, seeds, {label: params}, args.out)
+        return groups.share(results)[label]
+
+    search = calibrate.Search(crush_ensemble, args.params, targets)
+    mu, observations, lam = calibrate.search_mu(search, args.iterations)
+    calibrated = scn.merge(calibrate.scaled(args.params, lam, mu), {})
+    stats = calibrate.scaled_statistics(observations, lam, crush.OBSERVABLES)
+    world.say(f"calibrate: lambda = {lam:.5g}, mu = {mu:.5g}: k = {calibrated['material']['k']:.5g}"
+              f" N/m^3, tension/compression limits {calibrated['material']['tension']:.4g} / "
+              f"{calibrated['material']['compression']:.4g} m")
+    fresh = [args.params["pack"]["seed"] + args.members]
+    check = crush.run_members(groups, calibrated, fresh, {"check": calibrated},
+                              args.out / "check")
+    if not world.root:
+        return
+    values = check["check"][0]["values"]
+    verdicts = calibrate.verdicts(targets, stats, values)
+    for name, verdict in verdicts.items():
+        s, got, value = stats[calibrate.TARGETS[name]], verdict["check_run"], verdict["target"]
+        world.say(f"calibrate: {name} target {value:.4g}, ensemble {s['mean']:.4g} +- "
+                  f"{s['std']:.2g} (95 % for one more pack {s['pi'][0]:.4g} .. {s['pi'][1]:.4g}),"
+                  f" check run on seed {fresh[0]}: "
+                  + ("no value" if got is None else f"{got:.4g}")
+                  + ("" if verdict["check_in_interval"] else "  OUTSIDE"))
+    header = (f"bondgran calibrate --E {args.E} --strength {args.strength}"
+              + (f" --first-break-strain {args.first_break_strain}"
+                 if args.first_break_strain is not None else "")
+              + f"\nlambda = {lam:.8g} (k, kc, kw, crush.accel; crush.dt / sqrt), "
+                f"mu = {mu:.8g} (tension, compression)")
+    write_text(args.out / "calibrated.toml", scn.to_toml(calibrated, header))
+    write_json(args.out / "calibration.json", st.jsonable({
+        "parameters": args.params, "calibrated_parameters": calibrated, "targets": targets,
+        "lambda": lam, "mu": mu, "members": args.members,
+        "search": [{"mu": m, **{name: st.statistics([o["values"][name] for o in obs])
+                                for name in calibrate.TARGETS.values()}}
+                   for m, obs in search.evaluated],
+        "calibrated_statistics": stats, "check_seed": fresh[0],
+        "check": {"values": values}, "verdicts": verdicts}))
+    world.say(f"calibrate: calibrated.toml (use with --config) and calibration.json in {args.out}")
+
+
+def register_reach(commands):
+    where = lammps_command(
+        commands, "reach", help="what the model can reach: UCS / tensile strength and "
+                                "Poisson's ratio over bonds per sphere and tension / "
+                                "compression limit ratios",
+        description="The uniaxial compression and direct tension tests on --members packs for "
+                    "each --bonds-per-sphere target of the bond rule and each tension / "
+                    "compression --limit-ratios (their geometric mean kept at the scene's): "
+                    "UCS / T (pack by pack), Poisson's ratio, E and the strengths of every "
+                    "cell, so that a user knows before calibrating whether a target ratio is "
+                    "reachable. Writes reach.json, reach.csv and reach.png "
+                    "(doc/calibration.md).")
+    add_member_arguments(where, count=2)
+    where.add_argument("--bonds-per-sphere", type=float, nargs="+", default=[5, 6, 7, 8, 9],
+                       metavar="B", help="bond rule targets (default 5 6 7 8 9)")
+    where.add_argument("--limit-ratios", type=float, nargs="+", default=[0.25, 0.5, 1, 2, 4],
+                       metavar="R", help="tension / compression limit ratios (default 0.25 0.5 "
+                                         "1 2 4)")
+    where.add_argument("--out", type=Path, default=Path("results/reach"),
+                       help="output folder (default results/reach)")
+    where.set_defaults(func=cmd_reach)
+
+
+def cmd_reach(args):
+    if min(args.bonds_per_sphere) <= 0 or min(args.limit_ratios) <= 0:
+        raise SystemExit("reach: --bonds-per-sphere and --limit-ratios must be > 0")
+    began = time.perf_counter()
+    groups = start_groups(args)
+    world = groups.world
+    seeds = members.seeds(args.params, args.members)
+    world.say(f"reach: {len(args.bonds_per_sphere)} x {len(args.limit_ratios)} cells, "
+              f"{args.members} packs each (seeds {seeds[0]}..{seeds[-1]}), uniaxial and tension "
+              "tests")
+    rows = labcalibrate.reach(groups, args.params, seeds, args.bonds_per_sphere,
+                              args.limit_ratios, args.out, world.say)
+    if not world.root:
+        return
+    write_rows(args.out / "reach.csv", rows)
+    ratios = [r["ucs_over_tensile_mean"] for r in rows]
+    write_json(args.out / "reach.json", st.jsonable({
+        "parameters": args.params, "members": args.members, "ranks": world.size,
+        "bonds_per_sphere": args.bonds_per_sphere, "limit_ratios": args.limit_ratios,
+        "rows": rows, "ucs_over_tensile_range": [min(ratios), max(ratios)],
+        "wall_time_s": time.perf_counter() - began}))
+    from .. import study_plots
+    study_plots.reach(rows, args.bonds_per_sphere, args.limit_ratios, args.out / "reach.png")
+    world.say(f"reach: UCS / tensile strength from {min(ratios):.3g} to {max(ratios):.3g} over "
+              "these cells; reach.json, reach.csv and reach.png in " + str(args.out))
+
+
+def cmd_calibrate_tests(args):
+    """calibrate --E --ucs --tensile: the limits and stiffness for the targets on the
+    quasi-static tests, a check on a fresh pack."""
+    targets = {"E": args.E, "ucs": args.ucs, "tensile": args.tensile}
+    for name, value in targets.items():
+        if not value > 0:
+            raise SystemExit(f"calibrate: --{name} {value}: must be > 0")
+    groups = start_groups(args)
+    world = groups.world
+    if args.reach is not None:
+        reached = json.loads(Path(args.reach).read_text())["ucs_over_tensile_range"]
+        wanted = args.ucs / args.tensile
+        inside = reached[0] <= wanted <= reached[1]
+        world.say(f"calibrate: target UCS / T = {wanted:.3g}; the model reached "
+                  f"{reached[0]:.3g} .. {reached[1]:.3g} in {args.reach}: "
+                  + ("within it" if inside else "OUTSIDE it: the calibration will come as close "
+                                                "as the limits allow, not to the target"))
+    seeds = members.seeds(args.params, args.members)
+    prepared = stages.prepare_members(groups, args.params, seeds, args.out)
+
+    def evaluate(mu_t, mu_c):
+        label = f"limits_t{mu_t:.4g}_c{mu_c:.4g}"
+        stats = labcalibrate.summary(labcalibrate.run_tests(
+            groups, prepared, seeds, labcalibrate.scaled(args.params, mu_t=mu_t, mu_c=mu_c),
+            label, args.out))
+        world.say(f"calibrate: mu_t {mu_t:.4g}, mu_c {mu_c:.4g}: E "
+                  f"{stats['youngs_modulus_tangent_pa']['mean']:.4g} Pa, UCS "
+                  f"{stats['ucs_pa']['mean']:.4g} Pa, T {stats['tensile_strength_pa']['mean']:.4g}"
+                  f" Pa, UCS/T {stats['ucs_over_tensile']['mean']:.3g}")
+        return stats
+
+    done, best = labcalibrate.search(evaluate, targets, args.iterations)
+    mu_t, mu_c, stats, lam = done[best]
+    calibrated = scn.merge(labcalibrate.scaled(args.params, lam, mu_t, mu_c), {})
+    t_key, c_key = labcalibrate.limit_keys(calibrated["material"])
+    world.say(f"calibrate: lambda = {lam:.5g}, mu_t = {mu_t:.5g}, mu_c = {mu_c:.5g}: k = "
+              f"{calibrated['material']['k']:.5g} N/m^3, limits {calibrated['material'][t_key]:.4g}"
+              f" (tension) / {calibrated['material'][c_key]:.4g} (compression)")
+    fresh = [args.params["pack"]["seed"] + args.members]
+    check_prepared = stages.prepare_members(groups, calibrated, fresh, args.out / "check")
+    check = labcalibrate.summary(labcalibrate.run_tests(groups, check_prepared, fresh,
+                                                        calibrated, "check", args.out / "check"))
+    if not world.root:
+        return
+    verdicts = {}
+    for name, (_, observable) in labcalibrate.TARGETS.items():
+        s = stats[observable]
+        mean, std = s["mean"] * lam, s["std"] * lam
+        pi = [v * lam for v in s["pi"]]
+        got = check[observable]["mean"]
+        verdicts[name] = {"target": targets[name], "ensemble_mean": mean, "ensemble_std": std,
+                          "prediction_interval": pi, "check_run": got,
+                          "target_in_interval": pi[0] <= targets[name] <= pi[1],
+                          "check_in_interval": pi[0] <= got <= pi[1]}
+        world.say(f"calibrate: {name} target {targets[name]:.4g}, ensemble {mean:.4g} +- "
+                  f"{std:.2g} (95 % for one more pack {pi[0]:.4g} .. {pi[1]:.4g}), check run on "
+                  f"seed {fresh[0]}: {got:.4g}"
+                  + ("" if verdicts[name]["check_in_interval"] else "  OUTSIDE"))
+    header = (f"bondgran calibrate --E {args.E} --ucs {args.ucs} --tensile {args.tensile}\n"
+              f"lambda = {lam:.8g} (k, kc, kw; the tests' rates x sqrt), mu_t = {mu_t:.8g}, "
+              f"mu_c = {mu_c:.8g}")
+    write_text(args.out / "calibrated.toml", scn.to_toml(calibrated, header))
+    write_json(args.out / "calibration.json", st.jsonable({
+        "parameters": args.params, "calibrated_parameters": calibrated, "targets": targets,
+        "lambda": lam, "mu_tension": mu_t, "mu_compression": mu_c, "members": args.members,
+        "search": [{"mu_tension": a, "mu_compression": b, "lambda": l, **s}
+                   for a, b, s, l in done],
+        "check_seed": fresh[0], "check": check, "verdicts": verdicts}))
+    world.say(f"calibrate: calibrated.toml (use with --config) and calibration.json in {args.out}")

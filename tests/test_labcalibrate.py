@@ -1,0 +1,86 @@
+"""Calibration to the quasi-static tests: the scaling it rests on (stiffness x lambda with rates
+x sqrt(lambda) scales every stress by lambda), the Broyden search on a model with a known
+answer, and the reach and calibrate commands end to end on small packs."""
+
+import json
+import math
+
+import pytest
+
+from bondgran import labcalibrate, scene
+from helpers import SMALL_PACK, SMALL_SCENE, bondgran
+
+SMALL = ["--set", "pack.N=1000", "--set", "pack.side=0.0342", "--set", "ucs.rate=0.005",
+         "--set", "tension.rate=0.005"]
+
+
+def test_stiffness_times_lambda_scales_every_stress_by_lambda(tmp_path):
+    """The uniaxial test of the small pack with k, k_c, k_w x 4 and the rate x 2: the same test,
+    dynamically similar: the same steps, stresses x 4, strains and ratios unchanged (to 5e-3:
+    ucs.in prints the time step to six digits, and the breaks amplify that round-off)."""
+    base = scene.load(SMALL_SCENE, ["ucs.rate=0.005", "ucs.final_strain=0.2"])
+    found = {}
+    for lam in (1.0, 4.0):
+        p = labcalibrate.scaled(base, lam=lam)
+        assert p["material"]["k"] == 1000.0 * lam and p["ucs"]["rate"] == 0.005 * math.sqrt(lam)
+        out = tmp_path / f"lam{lam:g}"
+        config = out.with_suffix(".toml")
+        config.write_text(scene.to_toml(p))
+        bondgran("--quiet", "ucs", "--config", config, "--pack", SMALL_PACK, "--out", out)
+        found[lam] = json.loads((out / "ucs.json").read_text())["members"][0]
+    one, four = found[1.0], found[4.0]
+    for name in ("ucs_pa", "youngs_modulus_tangent_pa", "youngs_modulus_secant_pa"):
+        assert four[name] == pytest.approx(4 * one[name], rel=5e-3), name
+    for name in ("strain_at_peak", "poisson_ratio_tangent"):
+        assert four[name] == pytest.approx(one[name], rel=5e-3), name
+    assert four["steps"] == one["steps"]
+
+
+def test_the_search_finds_the_limits_of_a_model_with_a_known_answer():
+    """UCS/E = 0.3 mu_c^1.3 mu_t^0.2 and T/E = 0.15 mu_t^0.9 mu_c^0.15 (E = 2 mu_t^0.1): the
+    search meets UCS = 0.9, T = 0.2, E = 5 (lambda) within a hundredth of the scatter."""
+    def evaluate(mu_t, mu_c):
+        e = 2.0 * mu_t ** 0.1
+        stat = lambda v, s: {"mean": v, "std": s, "pi": [v - 3 * s, v + 3 * s]}
+        return {"youngs_modulus_tangent_pa": stat(e, 0.01 * e),
+                "ucs_pa": stat(e * 0.3 * mu_c ** 1.3 * mu_t ** 0.2, 1e-4),
+                "tensile_strength_pa": stat(e * 0.15 * mu_t ** 0.9 * mu_c ** 0.15, 1e-4)}
+
+    targets = {"E": 5.0, "ucs": 0.9, "tensile": 0.2}
+    done, best = labcalibrate.search(evaluate, targets, 12)
+    mu_t, mu_c, stats, lam = done[best]
+    assert lam * stats["youngs_modulus_tangent_pa"]["mean"] == pytest.approx(5.0, rel=1e-12)
+    assert lam * stats["ucs_pa"]["mean"] == pytest.approx(0.9, abs=0.25 * 1e-4 * lam)
+    assert lam * stats["tensile_strength_pa"]["mean"] == pytest.approx(0.2, abs=0.25e-4 * lam)
+    assert len(done) < 12
+
+
+def test_reach_then_calibrate_on_small_packs(tmp_path):
+    """reach on one cell, then calibrate with --reach: the map's files, the calibrated scene
+    (k = lambda k0, the limits mu_t and mu_c times the scene's) read back by --config, the
+    verdicts of the check run on a fresh pack."""
+    bondgran("--quiet", "reach", "--members", 2, *SMALL, "--bonds-per-sphere", 6.21,
+             "--limit-ratios", 1, "--out", tmp_path / "reach")
+    reach = json.loads((tmp_path / "reach" / "reach.json").read_text())
+    (row,) = reach["rows"]
+    assert reach["ucs_over_tensile_range"] == [row["ucs_over_tensile_mean"]] * 2
+    assert (tmp_path / "reach" / "reach.png").exists()
+    out = tmp_path / "cal"
+    proc = bondgran("--quiet", "calibrate", "--E", 3.0, "--ucs", 1.0, "--tensile", 0.45,
+                    "--members", 2, "--iterations", 2, *SMALL, "--reach",
+                    tmp_path / "reach" / "reach.json", "--out", out)
+    assert "target UCS / T = 2.22; the model reached" in proc.stdout
+    report = json.loads((out / "calibration.json").read_text())
+    calibrated = scene.load(out / "calibrated.toml", [])
+    lam, mu_t, mu_c = report["lambda"], report["mu_tension"], report["mu_compression"]
+    assert calibrated["material"]["k"] == pytest.approx(1000.0 * lam, rel=1e-6)
+    assert calibrated["material"]["tension"] == pytest.approx(1e-3 * mu_t, rel=1e-6)
+    assert calibrated["material"]["compression"] == pytest.approx(1e-3 * mu_c, rel=1e-6)
+    assert calibrated["ucs"]["rate"] == pytest.approx(0.005 * math.sqrt(lam), rel=1e-6)
+    assert len(report["search"]) == 2
+    e = report["verdicts"]["E"]
+    assert e["ensemble_mean"] == pytest.approx(3.0, rel=1e-9)
+    for verdict in report["verdicts"].values():
+        assert verdict["check_run"] > 0
+    with pytest.raises(AssertionError, match="either --ucs and --tensile"):
+        bondgran("--quiet", "calibrate", "--E", 3.0, "--ucs", 1.0, "--out", out)
