@@ -305,9 +305,9 @@ def test_the_input_scripts_alone_run_the_scene_defaults(tmp_path, small_run):
 
 def test_brazilian_on_a_small_disc(tmp_path):
     """A disc of 5 cm (the reference scene at half the size: spheres and break limits) packed by
-    the project's packer, bonded and loaded: the files, BTS = 2 F_peak / (pi D t) of its own table, the central
-    region's vertical stress near the elastic solution's (the stress measure works), the breaks
-    where the report says they began."""
+    the project's packer, bonded and loaded: the files, BTS = 2 F_peak / (pi D t) of its own
+    table, the central region's stresses of the elastic solution's signs and size (the stress
+    measure works), the breaks where the report says they began."""
     disc = tmp_path / "disc"
     sets = ["--set", "pack.dmin=0.001", "--set", "pack.dmax=0.005"]      # the scene at half size
     bondgran("--quiet", "pack", "--set", "pack.side=0.05", "--set", "pack.thickness=0.025",

@@ -34,7 +34,8 @@ is importable only from /usr/bin/python3). In parallel: --np 2, or
 PYTHONPATH=scripts mpirun -np 2 /usr/bin/python3 -m bondgran ... (mpi4py)."""
 
 # in the order of './bondgran --help'
-COMMANDS = (scenes, imports, ucs, labtests, calibration, ensembles, reports, bench, analyses, params)
+COMMANDS = (scenes, imports, ucs, labtests, calibration, ensembles, reports, bench, analyses,
+            params)
 
 
 def build_parser():

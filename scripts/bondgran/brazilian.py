@@ -16,7 +16,7 @@ from copy import deepcopy
 
 import numpy as np
 
-from . import breaklog, labtest, scene as scn, stages
+from . import breaklog, labtest, scene as scn
 from . import uniaxial_analysis as ua
 from .analysis import AnalysisError
 
@@ -42,9 +42,7 @@ OBSERVABLES = {
     "broken_compression_at_peak": "bonds broken in compression at the peak",
 }
 DIAGNOSTICS = {
-    "unbalanced_loading_median": "median unbalanced-force ratio on the loading branch",
-    "quasi_static": f"the loading branch met unbalanced <= {ua.UNBALANCED_LIMIT} and "
-                    f"kinetic/elastic <= {ua.KINETIC_LIMIT} (medians)",
+    **labtest.QUASI_STATIC,
     "peak_is_real": "the test went on past the peak to below brazilian.stop_fraction of it",
     "split_from_centre": "the cracking began in the central region (the first breaks' median "
                          "distance within its radius), as the BTS formula assumes (ISRM)",
@@ -84,16 +82,12 @@ def elastic_centre_means(fraction, points=801):
 
 def test_variables(params, data, out, d0, geometry):
     """The -var values of brazilian.in (the ramp, damping, time step and skin are ucs.*'s)."""
-    b, u, mat = params["brazilian"], params["ucs"], params["material"]
-    limits, tension, compression = scn.break_limits(mat)
-    return {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"], "kw": mat["kw"],
-            "limits": limits, "tension": tension, "compression": compression,
-            "rate": repr(b["rate"]), "ramp_strain": u["ramp_strain"],
-            "final_strain": b["final_strain"], "stop_fraction": b["stop_fraction"],
-            "centre_fraction": b["centre_fraction"], "damping": u["damping"],
-            "dt_fraction": u["dt_fraction"], "rows": b["rows"], "skin": u["skin"],
-            "ghost": f"{stages.ghost_cutoff(mat, geometry['dmax'], d0, u['skin']):.6g}",
-            "dt_safety": params["run"]["dt_safety"]}
+    own = params["brazilian"]
+    return {**labtest.loading_variables(params, data, out, d0, geometry),
+            "kw": params["material"]["kw"], "rate": repr(params["brazilian"]["rate"]),
+            "final_strain": own["final_strain"],
+            "stop_fraction": own["stop_fraction"], "centre_fraction": own["centre_fraction"],
+            "rows": own["rows"]}
 
 
 def analyse(table, disc, centre_fraction, stop_fraction, final_strain):

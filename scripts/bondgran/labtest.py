@@ -14,13 +14,40 @@ from typing import Callable
 
 import numpy as np
 
-from . import stages, statistics as st, steptable
+from . import scene as scn, stages, statistics as st, steptable
+from . import uniaxial_analysis as ua
 from .engine import INPUTS
 from .results import output_folder, write_json, write_rows
 
 INFO = "test.json"
 # the report's key for "every member's flag held"
 FLAG_KEYS = {"quasi_static": "all_quasi_static", "peak_is_real": "all_real_peaks"}
+
+
+# how quasi-static a test ran (not material properties), for every test; each adds its own
+# peak_is_real and what else it checks
+QUASI_STATIC = {
+    "unbalanced_loading_median": "median unbalanced-force ratio on the loading branch",
+    "kinetic_over_elastic_loading_median": "median kinetic / elastic energy on the loading "
+                                           "branch",
+    "quasi_static": f"the loading branch met unbalanced <= {ua.UNBALANCED_LIMIT} and "
+                    f"kinetic/elastic <= {ua.KINETIC_LIMIT} (medians)",
+}
+
+
+def loading_variables(params, data, out, d0, geometry):
+    """The -var values every test's script shares: the sample, the material (but the platens'
+    k_w: the tension test has none), and the
+    quasi-static settings of ucs.* (ramp, damping, time step, skin), the ghost cut-off for the
+    longest bond and the time-step check. Each test adds its rate, stops and rows."""
+    u, mat = params["ucs"], params["material"]
+    limits, tension, compression = scn.break_limits(mat)
+    return {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"], "limits": limits,
+            "tension": tension, "compression": compression,
+            "ramp_strain": u["ramp_strain"], "damping": u["damping"],
+            "dt_fraction": u["dt_fraction"], "skin": u["skin"],
+            "ghost": f"{stages.ghost_cutoff(mat, geometry['dmax'], d0, u['skin']):.6g}",
+            "dt_safety": params["run"]["dt_safety"]}
 
 
 @dataclass(frozen=True)

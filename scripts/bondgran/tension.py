@@ -16,7 +16,7 @@ shoulder), and the test says so."""
 
 import numpy as np
 
-from . import affine, breaklog, datafile, labtest, scene as scn, stages
+from . import affine, breaklog, datafile, labtest
 from . import uniaxial_analysis as ua
 from .engine import INPUTS
 
@@ -37,11 +37,7 @@ OBSERVABLES = {
     "broken_compression_at_peak": "bonds broken in compression at the peak",
 }
 DIAGNOSTICS = {
-    "unbalanced_loading_median": "median unbalanced-force ratio on the loading branch",
-    "kinetic_over_elastic_loading_median": "median kinetic / elastic energy on the loading "
-                                           "branch",
-    "quasi_static": f"the loading branch met unbalanced <= {ua.UNBALANCED_LIMIT} and "
-                    f"kinetic/elastic <= {ua.KINETIC_LIMIT} (medians)",
+    **labtest.QUASI_STATIC,
     "peak_is_real": "the test went on past the peak to below tension.stop_fraction of it",
     "broke_in_gauge": "the failure plane lies more than one largest diameter from both grips",
 }
@@ -50,16 +46,11 @@ DIAGNOSTICS = {
 def test_variables(params, data, out, d0, geometry):
     """The -var values of tension.in (the quasi-static settings shared with ucs.in: ramp,
     damping, time step, skin)."""
-    t, u, mat = params["tension"], params["ucs"], params["material"]
-    limits, tension, compression = scn.break_limits(mat)
-    return {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"],
-            "limits": limits, "tension": tension, "compression": compression,
-            "rate": repr(t["rate"]), "grip": t["grip"], "ramp_strain": u["ramp_strain"],
-            "final_strain": t["final_strain"], "stop_fraction": t["stop_fraction"],
-            "damping": u["damping"], "dt_fraction": u["dt_fraction"], "rows": t["rows"],
-            "skin": u["skin"],
-            "ghost": f"{stages.ghost_cutoff(mat, geometry['dmax'], d0, u['skin']):.6g}",
-            "dt_safety": params["run"]["dt_safety"]}
+    own = params["tension"]
+    return {**labtest.loading_variables(params, data, out, d0, geometry),
+            "rate": repr(params["tension"]["rate"]), "grip": own["grip"],
+            "final_strain": own["final_strain"], "stop_fraction": own["stop_fraction"],
+            "rows": own["rows"]}
 
 
 def curves(table, area):

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import labtest, scene as scn, stages, statistics as st
+from . import labtest, statistics as st
 from . import uniaxial_analysis as ua
 from .analysis import AnalysisError
 from .results import write_json, write_rows
@@ -44,9 +44,7 @@ DIAGNOSTICS = {
     "lateral_miss_max": "largest |sigma_lateral / sigma3 - 1| over the loading",
     "lateral_held": f"the lateral stress stayed within {LATERAL_LIMIT:.0%} of sigma3 up to the "
                     "peak",
-    "unbalanced_loading_median": "median unbalanced-force ratio on the loading branch",
-    "quasi_static": f"the loading branch met unbalanced <= {ua.UNBALANCED_LIMIT} and "
-                    f"kinetic/elastic <= {ua.KINETIC_LIMIT} (medians)",
+    **labtest.QUASI_STATIC,
     "peak_is_real": "the test went on past the peak to below triaxial.stop_fraction of it",
 }
 ENVELOPE = {
@@ -60,18 +58,13 @@ ENVELOPE = {
 def test_variables(params, data, out, d0, geometry):
     """The -var values of triaxial.in but sigma3 (the axial rate, ramp, damping, time step
     and skin are ucs.*'s)."""
-    x, u, mat = params["triaxial"], params["ucs"], params["material"]
-    limits, tension, compression = scn.break_limits(mat)
-    return {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"], "kw": mat["kw"],
-            "limits": limits, "tension": tension, "compression": compression,
-            "rate": repr(u["rate"]), "ramp_strain": u["ramp_strain"],
-            "final_strain": x["final_strain"], "stop_fraction": x["stop_fraction"],
-            "relax": x["relax"], "servo_speed": x["servo_speed"],
-            "consolidate_tolerance": x["consolidate_tolerance"],
-            "damping": u["damping"], "dt_fraction": u["dt_fraction"], "rows": x["rows"],
-            "skin": u["skin"],
-            "ghost": f"{stages.ghost_cutoff(mat, geometry['dmax'], d0, u['skin']):.6g}",
-            "dt_safety": params["run"]["dt_safety"]}
+    own = params["triaxial"]
+    return {**labtest.loading_variables(params, data, out, d0, geometry),
+            "kw": params["material"]["kw"], "rate": repr(params["ucs"]["rate"]),
+            "final_strain": own["final_strain"],
+            "stop_fraction": own["stop_fraction"], "relax": own["relax"],
+            "servo_speed": own["servo_speed"],
+            "consolidate_tolerance": own["consolidate_tolerance"], "rows": own["rows"]}
 
 
 def loading_rows(table):

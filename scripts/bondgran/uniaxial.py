@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import affine, datafile, labtest, members as mb, scene as scn, stages, statistics as st
+from . import affine, datafile, labtest, members as mb, statistics as st
 from . import uniaxial_analysis as ua
 from .engine import INPUTS
 from .results import write_json, write_rows
@@ -40,27 +40,18 @@ OBSERVABLES = {
 }
 # how quasi-static the test ran (not material properties)
 DIAGNOSTICS = {
-    "unbalanced_loading_median": "median unbalanced-force ratio on the loading branch",
-    "kinetic_over_elastic_loading_median": "median kinetic / elastic energy on the loading "
-                                           "branch",
-    "quasi_static": f"the loading branch met unbalanced <= {ua.UNBALANCED_LIMIT} and "
-                    f"kinetic/elastic <= {ua.KINETIC_LIMIT} (medians)",
+    **labtest.QUASI_STATIC,
     "peak_is_real": "the test went on past the peak to below ucs.stop_fraction of it",
 }
 
 
 def test_variables(params, data, out, d0, geometry):
     """The -var values of ucs.in for the sample in `data` (geometry: stages.pack_geometry)."""
-    u, mat = params["ucs"], params["material"]
-    limits, tension, compression = scn.break_limits(mat)
-    return {"data": data, "out": out, "k": mat["k"], "kc": mat["kc"], "kw": mat["kw"],
-            "limits": limits, "tension": tension, "compression": compression,
-            "rate": repr(u["rate"]), "ramp_strain": u["ramp_strain"],
-            "final_strain": u["final_strain"],
-            "stop_fraction": u["stop_fraction"], "damping": u["damping"],
-            "dt_fraction": u["dt_fraction"], "rows": u["rows"], "skin": u["skin"],
-            "ghost": f"{stages.ghost_cutoff(mat, geometry['dmax'], d0, u['skin']):.6g}",
-            "dt_safety": params["run"]["dt_safety"]}
+    own = params["ucs"]
+    return {**labtest.loading_variables(params, data, out, d0, geometry),
+            "kw": params["material"]["kw"], "rate": repr(params["ucs"]["rate"]),
+            "final_strain": own["final_strain"],
+            "stop_fraction": own["stop_fraction"], "rows": own["rows"]}
 
 
 def read_test(folder):
