@@ -28,6 +28,9 @@ TARGETS = {"E": ("ucs", "youngs_modulus_tangent_pa"), "ucs": ("ucs", "ucs_pa"),
 STRESSES = {"youngs_modulus_tangent_pa", "ucs_pa", "tensile_strength_pa",
             "youngs_modulus_secant_pa"}
 MU_RANGE = (0.05, 20.0)
+# a trust region: no limit changes by more than this factor in one step (near a target UCS / T
+# the model barely moves, the Jacobian is nearly singular and a full step flies off)
+STEP_FACTOR = 2.0
 # a target is met within a quarter of the pack-to-pack std (with 4 packs the ensemble mean's own
 # standard error is half of it: a tighter gate would chase the packs' noise)
 GATE = 0.25
@@ -108,7 +111,8 @@ def within(stats, targets, lam, gate=GATE):
 def search(evaluate, targets, iterations):
     """Broyden's method in x = (log mu_t, log mu_c) on the mismatch, from x = 0 with the
     Jacobian guess [[0, 1], [1, 0]] (UCS follows the compression limit, T the tension limit),
-    until both targets are within the gate; evaluate(mu_t, mu_c) returns the summary of that
+    each step shortened to change no limit by more than STEP_FACTOR, until both targets are
+    within the gate; evaluate(mu_t, mu_c) returns the summary of that
     ensemble. Returns the evaluations [(mu_t, mu_c, summary, lambda)] and the best's index."""
     x = np.zeros(2)
     jacobian = np.array([[0.0, 1.0], [1.0, 0.0]])
@@ -130,6 +134,8 @@ def search(evaluate, targets, iterations):
             step = np.linalg.solve(jacobian, -f)
         except np.linalg.LinAlgError:
             step = -f[::-1]
+        reach = math.log(STEP_FACTOR)
+        step *= min(1.0, reach / max(float(np.abs(step).max()), 1e-300))
         x = np.clip(x + step, low, high)
     best = min(range(len(done)), key=lambda k: float(np.abs(mismatch(done[k][2], targets)).sum()))
     return done, best

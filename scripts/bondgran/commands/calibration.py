@@ -49,7 +49,8 @@ def _register_calibrate(commands):
                      help="target direct tensile strength [Pa]")
     cal.add_argument("--reach", type=Path, metavar="JSON",
                      help="reach.json of './bondgran reach': say whether the target UCS / "
-                          "tensile strength lies within what the model reached")
+                          "tensile strength lies within what the model reached at the scene's "
+                          "bonds per sphere")
     cal.add_argument("--strength", type=float, metavar="PA",
                      help="the crush's calibration: target peak nominal stress of the crush "
                           "[Pa]")
@@ -174,6 +175,27 @@ def cmd_reach(args):
               "these cells; reach.json, reach.csv and reach.png in " + str(args.out))
 
 
+def say_reach(world, reach, params, wanted, path):
+    """Whether the target UCS / T lies within what the map reached at the scene's bonds per
+    sphere (the map's nearest row: the calibration moves the limits only) and anywhere on it."""
+    bps = params["bond"]["bonds_per_sphere"]
+    nearest = min({r["bonds_per_sphere"] for r in reach["rows"]}, key=lambda b: abs(b - bps))
+    row = [r["ucs_over_tensile_mean"] for r in reach["rows"] if r["bonds_per_sphere"] == nearest]
+    low, high = min(row), max(row)
+    anywhere = reach["ucs_over_tensile_range"]
+    inside = low <= wanted <= high
+    world.say(f"calibrate: target UCS / T = {wanted:.3g}; at {nearest:g} bonds per sphere (the "
+              f"map's nearest to bond.bonds_per_sphere = {bps:g}) the model reached {low:.3g} "
+              f".. {high:.3g}, anywhere on the map {anywhere[0]:.3g} .. {anywhere[1]:.3g} "
+              f"({path}): " + ("within it" if inside else
+                               "OUTSIDE it: the search moves the limits only and will come as "
+                               "close as they allow" + (", not to the target; another "
+                                                        "bond.bonds_per_sphere reaches it"
+                                                        if anywhere[0] <= wanted <= anywhere[1]
+                                                        else ", not to the target")))
+    return inside
+
+
 def cmd_calibrate_tests(args):
     """calibrate --E --ucs --tensile: the limits and stiffness for the targets on the
     quasi-static tests, a check on a fresh pack."""
@@ -184,13 +206,8 @@ def cmd_calibrate_tests(args):
     groups = start_groups(args)
     world = groups.world
     if args.reach is not None:
-        reached = json.loads(Path(args.reach).read_text())["ucs_over_tensile_range"]
-        wanted = args.ucs / args.tensile
-        inside = reached[0] <= wanted <= reached[1]
-        world.say(f"calibrate: target UCS / T = {wanted:.3g}; the model reached "
-                  f"{reached[0]:.3g} .. {reached[1]:.3g} in {args.reach}: "
-                  + ("within it" if inside else "OUTSIDE it: the calibration will come as close "
-                                                "as the limits allow, not to the target"))
+        say_reach(world, json.loads(Path(args.reach).read_text()), args.params,
+                  args.ucs / args.tensile, args.reach)
     seeds = members.seeds(args.params, args.members)
     prepared = stages.prepare_members(groups, args.params, seeds, args.out)
 
