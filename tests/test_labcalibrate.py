@@ -69,7 +69,7 @@ def test_reach_then_calibrate_on_small_packs(tmp_path):
     proc = bondgran("--quiet", "calibrate", "--E", 3.0, "--ucs", 1.0, "--tensile", 0.45,
                     "--members", 2, "--iterations", 2, *SMALL, "--reach",
                     tmp_path / "reach" / "reach.json", "--out", out)
-    assert (f"target UCS / T = 2.22; at 6.21 bonds per sphere (the map's nearest to "
+    assert ("target UCS / T = 2.22; at 6.21 bonds per sphere (the map's nearest to "
             "bond.bonds_per_sphere = 6.21) the model reached") in proc.stdout
     report = json.loads((out / "calibration.json").read_text())
     calibrated = scene.load(out / "calibrated.toml", [])

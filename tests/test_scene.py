@@ -98,21 +98,21 @@ def test_figures_and_results_exist(one_rank):
         assert (one_rank / name).stat().st_size > 1000, name
 
 
-def test_snapshot_axes_hold_every_sphere_of_every_frame(movie_run):
-    """The snapshot figures' axes are fitted to the data (they were fixed at +-45 mm): every
-    sphere of the crushed frames, and one flung 0.2 m sideways, lies inside them."""
+def test_snapshot_axes_hold_the_sample_and_not_a_flung_sphere(movie_run):
+    """The snapshot figures' axes are fitted to the sample in its own coordinates: every sphere
+    of the crushed frames lies inside them when none is far out, and one flung 0.2 m sideways
+    does not stretch the view (the quantiles of the spheres' extent set it)."""
     run = Run(movie_run)
     frames = run.snapshots()
+    r = run.radii
+    (x_lo, x_hi), (z_lo, z_hi) = plots.snapshot_limits(frames, r, [0.0, 0.03], keep=1.0)
+    for _, x in frames:
+        assert x_lo <= np.min(x[:, 0] - r) * 1e3 and np.max(x[:, 0] + r) * 1e3 <= x_hi
+        assert z_lo <= np.min(x[:, 2] - r) * 1e3 and np.max(x[:, 2] + r) * 1e3 <= z_hi
     flung = frames[-1][1].copy()
     flung[0, 0] += 0.2
-    frames.append((0, flung))
-    (x_lo, x_hi), (z_lo, z_hi) = plots.snapshot_limits(frames, run.radii, [0.0, 0.03])
-    r = run.radii
-    for _, x in frames:
-        side = x[:, 0] - np.median(x[:, 0])
-        assert x_lo <= np.min(side - r) * 1e3 and np.max(side + r) * 1e3 <= x_hi
-        assert z_lo <= np.min(x[:, 2] - r) * 1e3 and np.max(x[:, 2] + r) * 1e3 <= z_hi
-    assert x_hi > 200 and z_lo <= 0 and z_hi >= 30
+    wide = plots.snapshot_limits(frames + [(0, flung)], r, [0.0, 0.03])
+    assert wide[0][1] < 100 and z_lo <= 0 and z_hi >= 30
 
 
 def test_one_and_two_ranks_agree(one_rank, two_ranks):

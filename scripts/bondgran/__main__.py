@@ -12,7 +12,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import argparse                                                      # noqa: E402
 import sys                                                           # noqa: E402
 
-from . import scene                                                  # noqa: E402
+from . import figstyle, scene                                        # noqa: E402
 from .analysis import AnalysisError                                  # noqa: E402
 from .commands import (analyses, bench, calibration, ensembles, imports,  # noqa: E402
                        labtests, params, reports, scenes, ucs)
@@ -46,6 +46,13 @@ def build_parser():
     parser.add_argument("--quiet", action="store_true",
                         help="no LAMMPS screen output (each stage's LAMMPS log is kept in its "
                              "output folder)")
+    parser.add_argument("--figure-format", choices=figstyle.FORMATS, default="png",
+                        help="the figures' format (default png; pdf and svg are vector: for "
+                             "papers). The names the commands print and list carry its suffix")
+    parser.add_argument("--dpi", type=int, default=300,
+                        help="resolution of png figures [dots per inch] (default 300; the "
+                             "figures are sized for a journal column or page, 89 or 183 mm "
+                             "wide)")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for module in COMMANDS:
         module.register(commands)
@@ -53,7 +60,12 @@ def build_parser():
 
 
 def main(argv=None):
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        figstyle.configure(args.figure_format, args.dpi)
+    except ValueError as exc:
+        parser.error(str(exc))
     try:
         if hasattr(args, "config"):         # a command with scene parameters
             sets = list(args.set)

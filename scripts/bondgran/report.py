@@ -7,13 +7,13 @@ import csv
 import time
 from pathlib import Path
 
-from . import analysis, spherecsv
+from . import analysis, figstyle, spherecsv
 from .results import replacing, write_columns, write_json
 
 
 def make(out, params, pack_summary, bond_summary, runs):
-    """Writes out/summary.json and out/*.png for the compress runs {scene: Run}; returns the
-    summary dict (with report_wall_time_s, the time this took)."""
+    """Writes out/summary.json and the figures (in figstyle's format) for the compress runs
+    {scene: Run}; returns the summary dict (with report_wall_time_s, the time this took)."""
     from . import plots
     start = time.perf_counter()
     out = Path(out)
@@ -22,13 +22,13 @@ def make(out, params, pack_summary, bond_summary, runs):
     plots.diameter_histogram(2 * radii, params["pack"], out / "pack_diameters.png")
     plots.bonds_vs_d0(bond_summary["bonds_vs_d0"], bond_summary["d0"], bond_summary["bonds"],
                       bond_summary["target_bonds"], out / "bonds_vs_d0.png")
-    figures += ["pack_diameters.png", "bonds_vs_d0.png"]
+    figures += [figstyle.name("pack_diameters"), figstyle.name("bonds_vs_d0")]
     panels, summaries = [], {}
     for scene, run in runs.items():
         sc = params[scene]
         title = f"{scene} scene: a = {sc['accel']:g} m/s^2, {sc['steps']} steps of {sc['dt']:g} s"
         plots.snapshots(run, title, out / f"snapshots_{scene}.png")
-        figures.append(f"snapshots_{scene}.png")
+        figures.append(figstyle.name(f"snapshots_{scene}"))
         panels.append((title, run))
         summaries[scene] = analysis.scene_summary(run)
     analyses = {}
@@ -40,11 +40,11 @@ def make(out, params, pack_summary, bond_summary, runs):
             part.pop("parameters")
         for d in analyses["fragments"]["dumped"].values():
             d.pop("sizes")
-        figures += ["stress_strain.png", "fragments.png", "breakmap.png"]
+        figures += [figstyle.name(n) for n in ("stress_strain", "fragments", "breakmap")]
     plots.bonds_vs_step(panels, out / "bonds_vs_step.png")
     plots.forces_vs_step(panels, out / "forces_vs_step.png")
     plots.energy_ledger(panels, out / "energy.png")
-    figures += ["bonds_vs_step.png", "forces_vs_step.png", "energy.png"]
+    figures += [figstyle.name(n) for n in ("bonds_vs_step", "forces_vs_step", "energy")]
     for scene, run in runs.items():
         table = run.steps
         write_columns(out / f"{scene}_steps.csv", table.dtype.names,
@@ -106,5 +106,7 @@ def breakmap(run, out):
     write_columns(Path(out) / "breaks.csv", result.breaks.columns, result.breaks.T)
     summary = dict(result.counts, parameters=run.parameters)
     write_json(Path(out) / "breakmap.json", summary)
-    plots.break_map(result, run.name, Path(out) / "breakmap.png")
+    from . import datafile
+    plots.break_map(result, datafile.read(run.data_file), run.name,
+                    Path(out) / "breakmap.png")
     return summary

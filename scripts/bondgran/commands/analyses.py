@@ -3,7 +3,7 @@ files for ParaView."""
 
 from pathlib import Path
 
-from .. import report, vtkfiles
+from .. import figstyle, report, vtkfiles
 from ..results import output_folder
 from ..run import Run
 
@@ -19,8 +19,9 @@ def register(commands):
              "Connected components of the intact bonds: from the dumped bond lists at the "
              "snapshot steps, and at 101 steps from the first dump and the break log."),
             ("breakmap", cmd_breakmap, "where and when bonds broke, by kind",
-             "Midpoints of the broken bonds (breaks.txt) coloured by step, tension and "
-             "compression apart, with their cumulative counts.")):
+             "The density of the broken bonds (breaks.txt) of each kind at their midpoints in "
+             "the sample as it was made (the data file's positions), in a side and a top "
+             "view, with their cumulative counts.")):
         cmd = commands.add_parser(name, help=helptext, description=description)
         cmd.add_argument("run", type=Path, help="a compress run folder, e.g. "
                                                 "results/reference/crush")
@@ -30,6 +31,29 @@ def register(commands):
                              help="strain range of the modulus fit")
         cmd.set_defaults(func=func)
     _register_vtk(commands)
+    _register_movie(commands)
+
+
+def _register_movie(commands):
+    cmd = commands.add_parser(
+        "movie", help="a movie of a compress run for talks, from its snapshots",
+        description="The section through the middle of the sample at every frame of the run's "
+                    "snapshot dump (compress --dump-every N gives more frames), each sphere "
+                    "coloured by the share of its bonds intact, the platens as lines. Writes "
+                    "movie.mp4 with ffmpeg (Debian's ffmpeg package) when it is installed, "
+                    "else movie.gif.")
+    cmd.add_argument("run", type=Path, help="a compress run folder, e.g. results/reference/crush")
+    cmd.add_argument("--fps", type=int, default=5, help="frames per second (default 5)")
+    cmd.add_argument("--out", type=Path, help="output folder (default: the run folder)")
+    cmd.set_defaults(func=cmd_movie)
+
+
+def cmd_movie(args):
+    from .. import plots
+    if args.fps < 1:
+        raise SystemExit(f"movie: --fps {args.fps} must be at least 1")
+    path, frames = plots.movie(Run(args.run), _analysis_out(args) / "movie", args.fps)
+    print(f"movie: {frames} frames in {path}")
 
 
 def _analysis_out(args):
@@ -42,7 +66,7 @@ def cmd_stress_strain(args):
     print(f"E = {r['youngs_modulus_pa']:.4g} Pa (strain {r['fit_strain_range'][0]:.3g} to "
           f"{r['fit_strain_range'][1]:.3g}), peak {r['peak_stress_pa']:.4g} Pa at strain "
           f"{r['strain_at_peak']:.3g}" + (" (the last step)" if r["peak_is_last_step"] else ""))
-    print(f"stress_strain.csv, .json and .png in {out}")
+    print(f"stress_strain.csv, .json and {figstyle.name('stress_strain')} in {out}")
 
 
 def cmd_fragments(args):
@@ -51,14 +75,14 @@ def cmd_fragments(args):
     for step, d in r["dumped"].items():
         print(f"step {step}: {d['fragments_2_or_more']} fragments of >= 2 spheres, largest "
               f"{d['largest']} of {r['spheres']} spheres")
-    print(f"fragments.csv, .json and .png in {out}")
+    print(f"fragments.csv, .json and {figstyle.name('fragments')} in {out}")
 
 
 def cmd_breakmap(args):
     out = _analysis_out(args)
     r = report.breakmap(Run(args.run), out)
     print(f"{r['breaks']} breaks: {r['tension']} tension, {r['compression']} compression")
-    print(f"breaks.csv, breakmap.json and breakmap.png in {out}")
+    print(f"breaks.csv, breakmap.json and {figstyle.name('breakmap')} in {out}")
 
 
 def _register_vtk(commands):

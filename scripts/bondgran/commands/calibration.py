@@ -7,7 +7,8 @@ import json
 import time
 from pathlib import Path
 
-from .. import calibrate, crush, labcalibrate, members, scene as scn, stages, statistics as st
+from .. import calibrate, crush, figstyle, labcalibrate, members, scene as scn, stages
+from .. import statistics as st
 from ..results import write_json, write_rows, write_text
 from .common import add_member_arguments, lammps_command, start_groups
 
@@ -172,7 +173,7 @@ def cmd_reach(args):
     from .. import study_plots
     study_plots.reach(rows, args.bonds_per_sphere, args.limit_ratios, args.out / "reach.png")
     world.say(f"reach: UCS / tensile strength from {min(ratios):.3g} to {max(ratios):.3g} over "
-              "these cells; reach.json, reach.csv and reach.png in " + str(args.out))
+              f"these cells; reach.json, reach.csv and {figstyle.name('reach')} in {args.out}")
 
 
 def say_reach(world, reach, params, wanted, path):

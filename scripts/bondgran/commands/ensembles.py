@@ -4,7 +4,7 @@ compared pack by pack (its calibration: commands/calibration.py)."""
 import time
 from pathlib import Path
 
-from .. import crush, members, statistics as st, studies
+from .. import crush, figstyle, members, statistics as st, studies
 from ..results import write_json, write_rows
 from .common import add_member_arguments, lammps_command, start_groups
 
@@ -107,7 +107,8 @@ def cmd_loading_rate(args):
             + ("no break" if breaking is None else f"{breaking:.3g} after") + "; "
             f"largest change {worst[0]:.3g} sigma ({worst[1]}), stress curve "
             f"{v['curves']['stress_pa']['change_sigma']:.3g} sigma")
-    groups.world.say(f"loading-rate: loading_rate.json/.csv/.png in {args.out}")
+    groups.world.say(f"loading-rate: loading_rate.json/.csv, {figstyle.name('loading_rate')} in "
+                     f"{args.out}")
 
 
 def cmd_size_effect(args):
@@ -137,4 +138,5 @@ def cmd_size_effect(args):
             f"size-effect N = {row['spheres']}: E {row['youngs_modulus_pa_mean']:.4g} +- "
             f"{row['youngs_modulus_pa_std']:.2g} Pa, peak {row['peak_stress_pa_mean']:.4g} +- "
             f"{row['peak_stress_pa_std']:.2g} Pa, {row['wall_s']:.0f} s")
-    groups.world.say(f"size-effect: size_effect.json/.csv/.png in {args.out}")
+    groups.world.say(f"size-effect: size_effect.json/.csv, {figstyle.name('size_effect')} in "
+                     f"{args.out}")

@@ -7,7 +7,7 @@ ensemble of packs with 95 % intervals, or on a pack of one's own."""
 import time
 from pathlib import Path
 
-from .. import brazilian, labtest, members, tension, triaxial
+from .. import brazilian, figstyle, labtest, members, tension, triaxial
 from .common import add_member_arguments, add_own_pack_arguments, lammps_command, \
     own_pack_test, start_groups
 
@@ -113,7 +113,8 @@ def cmd_tension(args):
               + (f"; {at_grip} of {len(observations)} broke at a grip (their strength is the "
                  "sample's with its grips: a lower bound)" if at_grip else
                  "; every sample broke in its gauge"))
-    world.say(f"tension: tension.json, members.csv and tension.png in {args.out}")
+    world.say(f"tension: tension.json, members.csv and {figstyle.name('tension')} in "
+              f"{args.out}")
 
 
 def cmd_triaxial(args):
@@ -166,7 +167,8 @@ def cmd_triaxial(args):
                               "triaxial.servo_speed or slow the loading (ucs.rate)")
               + ("; every test quasi-static" if report["all_quasi_static"] else
                  "; NOT every test was quasi-static"))
-    world.say(f"triaxial: triaxial.json, members.csv and triaxial.png in {args.out}")
+    world.say(f"triaxial: triaxial.json, members.csv and {figstyle.name('triaxial')} in "
+              f"{args.out}")
 
 
 def cmd_brazilian(args):
@@ -206,4 +208,5 @@ def cmd_brazilian(args):
                  f"{len(observations)} discs began to crack away from the centre (under the "
                  "platens): BTS = 2F/(pi D t) assumes a central split, so it is then not the "
                  "material's splitting tensile strength"))
-    world.say(f"brazilian: brazilian.json, members.csv and brazilian.png in {args.out}")
+    world.say(f"brazilian: brazilian.json, members.csv and {figstyle.name('brazilian')} in "
+              f"{args.out}")

@@ -1,7 +1,8 @@
 """accuracy, stability: error against run time for ladders of time steps, and runs on both
 sides of the critical time step."""
 
-from .. import accuracy, crush, dimer, members, scene as scn, stability, stages, statistics as st
+from .. import accuracy, crush, dimer, figstyle, members, scene as scn, stability, stages
+from .. import statistics as st
 from ..results import write_json, write_rows
 from .common import (add_member_arguments, add_scene_arguments, add_source_arguments,
                      lammps_command, start_report)
@@ -51,7 +52,7 @@ def cmd_accuracy(args):
         from .. import study_plots     # matplotlib: loaded only to draw
         write_json(out / "accuracy.json", report)
         study_plots.accuracy(report, args.scenes, out / "accuracy.png")
-        runner.say(f"accuracy: tables, accuracy.json and accuracy.png in {out}")
+        runner.say(f"accuracy: tables, accuracy.json and {figstyle.name('accuracy')} in {out}")
     if args.members == 0:
         return
     members.check_count(args.members)

@@ -5,7 +5,7 @@ ladder, which says at what strain rate the test is quasi-static."""
 import time
 from pathlib import Path
 
-from .. import labtest, members, uniaxial
+from .. import figstyle, labtest, members, uniaxial
 from .common import add_member_arguments, add_own_pack_arguments, lammps_command, \
     own_pack_test, start_groups
 
@@ -77,7 +77,7 @@ def cmd_ucs(args):
                          "(ucs.damping)")
               + ("" if report["all_real_peaks"] else "; NOT every test reached a peak before "
                  "ucs.final_strain (UCS is then the last stress, not a strength)"))
-    world.say(f"ucs: ucs.json, members.csv and ucs.png in {args.out}")
+    world.say(f"ucs: ucs.json, members.csv and {figstyle.name('ucs')} in {args.out}")
 
 
 def cmd_ucs_rates(args):

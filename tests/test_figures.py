@@ -1,0 +1,192 @@
+"""What the figures hold: the section's spheres and their colours, the time series against time
+and strain in plain units without offsets, the peak called a peak only when the stress fell,
+the break map's counts at the sample's own positions, the format and resolution options, and
+the style module's prefixes."""
+
+import json
+
+import matplotlib
+import numpy as np
+import pytest
+
+from bondgran import datafile, figstyle, plots
+from bondgran.run import Run
+from helpers import bondgran
+
+
+def draw(fig):
+    fig.canvas.draw()       # tick labels and offset texts exist once the figure is drawn
+    return fig
+
+
+def test_the_section_shows_the_cut_spheres_coloured_by_their_intact_bonds(small_run, tmp_path):
+    run = Run(small_run / "crush")
+    fig = draw(plots.snapshots(run, "crush", tmp_path / "s.png"))
+    assert (tmp_path / "s.png").exists()
+    panels = [ax for ax in fig.axes if ax.get_label() != "<colorbar>"]
+    bars = [ax for ax in fig.axes if ax.get_label() == "<colorbar>"]
+    assert len(panels) == 4 and len(bars) == 1
+    assert bars[0].get_ylabel() == "share of the sphere's bonds intact"
+    start = datafile.read(run.data_file)
+    initial = np.bincount(start.bonds.ravel() - 1, minlength=len(run.radii)).astype(float)
+    frames = run.dump_frames
+    chosen = [i for i, step in enumerate(frames.steps)
+              if step in {int(run.info["variables"][f"dump{k}"]) for k in range(1, 5)}]
+    y_cut = None
+    for ax, i in zip(panels, chosen):
+        frame = frames.read(i, ("id", "x", "y", "z", "c_nbonds"))
+        positions = frame.vectors("x", "y", "z")
+        if y_cut is None:
+            y_cut = 0.5 * (positions[:, 1].min() + positions[:, 1].max())
+        index, section = plots.slice_of(positions, run.radii, y_cut)
+        (discs,) = ax.collections
+        assert len(discs.get_offsets()) == len(index) > 10
+        np.testing.assert_allclose(discs.get_offsets(), positions[index][:, [0, 2]] * 1e3)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            expected = frame.columns["c_nbonds"][index] / initial[index]
+        np.testing.assert_allclose(np.ma.filled(discs.get_array(), np.nan), expected)
+        assert ax.get_xlabel() == "x [mm]" and ax.get_ylabel() == "z [mm]"
+        assert f"step {frame.step} (t = " in ax.get_title()
+        row = np.searchsorted(run.steps["step"], frame.step)
+        platens = sorted(line.get_ydata()[0] for line in ax.lines)
+        np.testing.assert_allclose(platens, 1e3 * np.array([run.steps["z_bottom"][row],
+                                                            run.steps["z_top"][row]]))
+    # the crush broke bonds: the last section has spheres that lost some
+    assert np.nanmin(np.ma.filled(panels[-1].collections[0].get_array(), np.nan)) < 1
+
+
+def test_time_series_are_against_time_and_strain_in_plain_units(small_run, tmp_path):
+    runs = [(f"{s} scene", Run(small_run / s)) for s in ("literal", "crush")]
+    fig = draw(plots.forces_vs_step(runs, tmp_path / "f.png"))
+    panels = [ax for ax in fig.axes if ax.get_xlabel() == "time [s]"]
+    assert len(panels) == 2
+    for ax, (_, run) in zip(panels, runs):
+        table = run.steps
+        top, bottom = ax.lines[:2]
+        factor, unit = figstyle.prefixed(np.concatenate([table["F_top"], table["F_bottom"]]), "N")
+        np.testing.assert_allclose(top.get_xdata(), table["step"] * float(run.info["variables"]
+                                                                          ["dt"]))
+        np.testing.assert_allclose(top.get_ydata(), factor * table["F_top"])
+        assert ax.get_ylabel() == f"force on the platen [{unit}]"
+        assert ax.yaxis.get_offset_text().get_text() == ""
+        assert ax.xaxis.get_offset_text().get_text() == ""
+        assert 1 <= np.abs(top.get_ydata()).max() < 1000
+    # the literal scene's forces are nanonewtons here, its strain a few 1e-4 %: no offsets
+    assert panels[0].get_ylabel() == "force on the platen [nN]"
+    strain_axes = [child for ax in panels for child in ax.child_axes]
+    assert len(strain_axes) == 2
+    for ax in strain_axes:
+        assert ax.get_xlabel() == "nominal strain of the platens [%]"
+        assert ax.xaxis.get_offset_text().get_text() == ""
+        labels = [t.get_text() for t in ax.get_xticklabels() if t.get_text()]
+        assert labels and all("e" not in t for t in labels), labels
+
+
+def test_a_largest_stress_at_the_end_is_not_called_a_peak(tmp_path):
+    strain = np.linspace(0, 0.5, 51)
+    rising = {"strain": strain, "stress": 2.0 * strain, "bonds_fraction": np.ones(51),
+              "fit_strain_range": (0.1, 0.2), "youngs_modulus_pa": 2.0,
+              "fit_intercept_pa": 0.0, "strain_at_peak": 0.5, "peak_stress_pa": 1.0,
+              "strain_at_first_break": 0.3}
+    fig = plots.stress_strain(rising, "test", tmp_path / "a.png")
+    labels = fig.axes[0].get_legend_handles_labels()[1]
+    assert "largest stress 1 Pa (at the end: no peak)" in labels
+    assert "fit on strain 0.1–0.2: E = 2 Pa" in labels
+    falling = dict(rising, stress=np.where(strain < 0.3, 2 * strain, 0.6 - 2 * (strain - 0.3)),
+                   strain_at_peak=0.3, peak_stress_pa=0.6)
+    fig = plots.stress_strain(falling, "test", tmp_path / "b.png")
+    assert "peak 0.6 Pa" in fig.axes[0].get_legend_handles_labels()[1]
+    assert fig.axes[0].get_title() == "test scene: nominal stress and strain"
+
+
+def test_the_break_map_counts_each_kind_where_it_broke_in_the_sample(small_run, tmp_path):
+    from bondgran.frame_analysis import BreakMap
+    run = Run(small_run / "crush")
+    result = BreakMap(run).run().results
+    data = datafile.read(run.data_file)
+    fig = plots.break_map(result, data, "crush", tmp_path / "m.png")
+    kinds = result.breaks.column("kind")
+    hexbins = [(ax, ax.collections[0]) for ax in fig.axes
+               if ax.collections and ax.get_label() != "<colorbar>"]
+    assert len(hexbins) == 4
+    reference = data.reference if data.reference is not None else data.positions
+    for (ax, cells), name in zip(hexbins, ("tension", "tension", "compression", "compression")):
+        assert cells.get_array().sum() == np.sum(kinds == result.breaks.kinds[name]) > 0
+        assert ax.get_title().startswith(f"{name}, ")
+        assert ax.get_xlim() == pytest.approx((reference[:, 0].min() * 1e3,
+                                               reference[:, 0].max() * 1e3))
+    mid = plots.break_midpoints(np.asarray(result.breaks), data)
+    assert np.all(mid >= reference.min(axis=0) - 1e-12)
+    assert np.all(mid <= reference.max(axis=0) + 1e-12)
+
+
+def test_figure_format_and_dpi_options(small_run, tmp_path):
+    out = tmp_path / "svg"
+    proc = bondgran("--figure-format", "svg", "stress-strain", small_run / "crush", "--out", out)
+    assert (out / "stress_strain.svg").read_text().lstrip().startswith("<?xml")
+    assert not (out / "stress_strain.png").exists()
+    assert "stress_strain.svg" in proc.stdout
+    out = tmp_path / "png"
+    bondgran("--dpi", 72, "stress-strain", small_run / "crush", "--out", out)
+    from PIL import Image
+    width, _ = Image.open(out / "stress_strain.png").size
+    assert width < 72 * figstyle.COLUMN * 1.2              # one column wide at 72 dpi
+    bad = bondgran("--dpi", 10, "stress-strain", small_run / "crush", check=False)
+    assert bad.returncode != 0 and "figure dpi 10" in bad.stderr
+    summary = json.loads((small_run / "summary.json").read_text())
+    assert all(name.endswith(".png") for name in summary["figures"])
+
+
+def test_prefixes_and_the_style():
+    assert figstyle.prefixed([2e-6, -1e-6], "N") == (1e6, "µN")
+    assert figstyle.prefixed([5e-4], "J") == (pytest.approx(1e6), "µJ")
+    assert figstyle.prefixed([3.0], "Pa") == (1.0, "Pa")
+    assert figstyle.prefixed([0.0], "Pa") == (1.0, "Pa")
+    assert matplotlib.rcParams["axes.formatter.useoffset"] is False
+    with pytest.raises(ValueError, match="one of png, pdf, svg"):
+        figstyle.configure("jpg")
+    assert figstyle.size(1)[0] == figstyle.COLUMN and figstyle.size(2)[0] == figstyle.PAGE
+
+
+def test_a_movie_has_a_frame_per_snapshot(movie_run, tmp_path):
+    """./bondgran movie: one frame per frame of the snapshot dump (12 with --dump-every 100);
+    a GIF where Debian's ffmpeg is not installed, MP4 where it is."""
+    from PIL import Image
+    from matplotlib import animation
+    proc = bondgran("movie", movie_run, "--fps", 4, "--out", tmp_path)
+    frames = len(Run(movie_run).dump_frames)
+    assert f"movie: {frames} frames in" in proc.stdout and frames >= 10
+    if animation.writers.is_available("ffmpeg"):
+        assert (tmp_path / "movie.mp4").stat().st_size > 1000
+    else:
+        gif = Image.open(tmp_path / "movie.gif")
+        assert gif.n_frames == frames
+        assert gif.info["duration"] == 250          # ms per frame at 4 frames per second
+
+
+def test_a_scene_that_breaks_nothing_shows_how_the_load_went_in(small_run, tmp_path):
+    """No bond broke in the literal scene: its sections are coloured by each sphere's vertical
+    displacement since the start (the data file's positions), in the SI prefix that fits, on a
+    scale symmetric about 0; the spheres next to the top platen moved down, those at the
+    bottom up."""
+    run = Run(small_run / "literal")
+    assert run.steps["bonds"][-1] == run.steps["bonds"][0]
+    fig = plots.snapshots(run, "literal", tmp_path / "l.png")
+    (bar,) = [ax for ax in fig.axes if ax.get_label() == "<colorbar>"]
+    assert bar.get_ylabel().startswith("vertical displacement since the start [")
+    start = datafile.read(run.data_file).positions
+    last = [ax for ax in fig.axes if ax.get_label() != "<colorbar>"][-1]
+    frame = run.dump_frames.read(len(run.dump_frames) - 1, ("id", "x", "y", "z"))
+    first = run.dump_frames.read(0, ("id", "x", "y", "z")).vectors("x", "y", "z")
+    y_cut = 0.5 * (first[:, 1].min() + first[:, 1].max())
+    index, _ = plots.slice_of(frame.vectors("x", "y", "z"), run.radii, y_cut)
+    uz = frame.columns["z"][index] - start[index, 2]
+    shown = np.ma.filled(last.collections[0].get_array(), np.nan)
+    factor = shown[np.argmax(np.abs(uz))] / uz[np.argmax(np.abs(uz))]
+    np.testing.assert_allclose(shown, factor * uz, rtol=1e-9)
+    low, high = last.collections[0].get_clim()
+    assert low == -high and high > 0
+    # the spheres the platens touch first: the highest moved down, the lowest up
+    z, r = start[:, 2], run.radii
+    moved = frame.columns["z"] - z
+    assert moved[np.argmax(z + r)] < 0 < moved[np.argmin(z - r)]
