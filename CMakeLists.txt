@@ -59,3 +59,22 @@ target_link_libraries(bondgran PUBLIC ${LAMMPS_LIBRARY} MPI::MPI_CXX)
 add_executable(lmp_bondgran lammps_src/main.cpp)
 target_link_libraries(lmp_bondgran PRIVATE bondgran)
 set_target_properties(lmp_bondgran PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}")
+
+# The styles as a plugin of a current LAMMPS (2022 or later, with the PLUGIN package), built against
+# its source tree and build folder (for the headers it generates): scripts/build_current_lammps.sh
+# sets both. libbondgran_plugin.so links no LAMMPS library: the lmp that loads it has the symbols.
+set(BONDGRAN_LAMMPS_SOURCE "" CACHE PATH "a LAMMPS source tree (its src/) to build the plugin for")
+set(BONDGRAN_LAMMPS_BUILD "" CACHE PATH "that tree's CMake build folder")
+if(BONDGRAN_LAMMPS_SOURCE)
+  file(GLOB bondgran_sources lammps_src/*.cpp)
+  list(REMOVE_ITEM bondgran_sources "${CMAKE_SOURCE_DIR}/lammps_src/main.cpp"
+       "${CMAKE_SOURCE_DIR}/lammps_src/register.cpp")
+  add_library(bondgran_plugin MODULE ${bondgran_sources})
+  set_target_properties(bondgran_plugin PROPERTIES CXX_STANDARD 17 PREFIX "lib")
+  target_compile_definitions(bondgran_plugin PRIVATE LAMMPS_SMALLBIG)
+  target_include_directories(bondgran_plugin PRIVATE lammps_src "${BONDGRAN_LAMMPS_SOURCE}/src"
+                             "${BONDGRAN_LAMMPS_BUILD}/styles" "${BONDGRAN_LAMMPS_BUILD}")
+  target_compile_options(bondgran_plugin PRIVATE -Wall -Wextra -Wno-unused-parameter
+                         -fno-math-errno -DOMPI_SKIP_MPICXX=1)
+  target_link_libraries(bondgran_plugin PRIVATE MPI::MPI_CXX)
+endif()

@@ -32,12 +32,15 @@ namespace BondgranBreaks {
 
 class BondgranBreakRecorder {
  public:
-  virtual ~BondgranBreakRecorder() = default;
   // bondlist entry n (spring constant ka, BondgranLaw::BreakKind kind) broke in this evaluation
   // with l - l0 = stretch; marks the entry broken
   virtual void record_break(int n, int kind, double stretch, double ka) = 0;
   // the bond t1-t2 broke at the step a restart file was written and is being re-derived
   virtual bool replaying(tagint t1, tagint t2) const = 0;
+
+ protected:
+  // not deleted through (the fix is deleted as the Fix it is): see bondgran_compat.h
+  ~BondgranBreakRecorder() = default;
 };
 
 }    // namespace LAMMPS_NS

@@ -83,9 +83,13 @@ class BondgranForces {
 
 class BondgranDiagnostics {
  public:
-  virtual ~BondgranDiagnostics() = default;
   virtual void add_springs(BondgranRows &rows) = 0;
   virtual void add_forces(BondgranForces &forces) = 0;
+
+ protected:
+  // not virtual, and not deleted through: a style is deleted as the LAMMPS class it is, whose
+  // destructor is noexcept in LAMMPS 2021 and noexcept(false) from 2022 on
+  ~BondgranDiagnostics() = default;
 };
 
 }    // namespace LAMMPS_NS

@@ -13,6 +13,7 @@
 
 #include "compute_bondgran_balance.h"
 
+#include "bondgran_compat.h"
 #include "bondgran_diagnostics.h"
 
 #include "atom.h"
@@ -65,7 +66,7 @@ void ComputeBondgranBalance::compute_vector()
   net.assign(3 * (atom->nlocal + atom->nghost), 0.0);
   BondgranForces forces(net);
   for (BondgranDiagnostics *s : styles) s->add_forces(forces);
-  if (force->newton) comm->reverse_comm_compute(this);
+  if (force->newton) BondgranCompat::reverse_comm(comm, this);
 
   double mine[4] = {0.0, 0.0, forces.magnitude_sum, forces.interactions}, all[4];
   for (int i = 0; i < atom->nlocal; i++) {

@@ -8,6 +8,7 @@
 
 #include "compute_bondgran_dt.h"
 
+#include "bondgran_compat.h"
 #include "bondgran_diagnostics.h"
 
 #include "atom.h"
@@ -54,7 +55,7 @@ double ComputeBondgranDt::compute_scalar()
   rows.assign(atom->nlocal + atom->nghost, 0.0);
   BondgranRows accumulate(lmp, rows);
   for (BondgranDiagnostics *s : styles) s->add_springs(accumulate);
-  if (force->newton) comm->reverse_comm_compute(this);
+  if (force->newton) BondgranCompat::reverse_comm(comm, this);
 
   double mine = 0.0, worst;
   for (int i = 0; i < atom->nlocal; i++) mine = MAX(mine, rows[i]);

@@ -107,7 +107,8 @@ void DumpBondgranCustom::grow_chunk()
 
 int DumpBondgranCustom::count()
 {
-  if (iregion >= 0 || nthresh || nvariable) {
+  // idregion (not the region index or pointer): set by dump_modify region in every version
+  if (idregion || nthresh || nvariable) {
     const int n = DumpCustom::count();
     selected = clist;
     return n;
