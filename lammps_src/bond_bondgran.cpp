@@ -22,6 +22,7 @@
 
 #include "bond_bondgran.h"
 
+#include "bondgran_compat.h"
 #include "bondgran_law.h"
 #include "bondgran_reference.h"
 #include "bondgran_util.h"
@@ -82,7 +83,7 @@ static inline double reference_distance(const BondgranUtil::Vec3 *ref, Domain *d
                                         bool periodic, int i, int j)
 {
   double d[3] = {ref[i].x - ref[j].x, ref[i].y - ref[j].y, ref[i].z - ref[j].z};
-  if (periodic) domain->minimum_image(d);
+  if (periodic) BondgranCompat::minimum_image(domain, d);
   return sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
 }
 

@@ -4,16 +4,25 @@
 
    - the reverse communication of a compute: Comm::reverse_comm_compute(Compute *) (2021),
      Comm::reverse_comm(Compute *, int size) (2022 on)
+   - the minimum image: Domain::minimum_image(double *) (to 2025), minimum_image(FLERR, double *)
+     (2026)
+   - a dump's file: FILE *fp (to 2025), a SafeFilePtr that closes the file itself when it is
+     assigned (2026)
 
-   Elsewhere the styles use only what both versions have: dump custom's idregion (its region
-   index iregion became a Region pointer), and BondgranDiagnostics' non-virtual destructor
-   (Pointers' destructor became noexcept(false)). */
+   Elsewhere the styles use only what every version has: dump custom's idregion (its region
+   index iregion became a Region pointer), the interfaces' non-virtual destructors (Pointers'
+   destructor became noexcept(false)), and the contact style's atom2cut()/radii2cut() without
+   `override` (they override Pair's to 2025, and stand alone in 2026, whose size-aware lists
+   take the radii themselves). */
 
 #ifndef LMP_BONDGRAN_COMPAT_H
 #define LMP_BONDGRAN_COMPAT_H
 
 #include "comm.h"
 #include "compute.h"
+#include "domain.h"
+
+#include <cstdio>
 
 namespace LAMMPS_NS {
 namespace BondgranCompat {
@@ -33,6 +42,34 @@ namespace BondgranCompat {
   inline void reverse_comm(Comm *comm, Compute *compute)
   {
     reverse_comm_compute(comm, compute, 0);
+  }
+
+  template <typename D>
+  auto minimum_image_of(D *domain, double *delta, int)
+      -> decltype(domain->minimum_image(FLERR, delta), void())
+  {
+    domain->minimum_image(FLERR, delta);
+  }
+  template <typename D> void minimum_image_of(D *domain, double *delta, long)
+  {
+    domain->minimum_image(delta);
+  }
+
+  // delta replaced by its minimum image in a periodic box
+  inline void minimum_image(Domain *domain, double *delta)
+  {
+    minimum_image_of(domain, delta, 0);
+  }
+
+  // a dump's file of this frame closed: by hand for a FILE *, by assignment for a SafeFilePtr
+  inline void close_dump_file(FILE *&fp, bool compressed)
+  {
+    if (fp) compressed ? pclose(fp) : fclose(fp);
+    fp = nullptr;
+  }
+  template <typename SafeFile> void close_dump_file(SafeFile &fp, bool)
+  {
+    fp = nullptr;
   }
 
 }    // namespace BondgranCompat

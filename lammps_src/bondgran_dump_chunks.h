@@ -7,6 +7,8 @@
 #ifndef LMP_BONDGRAN_DUMP_CHUNKS_H
 #define LMP_BONDGRAN_DUMP_CHUNKS_H
 
+#include "bondgran_compat.h"
+
 #include "domain.h"
 
 #include <cstdio>
@@ -68,18 +70,17 @@ namespace BondgranDump {
     }
   }
 
-  // The end of a frame, as Dump::write ends it: flushed if asked, a file per frame closed.
-  inline void finish_frame(int me, int flush_flag, int multifile, int compressed, FILE *&fp)
+  // The end of a frame, as Dump::write ends it: flushed if asked, a file per frame closed (fp
+  // is a FILE * or, from LAMMPS 2026 on, a SafeFilePtr: bondgran_compat.h)
+  template <typename File>
+  void finish_frame(int me, int flush_flag, int multifile, int compressed, File &fp)
   {
     if (me == 0 && flush_flag && fp) fflush(fp);
     if (multifile) {
-      if (me == 0 && fp) {
-        if (compressed)
-          pclose(fp);
-        else
-          fclose(fp);
-      }
-      fp = nullptr;
+      if (me == 0)
+        BondgranCompat::close_dump_file(fp, compressed);
+      else
+        fp = nullptr;
     }
   }
 

@@ -31,8 +31,9 @@ class PairBondgranContact : public Pair, public BondgranDiagnostics {
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
-  double atom2cut(int) override;
-  double radii2cut(double, double) override;
+  // no `override`: Pair's to LAMMPS 2025, gone in 2026 (bondgran_compat.h)
+  double atom2cut(int);
+  double radii2cut(double, double);
   double memory_usage() override;
 
   void add_springs(BondgranRows &) override;

@@ -1,10 +1,11 @@
-"""The styles on a current LAMMPS (4 Feb 2025, scripts/build_current_lammps.sh): loaded as a
+"""The styles on a current LAMMPS (scripts/build_current_lammps.sh VERSION): loaded as a
 plugin, they give the Debian 12 build's results. Run with
 
-    BONDGRAN_CURRENT_LMP=.cache/lammps-current/build/lmp /usr/bin/python3 -m pytest -q \\
+    BONDGRAN_CURRENT_LMP=.cache/lammps-20250204/build/lmp /usr/bin/python3 -m pytest -q \\
         tests/test_current_lammps.py
 
-(the plugin is taken from build-current/, or BONDGRAN_CURRENT_PLUGINS); skipped without it."""
+(the plugin is taken from build-VERSION/, VERSION from that path, or from
+BONDGRAN_CURRENT_PLUGINS); skipped without it."""
 
 import json
 import os
@@ -20,11 +21,12 @@ from bondgran.engine import INPUTS, ROOT
 from helpers import bondgran
 
 LMP = os.environ.get("BONDGRAN_CURRENT_LMP")
-PLUGINS = Path(os.environ.get("BONDGRAN_CURRENT_PLUGINS", ROOT / "build-current"))
+VERSION = Path(LMP).parent.parent.name.removeprefix("lammps-") if LMP else ""
+PLUGINS = Path(os.environ.get("BONDGRAN_CURRENT_PLUGINS", ROOT / f"build-{VERSION}"))
 pytestmark = pytest.mark.skipif(
     not LMP or not (PLUGINS / "libbondgran_plugin.so").exists(),
     reason="no current LAMMPS: run scripts/build_current_lammps.sh and set "
-           "BONDGRAN_CURRENT_LMP=.cache/lammps-current/build/lmp")
+           "BONDGRAN_CURRENT_LMP=.cache/lammps-20250204/build/lmp")
 
 
 def current(script, variables, cwd, log):
@@ -49,24 +51,46 @@ def test_the_plugin_registers_every_style(tmp_path):
                         ("command", "bondgran/pack"), ("command", "bondgran/read_data"),
                         ("command", "bondgran/write_data"), ("fix", "BONDGRAN/BREAKS")):
         assert f"{style} style plugin {name}\n" in text, name
-    assert "LAMMPS (4 Feb 2025" in text
+    assert text.startswith("LAMMPS (")
+
+
+# versions that compute a sphere's mass from its data file as Debian 12's LAMMPS does (4 pi / 3 r^3
+# rho); 4 Jul 2026 writes MY_4PI3 r^3 rho, which rounds otherwise in the last place
+SAME_MASSES = ("4 Feb 2025",)
 
 
 @pytest.mark.parametrize("scene", ["literal", "crush"])
-def test_a_compress_run_is_the_debian_12_builds_byte_for_byte(small_run, tmp_path, scene):
-    """The same bonded data file: the table, the break log and the snapshots as the Debian 12
-    build wrote them, byte for byte; the bond dump too, but for its header line (the 2025
-    LAMMPS leaves out a trailing space)."""
+def test_a_compress_run_is_the_debian_12_builds(small_run, tmp_path, scene):
+    """The same bonded data file: the same bonds at every step and the same breaks in the same
+    order; where the version computes the spheres' masses as Debian 12's LAMMPS does, the
+    table, the break log and the snapshots byte for byte and the bond dump too, but for its
+    header line (the 2025 LAMMPS leaves out a trailing space); else the forces to 1e-9 of their
+    largest and the positions to 1e-9 m (the masses' last-place rounding, grown by the
+    crush)."""
+    from bondgran import breaklog, dumpfile, steptable
     variables = json.loads((small_run / scene / "run.json").read_text())["variables"]
     variables.update(data=small_run / "bond" / "bonded.data", out=tmp_path / scene)
-    current(INPUTS / "compress.in", variables, tmp_path, tmp_path / f"{scene}.log")
-    for name in ("steps.dat", "breaks.txt", "snap.lammpstrj"):
-        assert (tmp_path / scene / name).read_bytes() == (small_run / scene / name).read_bytes(), \
-            name
-    ours = [line.rstrip() for line in (tmp_path / scene / "bonds.dump").read_text().splitlines()]
-    theirs = [line.rstrip() for line in (small_run / scene / "bonds.dump").read_text()
-              .splitlines()]
-    assert ours == theirs
+    log = current(INPUTS / "compress.in", variables, tmp_path, tmp_path / f"{scene}.log")
+    ours, theirs = tmp_path / scene, small_run / scene
+    a, b = steptable.read(ours / "steps.dat"), steptable.read(theirs / "steps.dat")
+    np.testing.assert_array_equal(a["bonds"], b["bonds"])
+    la, lb = np.asarray(breaklog.read(ours / "breaks.txt")), np.asarray(
+        breaklog.read(theirs / "breaks.txt"))
+    assert la.shape == lb.shape
+    if len(lb):
+        np.testing.assert_array_equal(la[:, :4], lb[:, :4])       # step, atoms, kind
+    if any(f"LAMMPS ({version}" in log for version in SAME_MASSES):
+        for name in ("steps.dat", "breaks.txt", "snap.lammpstrj"):
+            assert (ours / name).read_bytes() == (theirs / name).read_bytes(), name
+        mine = [line.rstrip() for line in (ours / "bonds.dump").read_text().splitlines()]
+        assert mine == [line.rstrip() for line in (theirs / "bonds.dump").read_text()
+                        .splitlines()]
+        return
+    for name in ("F_top", "F_bottom"):
+        assert np.max(np.abs(a[name] - b[name])) <= 1e-9 * np.max(np.abs(b[name])), name
+    fa = dumpfile.read(ours / "snap.lammpstrj")[-1].columns
+    fb = dumpfile.read(theirs / "snap.lammpstrj")[-1].columns
+    assert max(np.abs(fa[k] - fb[k]).max() for k in "xyz") < 1e-9
 
 
 def test_the_pack_and_bond_stages_agree_but_for_the_diameters_last_digits(tmp_path):
