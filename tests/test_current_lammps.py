@@ -21,6 +21,7 @@ from bondgran.engine import INPUTS, ROOT
 from helpers import bondgran
 
 LMP = os.environ.get("BONDGRAN_CURRENT_LMP")
+LMP = str(Path(LMP).resolve()) if LMP else None
 VERSION = Path(LMP).parent.parent.name.removeprefix("lammps-") if LMP else ""
 PLUGINS = Path(os.environ.get("BONDGRAN_CURRENT_PLUGINS", ROOT / f"build-{VERSION}"))
 pytestmark = pytest.mark.skipif(
