@@ -24,6 +24,8 @@
 #include "fix_wall_bondgran.h"
 #include "pair_bondgran_contact.h"
 
+#include "error.h"
+
 #include "force.h"
 #include "input.h"
 #include "lammps.h"
@@ -31,6 +33,22 @@
 #include "output.h"
 
 namespace LAMMPS_NS {
+
+/* fix bondgran/bonds, which scripts defined by hand before bond_style bondgran created its
+   companions: an old script stops with the new way */
+class FixBondgranRetiredBonds : public Fix {
+ public:
+  FixBondgranRetiredBonds(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+  {
+    error->all(FLERR, "fix bondgran/bonds is no longer needed: bond_style bondgran creates its "
+                      "companion fixes itself. Remove the fix, give its keywords to the bond "
+                      "style ('bond_style bondgran log FILE dt/safety S') and read its values "
+                      "as f_bondgran[1..4] (intact, broken in tension, in compression, "
+                      "released energy)");
+  }
+  int setmask() override { return 0; }
+};
+
 namespace BondgranStyles {
 
   // styles whose constructor is (LAMMPS *): pair, bond, command

@@ -7,21 +7,7 @@
 
 #include "bondgran_styles.h"
 
-#include "error.h"
-
 using namespace LAMMPS_NS;
-
-/* fix bondgran/bonds, which scripts defined by hand before bond_style bondgran created its
-   companions: an old script stops with the new way */
-static Fix *retired_fix_bonds(LAMMPS *lmp, int, char **)
-{
-  lmp->error->all(FLERR, "fix bondgran/bonds is no longer needed: bond_style bondgran creates its "
-                         "companion fixes itself. Remove the fix, give its keywords to the bond "
-                         "style ('bond_style bondgran log FILE dt/safety S') and read its values "
-                         "as f_bondgran[1..4] (intact, broken in tension, in compression, "
-                         "released energy)");
-  return nullptr;
-}
 
 #define BONDGRAN_NAME(KIND, STYLE, NAME, CLASS) {KIND, NAME},
 const BondgranStyleName BONDGRAN_STYLES[] = {BONDGRAN_STYLE_LIST(BONDGRAN_NAME)};
@@ -35,7 +21,6 @@ const int BONDGRAN_NSTYLES = sizeof(BONDGRAN_STYLES) / sizeof(BONDGRAN_STYLES[0]
 void bondgran_register(void *ptr)
 {
   auto *lmp = (LAMMPS *) ptr;
-  (*lmp->modify->fix_map)["bondgran/bonds"] = &retired_fix_bonds;
   BONDGRAN_STYLE_LIST(BONDGRAN_INSERT)
   BONDGRAN_COMPANION_LIST(BONDGRAN_INSERT)
 }

@@ -27,11 +27,13 @@
   X("Command styles", command, "bondgran/read_data", BondgranReadData)                   \
   X("Command styles", command, "bondgran/write_data", BondgranWriteData)
 
-/* the companion fixes the styles create (upper-case IDs and names, which no script gives) */
+/* the companion fixes the styles create (upper-case IDs and names, which no script gives), and
+   the retired fix bondgran/bonds, which stops an old script with the new way */
 #define BONDGRAN_COMPANION_LIST(X)                                                             \
   X("", fix, "BONDGRAN/BREAKS", FixBondgranBreaks)                                       \
   X("", fix, "BONDGRAN/REFERENCE", FixBondgranReference)                                 \
-  X("", fix, "BONDGRAN/TIMESTEP", FixBondgranTimestep)
+  X("", fix, "BONDGRAN/TIMESTEP", FixBondgranTimestep)                                   \
+  X("", fix, "bondgran/bonds", FixBondgranRetiredBonds)
 
 extern "C" {
 // lmp is a LAMMPS_NS::LAMMPS *, e.g. the handle of the Python lammps object (lammps.lmp)

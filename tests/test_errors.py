@@ -63,11 +63,17 @@ def test_runs_started_at_once_overlap_and_a_timeout_kills_every_process(tmp_path
     ("fix w all wall/bondgran 1000 top 0 0 0", "expected a face"),
     ("fix w all wall/bondgran 1000 zlo 0 0", "needs three numbers"),
     ("fix w all wall/bondgran 1000 zlo 0 0 0 zlo 1 0 0", "face zlo given twice"),
-    ("fix w all wall/bondgran 1000 zlo 1e999 0 0", "all three must be finite"),
-    ("fix w all wall/bondgran 1000 zlo 0 0 1e999", "all three must be finite"),
+    # LAMMPS 2021 reads 1e999 as inf, which the fix refuses; 2025 refuses it as it reads it
+    ("fix w all wall/bondgran 1000 zlo 1e999 0 0", ("all three must be finite", "out of range")),
+    ("fix w all wall/bondgran 1000 zlo 0 0 1e999", ("all three must be finite", "out of range")),
 ])
 def test_bad_coefficients_and_keywords(tmp_path, line, message):
-    fails_with(tmp_path, two_spheres() + styles() + line + "\n" + create() + run(), message)
+    script = two_spheres() + styles() + line + "\n" + create() + run()
+    if isinstance(message, tuple):
+        error = fails_with(tmp_path, script, "")
+        assert any(m in error for m in message), error
+    else:
+        fails_with(tmp_path, script, message)
 
 
 def test_overlap_deeper_than_dp_names_the_pair(tmp_path):

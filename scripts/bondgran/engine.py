@@ -33,7 +33,10 @@ def _checkout():
 ROOT = _checkout()
 BUILD = Path(os.environ.get("BONDGRAN_BUILD", ROOT / "build"))
 LIBRARY = BUILD / "libbondgran.so"
-LAUNCHER = BUILD / "lmp_bondgran"
+# the program the input scripts run with: lmp_bondgran, or another LAMMPS that has the styles
+# (BONDGRAN_LAUNCHER=.cache/lammps-20250204/build/lmp with LAMMPS_PLUGIN_PATH=build-20250204:
+# the test suite's script-level runs on a current LAMMPS; the in-process runs stay Debian's)
+LAUNCHER = Path(os.environ.get("BONDGRAN_LAUNCHER", BUILD / "lmp_bondgran")).resolve()
 INPUTS = ROOT / "inputs"
 # the opening of every bondgran input script, before its box exists: SI units, spheres with
 # bonds (the styles create their companions themselves: special bonds, reference positions)
