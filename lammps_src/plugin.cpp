@@ -14,6 +14,7 @@
 #include "version.h"
 
 #include <dlfcn.h>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 
@@ -27,25 +28,18 @@ void set_creator(lammpsplugin_t &plugin, void *(*create)(void *, int, char **))
 {
   plugin.creator.v2 = (lammpsplugin_factory2 *) create;
 }
-// a style through the plugin API (creator v1 or v2, as its constructor takes)
+// a style through the plugin API (creator v1 or v2, as its constructor takes); a dump style
+// straight into the dump map
 template <typename Make, typename T>
 void add(void *lmp, lammpsplugin_t &plugin, lammpsplugin_regfunc register_plugin)
 {
-  set_creator(plugin, &Make::template plugin<T>);
-  (*register_plugin)(&plugin, lmp);
-}
-// a dump style straight into the dump map
-template <> void add<BondgranStyles::dump, DumpBondgranCustom>(void *lmp, lammpsplugin_t &plugin,
-                                                                lammpsplugin_regfunc)
-{
-  BondgranStyles::map((BondgranStyles::dump *) nullptr, (LAMMPS *) lmp)[plugin.name] =
-      &BondgranStyles::dump::create<DumpBondgranCustom>;
-}
-template <> void add<BondgranStyles::dump, DumpBondgranLocal>(void *lmp, lammpsplugin_t &plugin,
-                                                               lammpsplugin_regfunc)
-{
-  BondgranStyles::map((BondgranStyles::dump *) nullptr, (LAMMPS *) lmp)[plugin.name] =
-      &BondgranStyles::dump::create<DumpBondgranLocal>;
+  if constexpr (std::is_same<Make, BondgranStyles::dump>::value) {
+    BondgranStyles::map((BondgranStyles::dump *) nullptr, (LAMMPS *) lmp)[plugin.name] =
+        &BondgranStyles::dump::create<T>;
+  } else {
+    set_creator(plugin, &Make::template plugin<T>);
+    (*register_plugin)(&plugin, lmp);
+  }
 }
 
 }    // namespace

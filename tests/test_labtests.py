@@ -337,3 +337,20 @@ def test_brazilian_on_a_small_disc(tmp_path):
     first = np.median(np.hypot(log.column("x")[:10] - xc, log.column("z")[:10] - zc))
     assert member["first_breaks_distance"] == pytest.approx(first / (diameter / 2), rel=1e-9)
     assert "BTS = 2 F_peak / (pi D t)" in proc.stdout
+
+
+def test_ucs_over_tensile_pairs_the_packs_by_seed(tmp_path):
+    """tension --ucs: the ratio of each pack both tests ran on, matched by seed (a pack only one
+    of them has is left out), and its statistics."""
+    from bondgran.commands.labtests import ucs_over_tensile
+    ucs = tmp_path / "ucs.json"
+    ucs.write_text(json.dumps({"members": [{"seed": 1, "ucs_pa": 0.6}, {"seed": 2, "ucs_pa": 0.8},
+                                           {"seed": 9, "ucs_pa": 5.0}]}))
+    observations = [{"seed": 2, "values": {"tensile_strength_pa": 0.4}},
+                    {"seed": 1, "values": {"tensile_strength_pa": 0.2}},
+                    {"seed": 3, "values": {"tensile_strength_pa": 0.1}}]
+    stats = ucs_over_tensile(ucs, observations)
+    assert stats["n"] == 2 and stats["mean"] == pytest.approx(2.5)
+    assert stats["std"] == pytest.approx(np.std([2.0, 3.0], ddof=1))
+    with pytest.raises(SystemExit, match="1 of its packs"):
+        ucs_over_tensile(ucs, observations[1:])

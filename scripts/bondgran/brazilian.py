@@ -112,10 +112,6 @@ def analyse(table, disc, centre_fraction, stop_fraction, final_strain):
         raise AnalysisError(f"only {rows.size} rows load the disc before its first break: the "
                             "table is too coarse (raise brazilian.rows)")
     m_x, m_z = elastic_centre_means(centre_fraction)
-    before = np.arange(k + 1)
-    loading = before[load[before] >= 0.1 * load[k]]
-    unbalanced = table["unbalanced"][loading]
-    kinetic = table["kinetic"][loading] / np.maximum(table["potential"][loading], 1e-300)
     return {
         "bts_pa": float(unit[k]), "peak_load_n": float(load[k]),
         "platen_strain_at_peak": float(platen[k]),
@@ -131,10 +127,7 @@ def analyse(table, disc, centre_fraction, stop_fraction, final_strain):
         "broken_compression_at_peak": int(table["broken_compression"][k]),
         "broken_tension_final": int(table["broken_tension"][-1]),
         "broken_compression_final": int(table["broken_compression"][-1]),
-        "unbalanced_loading_median": float(np.median(unbalanced)),
-        "kinetic_over_elastic_loading_median": float(np.median(kinetic)),
-        "quasi_static": bool(np.median(unbalanced) <= ua.UNBALANCED_LIMIT
-                             and np.median(kinetic) <= ua.KINETIC_LIMIT),
+        **ua.quasi_static_check(table, load, k),
         "peak_is_real": bool(stop_fraction > 0 and platen[-1] < final_strain * (1 - 1e-9)
                              and k < len(table) - 1),
         "steps": int(table["step"][-1]),

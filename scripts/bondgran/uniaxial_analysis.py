@@ -89,10 +89,6 @@ def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_str
     half = 0.5 * peak
     axial_half = _at_half(stress, axial, peak_row, half)
     lateral_half = float(np.interp(axial_half, axial[before], lateral[before]))
-    loading = before[stress[before] >= LOADING_FROM * peak]
-    unbalanced = table["unbalanced"][loading]
-    elastic = np.maximum(table["potential"][loading], 1e-300)
-    kinetic = table["kinetic"][loading] / elastic
     broken = table["broken_tension"] + table["broken_compression"]
     first = np.nonzero(broken > 0)[0]
     past_peak = bool(stop_fraction > 0 and platen[-1] < final_strain * (1 - 1e-9)
@@ -119,11 +115,23 @@ def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_str
         "broken_compression_final": int(table["broken_compression"][-1]),
         "intact_fraction_final": float(table["bonds"][-1] / table["bonds"][0]),
         "platen_strain_final": float(platen[-1]),
-        "unbalanced_loading_median": float(np.median(unbalanced)),
-        "unbalanced_loading_max": float(unbalanced.max()),
-        "kinetic_over_elastic_loading_median": float(np.median(kinetic)),
-        "kinetic_over_elastic_loading_max": float(kinetic.max()),
-        "quasi_static": bool(np.median(unbalanced) <= UNBALANCED_LIMIT
-                             and np.median(kinetic) <= KINETIC_LIMIT),
+        **quasi_static_check(table, stress, peak_row),
         "steps": int(table["step"][-1]),
     }
+
+
+def quasi_static_check(table, load, peak_row):
+    """The quasi-static criterion of a test's loading branch (the rows up to peak_row whose load,
+    a stress or a force, is >= LOADING_FROM of the peak's): the medians and largest values of
+    the unbalanced-force ratio and of kinetic / elastic energy, and whether the medians meet
+    UNBALANCED_LIMIT and KINETIC_LIMIT. Every lab test reads its quasi-statics here."""
+    before = np.arange(peak_row + 1)
+    loading = before[load[before] >= LOADING_FROM * load[peak_row]]
+    unbalanced = table["unbalanced"][loading]
+    kinetic = table["kinetic"][loading] / np.maximum(table["potential"][loading], 1e-300)
+    return {"unbalanced_loading_median": float(np.median(unbalanced)),
+            "unbalanced_loading_max": float(unbalanced.max()),
+            "kinetic_over_elastic_loading_median": float(np.median(kinetic)),
+            "kinetic_over_elastic_loading_max": float(kinetic.max()),
+            "quasi_static": bool(np.median(unbalanced) <= UNBALANCED_LIMIT
+                                 and np.median(kinetic) <= KINETIC_LIMIT)}

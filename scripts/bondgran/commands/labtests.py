@@ -4,10 +4,11 @@ direct tension (tensile strength, E in tension, where the sample broke), the Bra
 compression at several confining stresses (peaks, E, nu, the Mohr-Coulomb envelope), on an
 ensemble of packs with 95 % intervals, or on a pack of one's own."""
 
+import json
 import time
 from pathlib import Path
 
-from .. import brazilian, figstyle, labtest, members, tension, triaxial
+from .. import brazilian, figstyle, labtest, members, statistics as st, tension, triaxial
 from .common import add_member_arguments, add_own_pack_arguments, lammps_command, \
     own_pack_test, start_groups
 
@@ -27,6 +28,10 @@ def register(commands):
                     "members.csv, tension.png and each test's folder. See doc/tension.md.")
     add_member_arguments(pull)
     add_own_pack_arguments(pull)
+    pull.add_argument("--ucs", type=Path, metavar="UCS_JSON",
+                      help="ucs.json of './bondgran ucs' on the same packs (the same pack.seed "
+                           "and --members): UCS / tensile strength pack by pack, with its 95 %% "
+                           "interval, in the report")
     pull.add_argument("--out", type=Path, default=Path("results/tension"),
                       help="output folder (default results/tension)")
     pull.set_defaults(func=cmd_tension)
@@ -101,9 +106,16 @@ def cmd_tension(args):
     if observations is None:
         return
     extra["wall_time_s"] = time.perf_counter() - began
+    if args.ucs is not None:
+        extra["ucs_over_tensile"] = ucs_over_tensile(args.ucs, observations)
     report = labtest.write_report(tension.TEST, args.out, args.params, observations, extra,
                                   "strain_at_peak")
     labtest.say_properties(world, tension.TEST, report)
+    if args.ucs is not None:
+        r = report["ucs_over_tensile"]
+        world.say(f"tension: UCS / tensile strength, pack by pack ({r['n']} packs of {args.ucs}):"
+                  f" {r['mean']:.3g} +- {r['std']:.2g} (95 % of the mean {r['ci'][0]:.3g} .. "
+                  f"{r['ci'][1]:.3g})")
     at_grip = sum(not o["values"]["broke_in_gauge"] for o in observations)
     world.say("tension: " + ("every test quasi-static" if report["all_quasi_static"] else
                              "NOT every test was quasi-static (members.csv: "
@@ -210,3 +222,15 @@ def cmd_brazilian(args):
                  "material's splitting tensile strength"))
     world.say(f"brazilian: brazilian.json, members.csv and {figstyle.name('brazilian')} in "
               f"{args.out}")
+
+
+def ucs_over_tensile(ucs_report, observations):
+    """UCS / tensile strength of each pack both tests ran on (matched by seed), and their
+    statistics."""
+    ucs = {m["seed"]: m["ucs_pa"] for m in json.loads(Path(ucs_report).read_text())["members"]}
+    ratios = [ucs[o["seed"]] / o["values"]["tensile_strength_pa"] for o in observations
+              if o["seed"] in ucs]
+    if len(ratios) < 2:
+        raise SystemExit(f"tension --ucs {ucs_report}: {len(ratios)} of its packs are this "
+                         "ensemble's (the same pack.seed and --members give the same packs)")
+    return st.statistics(ratios)
