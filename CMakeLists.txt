@@ -6,7 +6,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(bondgran LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 11)
+# C++17 for std::to_chars, which formats the dumps' doubles (bondgran_dump_chunks.h)
+set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)

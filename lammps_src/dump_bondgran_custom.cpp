@@ -64,6 +64,17 @@ void DumpBondgranCustom::init_style()
                "Dump bondgran/custom sorts on atom IDs only: use dump_modify sort id or off");
   if (refreshflag) error->all(FLERR, "Dump bondgran/custom does not support dump_modify refresh");
   DumpCustom::init_style();
+  rowtext = std::make_unique<BondgranDump::RowText>(nfield, vtype, vformat, INT, BIGINT, DOUBLE);
+}
+
+/* the rows of a chunk (rank 0): LAMMPS's bytes, formatted by BondgranDump::RowText */
+
+void DumpBondgranCustom::write_data(int n, double *mybuf)
+{
+  if (rowtext->usable())
+    rowtext->write(fp, n, mybuf);
+  else
+    DumpCustom::write_data(n, mybuf);
 }
 
 int DumpBondgranCustom::modify_param(int narg, char **arg)

@@ -12,7 +12,12 @@ DumpStyle(bondgran/custom,DumpBondgranCustom);
 
 #include "dump_custom.h"
 
+#include <memory>
+
 namespace LAMMPS_NS {
+namespace BondgranDump {
+  class RowText;
+}
 
 class DumpBondgranCustom : public DumpCustom {
  public:
@@ -32,7 +37,10 @@ class DumpBondgranCustom : public DumpCustom {
   int *list;         // the chosen atoms when no region, threshold or variable needs dump custom's
   int *selected;     // the chosen atoms of the last count(): list or dump custom's clist
 
+  std::unique_ptr<BondgranDump::RowText> rowtext;    // the rows' formatter of this run
+
   void init_style() override;
+  void write_data(int, double *) override;
   int modify_param(int, char **) override;
   int count() override;
   void grow_chunk();

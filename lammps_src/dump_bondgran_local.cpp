@@ -50,6 +50,7 @@ void DumpBondgranLocal::init_style()
                       "file name");
   if (refreshflag) error->all(FLERR, "Dump bondgran/local does not support dump_modify refresh");
   DumpLocal::init_style();
+  rowtext = std::make_unique<BondgranDump::RowText>(nfield, vtype, vformat, INT, BIGINT, DOUBLE);
   delete[] bondcompute;
   bondcompute = new ComputeBondgranBondLocal *[ncompute];
   for (int i = 0; i < ncompute; i++) {
@@ -58,6 +59,16 @@ void DumpBondgranLocal::init_style()
       error->all(FLERR, "Dump bondgran/local needs compute bondgran/bond/local: compute {} is {} "
                  "(use dump local)", compute[i]->id, compute[i]->style);
   }
+}
+
+/* the rows of a chunk (rank 0): LAMMPS's bytes, formatted by BondgranDump::RowText */
+
+void DumpBondgranLocal::write_data(int n, double *mybuf)
+{
+  if (rowtext->usable())
+    rowtext->write(fp, n, mybuf);
+  else
+    DumpLocal::write_data(n, mybuf);
 }
 
 int DumpBondgranLocal::modify_param(int narg, char **arg)

@@ -12,7 +12,12 @@ DumpStyle(bondgran/local,DumpBondgranLocal);
 
 #include "dump_local.h"
 
+#include <memory>
+
 namespace LAMMPS_NS {
+namespace BondgranDump {
+  class RowText;
+}
 
 class DumpBondgranLocal : public DumpLocal {
  public:
@@ -25,7 +30,10 @@ class DumpBondgranLocal : public DumpLocal {
   int maxchunk;    // chunk buf holds
   class ComputeBondgranBondLocal **bondcompute;
 
+  std::unique_ptr<BondgranDump::RowText> rowtext;    // the rows' formatter of this run
+
   void init_style() override;
+  void write_data(int, double *) override;
   int modify_param(int, char **) override;
   int next_rows(int maxrows);
 };

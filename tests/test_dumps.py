@@ -27,6 +27,16 @@ dump_modify ref_{name} {sort} format float %.17g
 dump new_{name} all bondgran/custom 40 new_{name}.txt {fields}
 dump_modify new_{name} {sort} format float %.17g chunk {chunk}
 """
+    # printf's own formats (RowText's snprintf path) and a string column (LAMMPS's own writer)
+    for name, fields, modify in (("formats", "id type x vx c_nb",
+                                  "format float %14.6e format int %7d"),
+                                 ("element", "id element x", "element Si format float %.17g")):
+        dumps += f"""
+dump ref_{name} all custom 40 ref_{name}.txt {fields}
+dump_modify ref_{name} sort id {modify}
+dump new_{name} all bondgran/custom 40 new_{name}.txt {fields}
+dump_modify new_{name} sort id {modify} chunk {chunk}
+"""
     return preamble() + f"""
 bondgran/read_data {data} nocoeff
 """ + styles(ghost=ghost) + f"""
@@ -40,6 +50,10 @@ dump ref_bonds all local 40 ref_bonds.txt {BONDS}
 dump_modify ref_bonds format float %.17g
 dump new_bonds all bondgran/local 40 new_bonds.txt {BONDS}
 dump_modify new_bonds format float %.17g chunk {chunk}
+dump ref_bonds_formats all local 40 ref_bonds_formats.txt {BONDS}
+dump_modify ref_bonds_formats format float %.6g format 1 %10.1f
+dump new_bonds_formats all bondgran/local 40 new_bonds_formats.txt {BONDS}
+dump_modify new_bonds_formats format float %.6g format 1 %10.1f chunk {chunk}
 dump new_bonds_big all bondgran/local 40 new_bonds_big.txt {BONDS}
 dump_modify new_bonds_big format float %.17g
 dump ref_bonds_after all local 40 ref_bonds_after.txt {BONDS}
@@ -64,7 +78,8 @@ def test_same_files_as_dump_custom_and_dump_local(tmp_path, pack, nprocs):
     path.write_text(script(data, ghost))
     proc = run_subprocess(path, nprocs=nprocs, cwd=tmp_path, check=False, timeout=300)
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
-    for name in ("sorted", "unsorted", "thermo", "region", "bonds"):
+    for name in ("sorted", "unsorted", "thermo", "region", "formats", "element", "bonds",
+                 "bonds_formats"):
         ref = (tmp_path / f"ref_{name}.txt").read_bytes()
         assert ref.count(b"ITEM: TIMESTEP") == 3
         assert (tmp_path / f"new_{name}.txt").read_bytes() == ref, name
