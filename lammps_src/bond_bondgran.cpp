@@ -194,25 +194,31 @@ void BondBondgran::compute(int eflag, int vflag)
   }
   if (neighbor->ago == 0 || (int) springs.size() != neighbor->nbondlist) refresh_springs(ref);
 
-  const int variant = 4 * evflag + 2 * force->newton_bond + any_strain;
+  using namespace BondgranUtil;
+  const int tally = tally_mode(evflag, eflag_global, eflag_atom, vflag_either);
+  const int variant = 4 * tally + 2 * force->newton_bond + any_strain;
   switch (variant) {
-    case 0: eval<0, 0, 0>(); break;
-    case 1: eval<0, 0, 1>(); break;
-    case 2: eval<0, 1, 0>(); break;
-    case 3: eval<0, 1, 1>(); break;
-    case 4: eval<1, 0, 0>(); break;
-    case 5: eval<1, 0, 1>(); break;
-    case 6: eval<1, 1, 0>(); break;
-    default: eval<1, 1, 1>(); break;
+    case 0: eval<TALLY_NONE, 0, 0>(); break;
+    case 1: eval<TALLY_NONE, 0, 1>(); break;
+    case 2: eval<TALLY_NONE, 1, 0>(); break;
+    case 3: eval<TALLY_NONE, 1, 1>(); break;
+    case 4: eval<TALLY_ENERGY, 0, 0>(); break;
+    case 5: eval<TALLY_ENERGY, 0, 1>(); break;
+    case 6: eval<TALLY_ENERGY, 1, 0>(); break;
+    case 7: eval<TALLY_ENERGY, 1, 1>(); break;
+    case 8: eval<TALLY_ALL, 0, 0>(); break;
+    case 9: eval<TALLY_ALL, 0, 1>(); break;
+    case 10: eval<TALLY_ALL, 1, 0>(); break;
+    default: eval<TALLY_ALL, 1, 1>(); break;
   }
 }
 
 /* the force loop, specialised for energy/virial tallying, newton_bond and strain-type limits;
    positions and forces are read as contiguous rows (BondgranUtil::Vec3) */
 
-template <int EVFLAG, int NEWTON_BOND, int STRAIN> void BondBondgran::eval()
+template <int TALLY, int NEWTON_BOND, int STRAIN> void BondBondgran::eval()
 {
-  using BondgranUtil::Vec3;
+  using namespace BondgranUtil;
   const auto *const x = (const Vec3 *) atom->x[0];
   auto *const f = (Vec3 *) atom->f[0];
   int **bondlist = neighbor->bondlist;
@@ -222,6 +228,7 @@ template <int EVFLAG, int NEWTON_BOND, int STRAIN> void BondBondgran::eval()
   const double *const tension_limits = tension;
   const double *const compression_limits = compression;
   const int *const strain_types = strain_flag;
+  double ebond_sum = 0.0;    // TALLY_ENERGY: energy, which ev_init set to 0
 
   for (int n = 0; n < nbondlist; n++) {
     const int btype = bondlist[n][2];
@@ -248,7 +255,7 @@ template <int EVFLAG, int NEWTON_BOND, int STRAIN> void BondBondgran::eval()
           error->one(FLERR, "bond_style bondgran: bonded atoms {} {} have coincident centres "
                             "at step {}", atom->tag[i1], atom->tag[i2], update->ntimestep);
         fbond = -BondgranLaw::force(ka, stretch) / l;
-        if (EVFLAG && eflag_either) ebond = BondgranLaw::energy(ka, stretch);
+        if (TALLY != TALLY_NONE && eflag_either) ebond = BondgranLaw::energy(ka, stretch);
       } else {
         breaks->record_break(n, kind, stretch, ka);
         ebond = contact_of_broken(i1, i2, rsq, fbond);
@@ -266,8 +273,18 @@ template <int EVFLAG, int NEWTON_BOND, int STRAIN> void BondBondgran::eval()
       f[i2].y -= dely * fbond;
       f[i2].z -= delz * fbond;
     }
-    if (EVFLAG) ev_tally(i1, i2, nlocal, NEWTON_BOND, ebond, fbond, delx, dely, delz);
+    if (TALLY == TALLY_ALL) ev_tally(i1, i2, nlocal, NEWTON_BOND, ebond, fbond, delx, dely, delz);
+    if (TALLY == TALLY_ENERGY) {
+      if (NEWTON_BOND)
+        ebond_sum += ebond;
+      else {    // each owning rank half, as Bond::ev_tally
+        const double ebondhalf = 0.5 * ebond;
+        if (i1 < nlocal) ebond_sum += ebondhalf;
+        if (i2 < nlocal) ebond_sum += ebondhalf;
+      }
+    }
   }
+  if (TALLY == TALLY_ENERGY) energy += ebond_sum;
 }
 
 /* The contact force (over distance, as fbond) and energy of the two spheres of a bond that broke

@@ -71,7 +71,8 @@ class BondBondgran : public Bond, public BondgranDiagnostics {
   void allocate();
   void create_companions();
   void refresh_springs(double **ref);
-  template <int EVFLAG, int NEWTON_BOND, int STRAIN> void eval();
+  // TALLY: what it tallies (BondgranUtil::Tally)
+  template <int TALLY, int NEWTON_BOND, int STRAIN> void eval();
   double rest_length(double **ref, int i, int j) const;
   void validate(double **ref);
   double contact_of_broken(int i1, int i2, double rsq, double &fpair);

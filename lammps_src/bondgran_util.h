@@ -17,6 +17,17 @@ namespace BondgranUtil {
     double x, y, z;
   };
 
+  // What a force loop tallies: nothing, the global energy alone, which the loop sums itself in
+  // the order and halves Pair/Bond::ev_tally would (an energy ledger every step, compute pe,
+  // asks for no more), or all ev_tally does (per-atom energies, the virial). A call of
+  // ev_tally per pair is a function call LAMMPS's library cannot inline.
+  enum Tally { TALLY_NONE, TALLY_ENERGY, TALLY_ALL };
+  inline Tally tally_mode(int evflag, int eflag_global, int eflag_atom, int vflag_either)
+  {
+    if (!evflag) return TALLY_NONE;
+    return eflag_global && !eflag_atom && !vflag_either ? TALLY_ENERGY : TALLY_ALL;
+  }
+
   // Collective. If any rank found a problem, every rank stops with error->all and the message of
   // the lowest such rank, so the user reads the first offending atom or pair instead of a count.
   // file, line: the caller's FLERR.

@@ -26,6 +26,9 @@
 
 using namespace LAMMPS_NS;
 
+// the margin of the force loop's list, as a fraction of the neighbour skin (pick_near)
+static constexpr double NEAR_SKIN = 0.25;
+
 /* contact force over distance (fpair) and energy of a pair with radius sum radsum at rsq < radsum^2 */
 static inline double contact_law(double ka, double radsum, double r, double &fpair)
 {
@@ -35,7 +38,8 @@ static inline double contact_law(double ka, double radsum, double r, double &fpa
 }
 
 PairBondgranContact::PairBondgranContact(LAMMPS *lmp) :
-    Pair(lmp), kc(nullptr), maxrad(nullptr), built(0), exclude_bonded(0)
+    Pair(lmp), kc(nullptr), maxrad(nullptr), margin(0.0), near_valid(0), built(0),
+    exclude_bonded(0)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -71,16 +75,32 @@ void PairBondgranContact::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (!built || neighbor->ago == 0) build_contacts();
+  if (!near_valid || near_stale()) pick_near();
 
+  using namespace BondgranUtil;
+  const int tally = tally_mode(evflag, eflag_global, eflag_atom, vflag_either);
+  switch (2 * tally + force->newton_pair) {
+    case 0: eval<TALLY_NONE, 0>(); break;
+    case 1: eval<TALLY_NONE, 1>(); break;
+    case 2: eval<TALLY_ENERGY, 0>(); break;
+    case 3: eval<TALLY_ENERGY, 1>(); break;
+    case 4: eval<TALLY_ALL, 0>(); break;
+    default: eval<TALLY_ALL, 1>(); break;
+  }
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+template <int TALLY, int NEWTON_PAIR> void PairBondgranContact::eval()
+{
+  using namespace BondgranUtil;
   double **x = atom->x;
   double **f = atom->f;
   double *radius = atom->radius;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
 
-  double evdwl = 0.0;
-  for_each_contact([&](int i, int j) {
+  double energy_sum = 0.0;    // TALLY_ENERGY: eng_vdwl, which ev_init set to 0
+  near.for_each([&](int i, int j) {
     const double delx = x[i][0] - x[j][0];
     const double dely = x[i][1] - x[j][1];
     const double delz = x[i][2] - x[j][2];
@@ -98,22 +118,28 @@ void PairBondgranContact::compute(int eflag, int vflag)
     double fpair;
     const double e = contact_law(ka, radsum, r, fpair);
 
-    if (newton_pair || i < nlocal) {
+    if (NEWTON_PAIR || i < nlocal) {
       f[i][0] += delx * fpair;
       f[i][1] += dely * fpair;
       f[i][2] += delz * fpair;
     }
-    if (newton_pair || j < nlocal) {
+    if (NEWTON_PAIR || j < nlocal) {
       f[j][0] -= delx * fpair;
       f[j][1] -= dely * fpair;
       f[j][2] -= delz * fpair;
     }
-    if (evflag) {
-      if (eflag) evdwl = e;
-      ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
+    if (TALLY == TALLY_ALL) ev_tally(i, j, nlocal, NEWTON_PAIR, e, 0.0, fpair, delx, dely, delz);
+    if (TALLY == TALLY_ENERGY) {
+      if (NEWTON_PAIR)
+        energy_sum += e;
+      else {    // each owning rank half, as Pair::ev_tally
+        const double ehalf = 0.5 * e;
+        if (i < nlocal) energy_sum += ehalf;
+        if (j < nlocal) energy_sum += ehalf;
+      }
     }
   });
-  if (vflag_fdotr) virial_fdotr_compute();
+  if (TALLY == TALLY_ENERGY) eng_vdwl += energy_sum;
 }
 
 /* The contact list of the current local atoms. With newton_pair on a pair is found once over
@@ -133,16 +159,10 @@ void PairBondgranContact::build_contacts()
   // first atom as a 1-byte step (5 bytes a contact, against 8 for (i, j), which took the run
   // of 10^6 spheres over 1 kB a sphere). One flat loop over the pairs: a loop per atom over its
   // few partners took 2.7x as long (10^5 spheres, bench.in, lists never rebuilt).
-  partner.clear();    // keeps its capacity: the count changes little from build to build
-  advance.clear();
-  run_start.clear();
-  run_atom.clear();
-  int last = -1;    // i of the contact before
+  contacts.clear();
+  near_valid = 0;
   auto add = [&](int i, int j, double, long long) {
-    if (i < nlocal || j < nlocal) {    // not two ghosts (newton off)
-      add_contact(i, j, last);
-      last = i;
-    }
+    if (i < nlocal || j < nlocal) contacts.add(i, j);    // not two ghosts (newton off)
   };
   // the owned atoms' special 1-2 lists (their intact bonds) leave the bonded pairs out
   if (exclude_bonded)
@@ -152,17 +172,79 @@ void PairBondgranContact::build_contacts()
     });
   else
     search.for_each_pair_by_index(add);
-  // a list that shrank by more than a quarter gives the memory back
-  if (partner.capacity() > partner.size() + partner.size() / 4 + 1024) {
-    partner.shrink_to_fit();
-    advance.shrink_to_fit();
-  }
+  contacts.shrink();
   built = 1;
 }
 
-/* appends contact (i, j); last: the i of the contact before (>= 0, at most i), or -1 */
+/* The contacts within r_i + r_j + margin now, margin = NEAR_SKIN x the skin. In the crush (2 mm
+   skin, 10^5 spheres) the contact list holds 5 pairs a sphere and the picked list 1.2; picked
+   every ~4 steps, the two loops cost 22 % of the step against 32 % for the force loop over
+   the whole list. */
 
-void PairBondgranContact::add_contact(int i, int j, int last)
+void PairBondgranContact::pick_near()
+{
+  double **x = atom->x;
+  double *radius = atom->radius;
+  margin = NEAR_SKIN * neighbor->skin;
+  // every contact is written at the next place, which moves on only for a kept one: no
+  // branch on the test, which goes either way at random
+  const std::size_t most = contacts.partner.size();
+  near.clear();
+  near.partner.resize(most);
+  near.advance.resize(most);
+  int *j_of = near.partner.data();
+  unsigned char *step_of = near.advance.data();
+  std::size_t n = 0;
+  int last = -1;
+  contacts.for_each([&](int i, int j) {
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+    const double reach = radius[i] + radius[j] + margin;
+    const bool keep = dx * dx + dy * dy + dz * dz < reach * reach;
+    int step = i - last;
+    if ((last < 0 || step > 255) && keep) {
+      near.run_start.push_back((int) n);
+      near.run_atom.push_back(i);
+      step = 0;
+    }
+    j_of[n] = j;
+    step_of[n] = (unsigned char) step;
+    n += keep;
+    last = keep ? i : last;
+  });
+  near.partner.resize(n);
+  near.advance.resize(n);
+  near.last = last;
+  const int nall = atom->nlocal + atom->nghost;
+  x_near.assign(x[0], x[0] + 3 * (std::size_t) nall);
+  near_valid = 1;
+}
+
+/* Has an atom moved far enough since pick_near to close a gap of margin with another? Two atoms
+   that each moved less than margin/2 are still apart; 0.45 keeps round-off on the safe side. */
+
+bool PairBondgranContact::near_stale() const
+{
+  const std::size_t n3 = 3 * (std::size_t) (atom->nlocal + atom->nghost);
+  if (x_near.size() != n3) return true;
+  const double limit = (0.45 * margin) * (0.45 * margin);
+  const double *now = atom->x[0], *then = x_near.data();
+  for (std::size_t k = 0; k < n3; k += 3) {
+    const double dx = now[k] - then[k], dy = now[k + 1] - then[k + 1], dz = now[k + 2] - then[k + 2];
+    if (dx * dx + dy * dy + dz * dz > limit) return true;
+  }
+  return false;
+}
+
+void PairBondgranContact::ContactList::clear()
+{
+  partner.clear();    // keeps its capacity: the count changes little from build to build
+  advance.clear();
+  run_start.clear();
+  run_atom.clear();
+  last = -1;
+}
+
+void PairBondgranContact::ContactList::add(int i, int j)
 {
   BondgranCells::reserve_gently(partner, partner.size() + 1);
   BondgranCells::reserve_gently(advance, advance.size() + 1);
@@ -174,6 +256,21 @@ void PairBondgranContact::add_contact(int i, int j, int last)
     step = i - last;
   partner.push_back(j);
   advance.push_back((unsigned char) step);
+  last = i;
+}
+
+void PairBondgranContact::ContactList::shrink()
+{
+  if (partner.capacity() > partner.size() + partner.size() / 4 + 1024) {
+    partner.shrink_to_fit();
+    advance.shrink_to_fit();
+  }
+}
+
+double PairBondgranContact::ContactList::memory_usage() const
+{
+  return (double) (partner.capacity() + run_start.capacity() + run_atom.capacity()) * sizeof(int) +
+      (double) advance.capacity();
 }
 
 /* pair_style bondgran/contact takes no settings */
@@ -259,7 +356,7 @@ void PairBondgranContact::add_springs(BondgranRows &rows)
   double **x = atom->x;
   double *radius = atom->radius;
   const int nlocal = atom->nlocal;
-  for_each_contact([&](int i, int j) {
+  contacts.for_each([&](int i, int j) {
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
     const double radsum = radius[i] + radius[j];
     if (dx * dx + dy * dy + dz * dz >= radsum * radsum) return;
@@ -281,7 +378,7 @@ void PairBondgranContact::add_forces(BondgranForces &forces)
   double *radius = atom->radius;
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
-  for_each_contact([&](int i, int j) {
+  contacts.for_each([&](int i, int j) {
     const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
     const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
     const double radsum = radius[i] + radius[j];
@@ -355,9 +452,8 @@ double PairBondgranContact::single(int i, int j, int itype, int jtype, double rs
 
 double PairBondgranContact::memory_usage()
 {
-  return Pair::memory_usage() + search.memory_usage() +
-      (double) (partner.capacity() + run_start.capacity() + run_atom.capacity()) * sizeof(int) +
-      (double) advance.capacity();
+  return Pair::memory_usage() + search.memory_usage() + contacts.memory_usage() +
+      near.memory_usage() + (double) x_near.capacity() * sizeof(double);
 }
 
 /* interaction range of one sphere with an equal one, and of two spheres: for neighbor multi */

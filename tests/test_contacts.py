@@ -78,3 +78,31 @@ def test_contacts_after_long_runs_of_atoms_without_any(newton):
     assert contacts == 6 and len(atoms) > 1300
     np.testing.assert_allclose(f, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
     lmp.close()
+
+
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_a_contact_that_forms_between_list_builds_gets_its_force_from_the_step_it_touches(
+        newton, tmp_path):
+    """The force loop visits the listed pairs within r_i + r_j + skin/4 of the positions they
+    were picked at, picked again once a sphere has moved skin/8. Sphere 2 is driven toward
+    sphere 1 from a gap of 1.5 mm (left out at the first pick) to an overlap of 0.3 mm, 1.8 mm in
+    all, with a 4 mm skin, so LAMMPS never rebuilds its lists in the run: the force on sphere 1
+    is k_c A overlap from the step they touch on, and 0 before."""
+    r, kc, dt, speed, steps = 1e-3, 1000.0, 1e-3, -0.1, 18
+    lmp = spheres.system([(0.0, 0.0, 0.0, r), (2 * r + 1.5e-3, 0.0, 0.0, r)], bond=False,
+                         kc=kc, newton=newton, skin=4e-3)
+    table = tmp_path / "forces.txt"
+    lmp.commands_string(f"""
+        group mover id 2
+        fix drive mover move linear {speed} 0 0
+        timestep {dt}
+        variable f1 equal fx[1]
+        variable x2 equal x[2]
+        fix table all print 1 "$(step) $(v_x2:%.17g) $(v_f1:%.17g)" file {table} screen no
+        run {steps}
+        """)
+    rows = np.loadtxt(table)
+    overlap = np.maximum(2 * r - rows[:, 1], 0.0)
+    assert overlap[-1] > 2.5e-4 and (overlap == 0).sum() > 10
+    np.testing.assert_allclose(rows[:, 2], -kc * np.pi * r * r * overlap, rtol=1e-12, atol=0)
+    lmp.close()
