@@ -36,11 +36,7 @@ def measured_run(script, variables, nprocs=1, at_once=1, timeout=3600):
     runs = []
     for proc in procs:
         loop, ranks, steps, atoms = LOOP.findall(proc.stdout)[-1]
-        sections = {}
-        for line in proc.stdout.splitlines():
-            name = line.split("|")[0].strip()
-            if name in SECTIONS and line.count("|") >= 4:
-                sections[name] = float(line.split("|")[2])
+        sections = loop_sections(proc.stdout)
         runs.append({"loop_s": float(loop), "ranks": int(ranks), "steps": int(steps),
                      "atoms": int(atoms), "sections": sections,
                      "maxrss_mb": peak_memory_mb(proc), "process_s": wall})
@@ -266,15 +262,18 @@ def scaled_pack(params, n):
     return p
 
 
-def end_to_end(params, n, nprocs, out):
-    """'bondgran run --scenes crush' for a pack of n spheres (scaled_pack) on nprocs ranks, each
-    rank under /usr/bin/time: the wall time of each stage (pack, bond, crush, analyses and
-    figures), of the whole process, and the peak resident memory of each rank."""
+def end_to_end(params, n, nprocs, out, scene=None, keep_bonded=False):
+    """'bondgran run --scenes crush' for a pack of n spheres (scaled_pack, or the parameters
+    `scene`) on nprocs ranks, each rank under /usr/bin/time: the wall time of each stage (pack,
+    bond, crush, analyses and figures), of the whole process, the peak resident memory of each
+    rank, the bonds and the crush loop (LAMMPS's loop time and sections). The run folder is
+    removed (10^6 spheres leave 2 GB of dumps); keep_bonded keeps its bonded pack as
+    `bonded.data` beside it (the row's "bonded_data")."""
     folder = Path(out) / f"endtoend_{n}_np{nprocs}"
     if folder.exists():
         shutil.rmtree(folder)
     folder.mkdir(parents=True)
-    write_json(folder / "scene.json", scaled_pack(params, n))
+    write_json(folder / "scene.json", scene or scaled_pack(params, n))
     cmd = (mpirun_prefix(nprocs) if nprocs > 1 else []) + [
         "/usr/bin/time", "-f", f"{MAXRSS} %M", "/usr/bin/python3", "-m", "bondgran", "--quiet",
         "run", "--scenes", "crush", "--config", str(folder / "scene.json"),
@@ -289,14 +288,31 @@ def end_to_end(params, n, nprocs, out):
                            f"{error_message(proc.stdout + proc.stderr)}")
     result = json.loads((folder / "run" / "summary.json").read_text())
     crush = result["scenes"]["crush"]
+    log = (folder / "run" / "crush" / "compress.log").read_text()
+    loop, _, steps, atoms = LOOP.findall(log)[-1]
     row = {"spheres": result["pack"]["spheres"], "ranks": nprocs,
            "porosity": result["pack"]["porosity_in_cube"], "bonds": result["bond"]["bonds"],
            "pack_s": result["pack"]["wall_time_s"], "bond_s": result["bond"]["wall_time_s"],
            "crush_s": crush["wall_time_s"], "analyses_s": result["report_wall_time_s"],
            "total_s": wall, "maxrss_mb": peak_memory_mb(proc),
-           "bonds_final": crush["bonds_final"], "first_break_step": crush["first_break_step"]}
-    shutil.rmtree(folder / "run")       # 10^6 spheres leave 2 GB of dumps
+           "bonds_final": crush["bonds_final"], "first_break_step": crush["first_break_step"],
+           "crush_loop": {"loop_s": float(loop), "steps": int(steps), "atoms": int(atoms),
+                          "sections": loop_sections(log)}}
+    if keep_bonded:
+        row["bonded_data"] = str(folder / "bonded.data")
+        shutil.move(str(folder / "run" / "bond" / "bonded.data"), row["bonded_data"])
+    shutil.rmtree(folder / "run")
     return row
+
+
+def loop_sections(log):
+    """LAMMPS's timing breakdown of the last loop in a log: {section: seconds (avg)}."""
+    sections = {}
+    for line in log.split("Loop time of")[-1].splitlines():
+        name = line.split("|")[0].strip()
+        if name in SECTIONS and line.count("|") >= 4:
+            sections[name] = float(line.split("|")[2])
+    return sections
 
 
 def end_to_end_table(params, sizes, repeats, out, say):

@@ -135,6 +135,8 @@ def markdown(result):
                          f"{row['bytes_per_sphere']:.0f} | {row['bonds']} | "
                          f"{row['bonds_final']} |")
         lines.append("")
+    if "crush" in result:
+        lines += crush_tables(result["crush"])
     if "outputs" in result:
         lines += ["Cost of the optional outputs, crush scene, 1 rank (loop time, min / median; "
                   "relative to all outputs, paired):", "",
@@ -144,6 +146,50 @@ def markdown(result):
                          f"{_min_median(row['relative'], 3)} |")
         lines.append("")
     return "\n".join(lines) + "\n"
+
+
+def crush_tables(crush):
+    """The crush part's two tables: end to end, and the loop against the frozen step."""
+    entries = sorted(crush.values(), key=lambda e: e["rows"]["np1"]["spheres"])
+    strain = 100 * entries[0]["strain"]
+    lines = ["The crush end to end, `bondgran run --scenes crush` on the size-scaled schedule "
+             f"(platens at a L0/L for steps L/L0: every size to the nominal strain {strain:.0f} "
+             "%, at the same platen speed per side; pack, bond, crush, analyses and figures; "
+             "seconds, min / median; peak resident memory of the largest rank, whole process; "
+             "2-rank speed-up of the total, paired):", "",
+             "| spheres | ranks | runs | steps | pack | bond | crush | analyses | total | "
+             "speed-up | MB/rank | bytes/sphere | bonds | broken |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for entry in entries:
+        for key in ("np1", "np2"):
+            row = entry["rows"][key]
+            t = lambda k: _min_median(row[k], 1)
+            speedup = _min_median(entry["loop"]["speedup_total"]) if key == "np2" else ""
+            lines.append(f"| {row['spheres']} | {row['ranks']} | {row['repeats']} | "
+                         f"{row['steps']} | {t('pack_s')} | {t('bond_s')} | {t('crush_s')} | "
+                         f"{t('analyses_s')} | {t('total_s')} | {speedup} | "
+                         f"{row['maxrss_mb']:.0f} | {row['bytes_per_sphere']:.0f} | "
+                         f"{row['bonds']} | {row['bonds_broken']} |")
+    lines += ["", "The crush loop with its default outputs against the frozen step "
+                  "(`inputs/bench.in` on the same bonded pack right after each 1-rank crush, "
+                  "lists rebuilt every 10 steps; ns per atom-step, min / median; ratios and "
+                  "speed-ups paired repeat by repeat, min / median):", "",
+              "| spheres | crush, 1 rank | frozen, 1 rank | crush / frozen | crush, 2 ranks | "
+              "2-rank speed-up: crush | frozen, ours | frozen, built-ins | "
+              "crush Pair/Bond/Neigh/Output/Modify [s] |",
+              "|---|---|---|---|---|---|---|---|---|"]
+    for entry in entries:
+        one, two, loop = entry["rows"]["np1"], entry["rows"]["np2"], entry["loop"]
+        ns = lambda v: _min_median(v, 1)
+        parts = "/".join(f"{one['crush_sections'].get(s, 0.0):.2f}"
+                         for s in ("Pair", "Bond", "Neigh", "Output", "Modify"))
+        lines.append(f"| {one['spheres']} | {ns(one['crush_ns'])} | "
+                     f"{ns(loop['frozen_ns']['bondgran/np1'])} | "
+                     f"{_min_median(loop['crush_over_frozen'])} | {ns(two['crush_ns'])} | "
+                     f"{_min_median(loop['speedup_crush'])} | "
+                     f"{_min_median(loop['speedup_frozen_bondgran'])} | "
+                     f"{_min_median(loop['speedup_frozen_builtin'])} | {parts} |")
+    return lines + [""]
 
 
 def update_record(path, tables, when):

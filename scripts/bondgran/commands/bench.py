@@ -8,13 +8,13 @@ import subprocess
 from datetime import date
 from pathlib import Path
 
-from .. import bench, bench_record, datafile, stages
+from .. import bench, bench_crush, bench_record, datafile, stages
 from ..engine import ROOT
 from ..results import write_json, write_text
 from .common import add_scene_arguments, add_source_arguments, start_report
 
 
-PARTS = ("styles", "builds", "sizes", "ranks", "endtoend", "outputs")
+PARTS = ("styles", "builds", "sizes", "ranks", "endtoend", "crush", "outputs")
 
 
 def register(commands):
@@ -39,7 +39,10 @@ def register(commands):
                                            "the first --copies pack on 1 and 2 ranks against "
                                            "its half alone and twice at once, ~5 min; "
                                            "endtoend: ~15 min per repeat of a "
-                                           "10^6-sphere size, 1 and 2 ranks)")
+                                           "10^6-sphere size, 1 and 2 ranks; crush: the "
+                                           "size-scaled crush end to end and its loop "
+                                           "against the frozen step, ~2 min per repeat at "
+                                           "10^5 spheres, ~25 min at 10^6)")
     parser.add_argument("--copies", nargs="+", default=["5x3x2", "10x10x3"], metavar="NXxNYxNZ",
                        help="replications of the reference pack for the large sizes "
                             "(default 5x3x2 = 100k and 10x10x3 = 1M spheres)")
@@ -48,6 +51,14 @@ def register(commands):
                                          "ranks (default 3334 33340 100020; add 1000200)")
     parser.add_argument("--endtoend-repeats", type=int, default=3, metavar="K",
                        help="end-to-end runs per size and rank count (default 3)")
+    parser.add_argument("--crush-sizes", nargs="+", type=int, default=[3334, 100020],
+                        metavar="N", help="pack sizes of the crush part, each crushed on the "
+                                          "size-scaled schedule (platens at a L0/L for steps "
+                                          "L/L0) on 1 and 2 ranks (default 3334 100020; add "
+                                          "1000200)")
+    parser.add_argument("--crush-repeats", type=int, default=6, metavar="K",
+                        help="repeats of the crush part per size (default 6; sizes of 10^6 "
+                             "spheres and more run once)")
     parser.add_argument("--record", type=Path, default=ROOT / "doc" / "performance.md",
                         help="the benchmark record whose tables this run replaces (default "
                              "doc/performance.md of the checkout; 'none' to leave it)")
@@ -55,8 +66,8 @@ def register(commands):
 
 
 def cmd_bench(args):
-    if args.repeats < 1 or args.endtoend_repeats < 1:
-        raise ValueError("--repeats and --endtoend-repeats must be at least 1")
+    if min(args.repeats, args.endtoend_repeats, args.crush_repeats) < 1:
+        raise ValueError("--repeats, --endtoend-repeats and --crush-repeats must be at least 1")
     for spec in args.copies:
         bench.copy_counts(spec)
     half_spec = bench.half_copies(args.copies[0]) if "ranks" in args.parts else None
@@ -102,6 +113,9 @@ def cmd_bench(args):
         result.setdefault("endtoend", {}).update(
             bench.end_to_end_table(args.params, args.endtoend_sizes, args.endtoend_repeats, out,
                                    say))
+    if "crush" in args.parts:
+        result.setdefault("crush", {}).update(
+            bench_crush.crush_table(args.params, args.crush_sizes, args.crush_repeats, out, say))
     if "outputs" in args.parts:
         result["outputs"] = bench.output_costs(args.params, data, d0,
                                          stages.pack_geometry(runner, data), out,
