@@ -274,18 +274,9 @@ def end_to_end(params, n, nprocs, out, scene=None, keep_bonded=False):
         shutil.rmtree(folder)
     folder.mkdir(parents=True)
     write_json(folder / "scene.json", scene or scaled_pack(params, n))
-    cmd = (mpirun_prefix(nprocs) if nprocs > 1 else []) + [
-        "/usr/bin/time", "-f", f"{MAXRSS} %M", "/usr/bin/python3", "-m", "bondgran", "--quiet",
-        "run", "--scenes", "crush", "--config", str(folder / "scene.json"),
-        "--out", str(folder / "run")]
-    env = subprocess_env()
-    env["PYTHONPATH"] = str(Path(__file__).resolve().parents[1])     # this package
-    start = time.perf_counter()
-    proc = subprocess.run(cmd, env=env, capture_output=True, text=True)
-    wall = time.perf_counter() - start
-    if proc.returncode != 0:
-        raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}):\n"
-                           f"{error_message(proc.stdout + proc.stderr)}")
+    proc, wall = bondgran_process(["run", "--scenes", "crush", "--config",
+                                   str(folder / "scene.json"), "--out", str(folder / "run")],
+                                  nprocs)
     result = json.loads((folder / "run" / "summary.json").read_text())
     crush = result["scenes"]["crush"]
     log = (folder / "run" / "crush" / "compress.log").read_text()
@@ -303,6 +294,23 @@ def end_to_end(params, n, nprocs, out, scene=None, keep_bonded=False):
         shutil.move(str(folder / "run" / "bond" / "bonded.data"), row["bonded_data"])
     shutil.rmtree(folder / "run")
     return row
+
+
+def bondgran_process(args, nprocs):
+    """'python3 -m bondgran --quiet ARGS' on nprocs ranks, each rank under /usr/bin/time (for
+    peak_memory_mb): (the finished process, its wall time); stops with its error if it failed."""
+    cmd = (mpirun_prefix(nprocs) if nprocs > 1 else []) + [
+        "/usr/bin/time", "-f", f"{MAXRSS} %M", "/usr/bin/python3", "-m", "bondgran", "--quiet",
+        *args]
+    env = subprocess_env()
+    env["PYTHONPATH"] = str(Path(__file__).resolve().parents[1])     # this package
+    start = time.perf_counter()
+    proc = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    wall = time.perf_counter() - start
+    if proc.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}):\n"
+                           f"{error_message(proc.stdout + proc.stderr)}")
+    return proc, wall
 
 
 def loop_sections(log):

@@ -1,13 +1,18 @@
-"""The crush benchmark ('bench --parts crush'): what a crush costs its user, at sizes whose
-crush is one: the size-scaled schedule of size-effect (studies.size_params: platens at a L0/L
+"""What the runs users make cost: the crush ('bench --parts crush') at sizes whose crush is
+one, and the uniaxial test ('bench --parts ucs'). The crush on the size-scaled schedule of size-effect (studies.size_params: platens at a L0/L
 for steps L/L0, so that every size reaches the reference scene's strain at its platen speed per
 side), end to end on 1 and 2 ranks, and its loop against the frozen step of the same bonded pack
 (inputs/bench.in), ours and the built-ins', on 1 and 2 ranks, run right after it."""
 
+import json
 import os
+import shutil
 import statistics
+from pathlib import Path
 
 from . import bench, studies
+from .engine import peak_memory_mb
+from .results import write_json
 from .scene import platen_travel
 
 # at least this many spheres: one repeat (a 10^6-sphere repeat takes ~25 min on 2 cores)
@@ -94,3 +99,43 @@ def summarise(scene, runs):
     return {"accel": scene["crush"]["accel"], "side": scene["pack"]["side"],
             "strain": 2 * travel / scene["pack"]["side"], "final_speed": speed, "rows": rows,
             "loop": loop}
+
+
+def ucs_rows(params, sizes, nprocs, out, say, max_steps=0):
+    """'bondgran ucs --members 1' on a pack of each size (bench.scaled_pack: the reference
+    material and strain rate) on nprocs ranks, each rank under /usr/bin/time, once: the wall
+    time of the whole process, of the set-up (pack and bonds) and of the test, its steps and
+    loop (LAMMPS's), the peak memory per rank, and E, UCS and whether it ran quasi-static and
+    past its peak. max_steps > 0 stops each test there (ucs.max_steps): its rows time the
+    test's first steps, they are not properties."""
+    table = {}
+    for n in sizes:
+        scene = bench.scaled_pack(params, n)
+        scene["ucs"]["max_steps"] = max_steps
+        folder = Path(out) / f"ucs_{n}_np{nprocs}"
+        if folder.exists():
+            shutil.rmtree(folder)
+        folder.mkdir(parents=True)
+        write_json(folder / "scene.json", scene)
+        args = ["ucs", "--members", "1", "--config", str(folder / "scene.json"),
+                "--out", str(folder / "run")]
+        proc, wall = bench.bondgran_process(args, nprocs)
+        member = json.loads((folder / "run" / "ucs.json").read_text())["members"][0]
+        log = next((folder / "run").glob("member_*/ucs/ucs.log")).read_text()
+        loop, _, steps, atoms = bench.LOOP.findall(log)[-1]
+        loop_run = {"loop_s": float(loop), "steps": int(steps), "atoms": int(atoms)}
+        table[f"{n}/np{nprocs}"] = {
+            "spheres": int(atoms), "ranks": nprocs, "max_steps": max_steps,
+            "total_s": wall, "setup_s": member["setup_s"], "test_s": member["test_s"],
+            "steps": int(steps), "loop_s": float(loop),
+            "loop_ns": bench.ns_per_atom_step(loop_run),
+            "maxrss_mb": max(peak_memory_mb(proc)),
+            "bytes_per_sphere": max(peak_memory_mb(proc)) * 2 ** 20 / int(atoms),
+            **{k: member[k] for k in ("youngs_modulus_tangent_pa", "poisson_ratio_tangent",
+                                      "ucs_pa", "quasi_static", "peak_is_real")}}
+        row = table[f"{n}/np{nprocs}"]
+        say(f"bench: ucs, {n} spheres, {nprocs} rank(s): {row['steps']} steps, total "
+            f"{wall:.1f} s (test {row['test_s']:.1f} s, {row['loop_ns']:.1f} ns/atom-step), "
+            f"peak {row['maxrss_mb']:.0f} MB/rank")
+        shutil.rmtree(folder / "run")
+    return table

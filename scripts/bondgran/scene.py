@@ -99,6 +99,9 @@ PARAMETERS = {
                         "critical time step estimate of the bonded sample"),
         "rows": (2000, "int+", None, "uniaxial compression: rows of ucs.dat over a test to "
                  "final_strain"),
+        "max_steps": (0, "int0+", None, "uniaxial compression: stop after this many steps at "
+                      "the latest (0: no limit); for timing a test's first steps (bench --parts "
+                      "ucs), not for properties"),
         "skin": (2e-3, "+", "length", "uniaxial compression: neighbour skin [m]"),
     },
     "tension": {

@@ -14,7 +14,7 @@ from ..results import write_json, write_text
 from .common import add_scene_arguments, add_source_arguments, start_report
 
 
-PARTS = ("styles", "builds", "sizes", "ranks", "endtoend", "crush", "outputs")
+PARTS = ("styles", "builds", "sizes", "ranks", "endtoend", "crush", "ucs", "outputs")
 
 
 def register(commands):
@@ -42,7 +42,9 @@ def register(commands):
                                            "10^6-sphere size, 1 and 2 ranks; crush: the "
                                            "size-scaled crush end to end and its loop "
                                            "against the frozen step, ~2 min per repeat at "
-                                           "10^5 spheres, ~25 min at 10^6)")
+                                           "10^5 spheres, ~25 min at 10^6; ucs: one "
+                                           "uniaxial test end to end, ~10 min at 10^5 "
+                                           "spheres on 2 ranks)")
     parser.add_argument("--copies", nargs="+", default=["5x3x2", "10x10x3"], metavar="NXxNYxNZ",
                        help="replications of the reference pack for the large sizes "
                             "(default 5x3x2 = 100k and 10x10x3 = 1M spheres)")
@@ -59,6 +61,15 @@ def register(commands):
     parser.add_argument("--crush-repeats", type=int, default=6, metavar="K",
                         help="repeats of the crush part per size (default 6; sizes of 10^6 "
                              "spheres and more run once)")
+    parser.add_argument("--ucs-sizes", nargs="+", type=int, default=[100020], metavar="N",
+                        help="pack sizes of the ucs part: one 'ucs --members 1' each, the "
+                             "reference material and strain rate (default 100020)")
+    parser.add_argument("--ucs-ranks", type=int, default=2, metavar="R",
+                        help="ranks of the ucs part (default 2)")
+    parser.add_argument("--ucs-max-steps", type=int, default=0, metavar="S",
+                        help="stop each test of the ucs part after S steps (ucs.max_steps), "
+                             "to time a test too long to run whole; its row says so "
+                             "(default 0: whole tests)")
     parser.add_argument("--record", type=Path, default=ROOT / "doc" / "performance.md",
                         help="the benchmark record whose tables this run replaces (default "
                              "doc/performance.md of the checkout; 'none' to leave it)")
@@ -66,8 +77,11 @@ def register(commands):
 
 
 def cmd_bench(args):
-    if min(args.repeats, args.endtoend_repeats, args.crush_repeats) < 1:
-        raise ValueError("--repeats, --endtoend-repeats and --crush-repeats must be at least 1")
+    if min(args.repeats, args.endtoend_repeats, args.crush_repeats, args.ucs_ranks) < 1:
+        raise ValueError("--repeats, --endtoend-repeats, --crush-repeats and --ucs-ranks must "
+                         "be at least 1")
+    if args.ucs_max_steps < 0:
+        raise ValueError(f"--ucs-max-steps {args.ucs_max_steps}: give 0 (whole tests) or more")
     for spec in args.copies:
         bench.copy_counts(spec)
     half_spec = bench.half_copies(args.copies[0]) if "ranks" in args.parts else None
@@ -116,6 +130,10 @@ def cmd_bench(args):
     if "crush" in args.parts:
         result.setdefault("crush", {}).update(
             bench_crush.crush_table(args.params, args.crush_sizes, args.crush_repeats, out, say))
+    if "ucs" in args.parts:
+        result.setdefault("ucs", {}).update(
+            bench_crush.ucs_rows(args.params, args.ucs_sizes, args.ucs_ranks, out, say,
+                                 args.ucs_max_steps))
     if "outputs" in args.parts:
         result["outputs"] = bench.output_costs(args.params, data, d0,
                                          stages.pack_geometry(runner, data), out,
