@@ -102,12 +102,12 @@ def summarise(scene, runs):
 
 
 def ucs_rows(params, sizes, nprocs, out, say, max_steps=0):
-    """'bondgran ucs --members 1' on a pack of each size (bench.scaled_pack: the reference
-    material and strain rate) on nprocs ranks, each rank under /usr/bin/time, once: the wall
-    time of the whole process, of the set-up (pack and bonds) and of the test, its steps and
-    loop (LAMMPS's), the peak memory per rank, and E, UCS and whether it ran quasi-static and
-    past its peak. max_steps > 0 stops each test there (ucs.max_steps): its rows time the
-    test's first steps, they are not properties."""
+    """One uniaxial test end to end on a pack of each size (bench.scaled_pack: the reference
+    material and strain rate), on nprocs ranks, each rank under /usr/bin/time, once: 'bondgran
+    pack', then 'bondgran ucs --pack' on it (its bonds, the test, its report). The wall time of
+    each, of the test alone (test.json), its steps and loop (LAMMPS's), the peak memory per rank,
+    and E, nu, UCS and whether it ran quasi-static and past its peak. max_steps > 0 stops each
+    test there (ucs.max_steps): its row times the test's first steps, not properties."""
     table = {}
     for n in sizes:
         scene = bench.scaled_pack(params, n)
@@ -117,25 +117,30 @@ def ucs_rows(params, sizes, nprocs, out, say, max_steps=0):
             shutil.rmtree(folder)
         folder.mkdir(parents=True)
         write_json(folder / "scene.json", scene)
-        args = ["ucs", "--members", "1", "--config", str(folder / "scene.json"),
-                "--out", str(folder / "run")]
-        proc, wall = bench.bondgran_process(args, nprocs)
+        config = ["--config", str(folder / "scene.json")]
+        packed, pack_s = bench.bondgran_process(["pack", *config, "--out", str(folder / "pack")],
+                                                nprocs)
+        proc, ucs_s = bench.bondgran_process(
+            ["ucs", "--pack", str(folder / "pack" / "pack.data"), *config,
+             "--out", str(folder / "run")], nprocs)
         member = json.loads((folder / "run" / "ucs.json").read_text())["members"][0]
-        log = next((folder / "run").glob("member_*/ucs/ucs.log")).read_text()
-        loop, _, steps, atoms = bench.LOOP.findall(log)[-1]
+        test_s = json.loads((folder / "run" / "test" / "test.json").read_text())["wall_time_s"]
+        log = (folder / "run" / "test" / "ucs.log").read_text()
+        # the test's run: the loop of most steps (the script's 'run 0's around it have none)
+        loop, _, steps, atoms = max(bench.LOOP.findall(log), key=lambda m: int(m[2]))
         loop_run = {"loop_s": float(loop), "steps": int(steps), "atoms": int(atoms)}
-        table[f"{n}/np{nprocs}"] = {
-            "spheres": int(atoms), "ranks": nprocs, "max_steps": max_steps,
-            "total_s": wall, "setup_s": member["setup_s"], "test_s": member["test_s"],
-            "steps": int(steps), "loop_s": float(loop),
-            "loop_ns": bench.ns_per_atom_step(loop_run),
-            "maxrss_mb": max(peak_memory_mb(proc)),
-            "bytes_per_sphere": max(peak_memory_mb(proc)) * 2 ** 20 / int(atoms),
-            **{k: member[k] for k in ("youngs_modulus_tangent_pa", "poisson_ratio_tangent",
-                                      "ucs_pa", "quasi_static", "peak_is_real")}}
-        row = table[f"{n}/np{nprocs}"]
+        peak = max(peak_memory_mb(packed) + peak_memory_mb(proc))
+        row = {"spheres": int(atoms), "ranks": nprocs, "max_steps": max_steps,
+               "pack_s": pack_s, "bond_and_report_s": ucs_s - test_s, "test_s": test_s,
+               "total_s": pack_s + ucs_s, "steps": int(steps), "loop_s": float(loop),
+               "loop_ns": bench.ns_per_atom_step(loop_run), "maxrss_mb": peak,
+               "bytes_per_sphere": peak * 2 ** 20 / int(atoms),
+               **{k: member[k] for k in ("youngs_modulus_tangent_pa", "poisson_ratio_tangent",
+                                         "ucs_pa", "quasi_static", "peak_is_real")}}
+        table[f"{n}/np{nprocs}"] = row
         say(f"bench: ucs, {n} spheres, {nprocs} rank(s): {row['steps']} steps, total "
-            f"{wall:.1f} s (test {row['test_s']:.1f} s, {row['loop_ns']:.1f} ns/atom-step), "
-            f"peak {row['maxrss_mb']:.0f} MB/rank")
+            f"{row['total_s']:.1f} s (pack {pack_s:.1f} s, test {test_s:.1f} s, "
+            f"{row['loop_ns']:.1f} ns/atom-step), peak {peak:.0f} MB/rank")
         shutil.rmtree(folder / "run")
+        shutil.rmtree(folder / "pack")
     return table

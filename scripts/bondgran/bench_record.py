@@ -200,29 +200,28 @@ def ucs_table(ucs):
     steps of the largest whole test measured (marked as projected)."""
     rows = sorted(ucs.values(), key=lambda r: (r["spheres"], r["ranks"]))
     whole = [r for r in rows if not r["max_steps"] or r["steps"] < r["max_steps"]]
-    lines = ["One uniaxial test end to end, `bondgran ucs --members 1` (pack, bonds, the test "
-             "at the reference strain rate with local damping, its report; seconds; peak "
-             "resident memory of the largest rank, whole process):", "",
-             "| spheres | ranks | steps | set-up | test | total | test ns/atom-step | MB/rank | "
-             "bytes/sphere | E [Pa] | ν | UCS [Pa] | quasi-static, past the peak |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["One uniaxial test end to end (`bondgran pack`, then `bondgran ucs --pack`: its "
+             "bonds, the test at the reference strain rate with local damping, its report; "
+             "seconds; peak resident memory of the largest rank, whole process):", "",
+             "| spheres | ranks | steps | pack | bonds, report | test | total | test ns/atom-step"
+             " | MB/rank | bytes/sphere | E [Pa] | ν | UCS [Pa] | quasi-static, past the peak |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
+        head = (f"| {r['spheres']} | {r['ranks']} | "
+                f"{r['steps'] if r in whole else 'first %d' % r['steps']} | {r['pack_s']:.0f} | "
+                f"{r['bond_and_report_s']:.0f} | {r['test_s']:.0f} | ")
+        tail = (f" | {r['loop_ns']:.1f} | {r['maxrss_mb']:.0f} | {r['bytes_per_sphere']:.0f} | ")
         if r in whole:
-            lines.append(f"| {r['spheres']} | {r['ranks']} | {r['steps']} | "
-                         f"{r['setup_s']:.0f} | {r['test_s']:.0f} | {r['total_s']:.0f} | "
-                         f"{r['loop_ns']:.1f} | {r['maxrss_mb']:.0f} | "
-                         f"{r['bytes_per_sphere']:.0f} | {r['youngs_modulus_tangent_pa']:.3f} | "
+            lines.append(head + f"{r['total_s']:.0f}" + tail +
+                         f"{r['youngs_modulus_tangent_pa']:.3f} | "
                          f"{r['poisson_ratio_tangent']:.3f} | {r['ucs_pa']:.3f} | "
                          f"{'yes' if r['quasi_static'] else 'no'}, "
                          f"{'yes' if r['peak_is_real'] else 'no'} |")
             continue
         steps = max(w["steps"] for w in whole) if whole else None
-        projected = (f"**{r['setup_s'] + r['test_s'] * steps / r['steps']:.0f} projected** "
-                     f"(at {steps} steps)" if steps else "")
-        lines.append(f"| {r['spheres']} | {r['ranks']} | first {r['steps']} | "
-                     f"{r['setup_s']:.0f} | {r['test_s']:.0f} for {r['steps']} steps | "
-                     f"{projected} | {r['loop_ns']:.1f} | {r['maxrss_mb']:.0f} | "
-                     f"{r['bytes_per_sphere']:.0f} | stopped | | | |")
+        total = (f"**{r['total_s'] + r['test_s'] * (steps / r['steps'] - 1):.0f} projected** "
+                 f"(the test at {steps} steps)" if steps else f"{r['total_s']:.0f} (stopped)")
+        lines.append(head + total + tail + "stopped | | | |")
     return lines + [""]
 
 
