@@ -21,6 +21,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -187,16 +188,25 @@ void PairBondgranContact::pick_near()
   double *radius = atom->radius;
   margin = NEAR_SKIN * neighbor->skin;
   // every contact is written at the next place, which moves on only for a kept one: no
-  // branch on the test, which goes either way at random
-  const std::size_t most = contacts.partner.size();
+  // branch on the test, which goes either way at random. The room for them grows by half when
+  // the kept fill it (rarely: it keeps the capacity of the largest pick), instead of taking
+  // the whole contact list's (5 bytes a contact; 10 a sphere in a crushed sample of 10^6)
   near.clear();
-  near.partner.resize(most);
-  near.advance.resize(most);
+  std::size_t room = std::max<std::size_t>(near.partner.capacity(), 1024);
+  near.partner.resize(room);
+  near.advance.resize(room);
   int *j_of = near.partner.data();
   unsigned char *step_of = near.advance.data();
   std::size_t n = 0;
   int last = -1;
   contacts.for_each([&](int i, int j) {
+    if (n == room) {
+      room += room / 2;
+      near.partner.resize(room);
+      near.advance.resize(room);
+      j_of = near.partner.data();
+      step_of = near.advance.data();
+    }
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
     const double reach = radius[i] + radius[j] + margin;
     const bool keep = dx * dx + dy * dy + dz * dz < reach * reach;
