@@ -274,15 +274,7 @@ template <int TALLY, int NEWTON_BOND, int STRAIN> void BondBondgran::eval()
       f[i2].z -= delz * fbond;
     }
     if (TALLY == TALLY_ALL) ev_tally(i1, i2, nlocal, NEWTON_BOND, ebond, fbond, delx, dely, delz);
-    if (TALLY == TALLY_ENERGY) {
-      if (NEWTON_BOND)
-        ebond_sum += ebond;
-      else {    // each owning rank half, as Bond::ev_tally
-        const double ebondhalf = 0.5 * ebond;
-        if (i1 < nlocal) ebond_sum += ebondhalf;
-        if (i2 < nlocal) ebond_sum += ebondhalf;
-      }
-    }
+    if (TALLY == TALLY_ENERGY) tally_energy<NEWTON_BOND>(ebond_sum, ebond, i1, i2, nlocal);
   }
   if (TALLY == TALLY_ENERGY) energy += ebond_sum;
 }

@@ -28,6 +28,19 @@ namespace BondgranUtil {
     return eflag_global && !eflag_atom && !vflag_either ? TALLY_ENERGY : TALLY_ALL;
   }
 
+  // TALLY_ENERGY: the energy e of pair (i, j) added to sum as ev_tally adds it to the global
+  // energy: whole with newton on, else half for each of the two atoms this rank owns
+  template <int NEWTON> inline void tally_energy(double &sum, double e, int i, int j, int nlocal)
+  {
+    if (NEWTON)
+      sum += e;
+    else {
+      const double half = 0.5 * e;
+      if (i < nlocal) sum += half;
+      if (j < nlocal) sum += half;
+    }
+  }
+
   // Collective. If any rank found a problem, every rank stops with error->all and the message of
   // the lowest such rank, so the user reads the first offending atom or pair instead of a count.
   // file, line: the caller's FLERR.

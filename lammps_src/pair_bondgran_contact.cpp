@@ -130,15 +130,7 @@ template <int TALLY, int NEWTON_PAIR> void PairBondgranContact::eval()
       f[j][2] -= delz * fpair;
     }
     if (TALLY == TALLY_ALL) ev_tally(i, j, nlocal, NEWTON_PAIR, e, 0.0, fpair, delx, dely, delz);
-    if (TALLY == TALLY_ENERGY) {
-      if (NEWTON_PAIR)
-        energy_sum += e;
-      else {    // each owning rank half, as Pair::ev_tally
-        const double ehalf = 0.5 * e;
-        if (i < nlocal) energy_sum += ehalf;
-        if (j < nlocal) energy_sum += ehalf;
-      }
-    }
+    if (TALLY == TALLY_ENERGY) tally_energy<NEWTON_PAIR>(energy_sum, e, i, j, nlocal);
   });
   if (TALLY == TALLY_ENERGY) eng_vdwl += energy_sum;
 }

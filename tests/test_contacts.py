@@ -3,12 +3,16 @@ pairs: a bonded 417-sphere pack squeezed so that hundreds of unbonded pairs over
 or a doubled contact, or a bonded pair taken as a contact, changes some sphere's force by
 far more than the tolerance)."""
 
+import json
+
 import numpy as np
 import pytest
 
 import spheres
 from bondgran import datafile
+from bondgran.engine import run_subprocess
 from helpers import SMALL_PACK
+from lmpscripts import preamble, styles
 
 K = KC = 1000.0
 
@@ -106,3 +110,40 @@ def test_a_contact_that_forms_between_list_builds_gets_its_force_from_the_step_i
     assert overlap[-1] > 2.5e-4 and (overlap == 0).sum() > 10
     np.testing.assert_allclose(rows[:, 2], -kc * np.pi * r * r * overlap, rtol=1e-12, atol=0)
     lmp.close()
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_the_global_energy_the_loops_sum_is_the_sum_of_the_per_atom_energies(
+        tmp_path, small_run, nprocs, newton):
+    """With only the global energy asked for (compute pe, as the energy ledger of every step
+    asks), the bond and contact loops sum it themselves, in ev_tally's halves with newton off;
+    with per-atom energies asked for as well, LAMMPS's ev_tally does. The small pack shaken until
+    bonds stretch, compress and break and contacts overlap: the two agree to round-off, on 1 and
+    2 ranks (pairs across the ranks: each rank its halves)."""
+    variables = json.loads((small_run / "crush" / "run.json").read_text())["variables"]
+    script = tmp_path / "in.energy"
+    script.write_text(preamble() + f"""
+newton {newton}
+bondgran/read_data {small_run / "bond" / "bonded.data"} nocoeff
+""" + styles(ghost=float(variables["ghost"])) + f"""
+velocity all create 3e14 4928459 dist gaussian loop geom
+fix move all nve
+fix bounce all wall/reflect xlo EDGE xhi EDGE ylo EDGE yhi EDGE zlo EDGE zhi EDGE
+timestep 1e-3
+thermo_style custom step pe f_bondgran[2] f_bondgran[3]
+run 60
+print "global $(pe:%.17g) $(ebond:%.17g) $(evdwl:%.17g) breaks $(f_bondgran[2]+f_bondgran[3])"
+compute atoms all pe/atom
+compute total all reduce sum c_atoms
+thermo_style custom step c_total
+run 0 post no
+print "per-atom $(c_total:%.17g)"
+""")
+    proc = run_subprocess(script, nprocs=nprocs, cwd=tmp_path, check=False, timeout=300)
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
+    line = next(l for l in proc.stdout.splitlines() if l.startswith("global "))
+    total, ebond, evdwl, _, breaks = line.split()[1:]
+    per_atom = float(next(l for l in proc.stdout.splitlines() if l.startswith("per-atom ")).split()[1])
+    assert float(ebond) > 0 and float(evdwl) > 0 and float(breaks) > 0
+    assert float(total) == pytest.approx(per_atom, rel=1e-12)
