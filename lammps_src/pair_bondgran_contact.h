@@ -83,7 +83,7 @@ class PairBondgranContact : public Pair, public BondgranDiagnostics {
   ContactList contacts;
   // The contacts the force loop visits: those within r_i + r_j + margin when they were last
   // picked from the contact list, picked again once an atom (owned or ghost) has moved
-  // margin/2 since (near_stale). A pair left out cannot touch before then, so the forces are
+  // 0.45 x margin since (near_stale). A pair left out cannot touch before then, so the forces are
   // the contact list's, summed in the same order.
   ContactList near;
   std::vector<double> x_near;    // the positions near was picked at, 3 per atom

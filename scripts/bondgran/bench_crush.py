@@ -1,8 +1,9 @@
-"""What the runs users make cost: the crush ('bench --parts crush') at sizes whose crush is
-one, and the uniaxial test ('bench --parts ucs'). The crush on the size-scaled schedule of size-effect (studies.size_params: platens at a L0/L
-for steps L/L0, so that every size reaches the reference scene's strain at its platen speed per
-side), end to end on 1 and 2 ranks, and its loop against the frozen step of the same bonded pack
-(inputs/bench.in), ours and the built-ins', on 1 and 2 ranks, run right after it."""
+"""What the runs users make cost: the crush ('bench --parts crush') and the uniaxial test
+('bench --parts ucs'). The crush runs on size-effect's size-scaled schedule (studies.size_params:
+platens at a L0/L for steps L/L0, so that every size reaches the reference scene's strain at its
+platen speed per side), end to end on 1 and 2 ranks, and its loop is set against the frozen step
+of the same bonded pack (inputs/bench.in), ours and the built-ins', on 1 and 2 ranks, run right
+after it."""
 
 import json
 import os

@@ -202,7 +202,10 @@ def ucs_table(ucs):
     whole = [r for r in rows if not r["max_steps"] or r["steps"] < r["max_steps"]]
     lines = ["One uniaxial test end to end (`bondgran pack`, then `bondgran ucs --pack`: its "
              "bonds, the test at the reference strain rate with local damping, its report; "
-             "seconds; peak resident memory of the largest rank, whole process):", "",
+             "seconds; peak resident memory of the largest rank, whole process). E, ν and UCS "
+             "are the one pack's, a check that the test ran through, not properties: those "
+             "come with their 95 % intervals from `bondgran ucs` on an ensemble "
+             "(doc/ucs.md):", "",
              "| spheres | ranks | steps | pack | bonds, report | test | total | test ns/atom-step"
              " | MB/rank | bytes/sphere | E [Pa] | ν | UCS [Pa] | quasi-static, past the peak |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]

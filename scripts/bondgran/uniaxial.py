@@ -48,13 +48,10 @@ DIAGNOSTICS = {
 def test_variables(params, data, out, d0, geometry):
     """The -var values of ucs.in for the sample in `data` (geometry: stages.pack_geometry)."""
     own = params["ucs"]
-    variables = {**labtest.loading_variables(params, data, out, d0, geometry),
-                 "kw": params["material"]["kw"], "rate": repr(params["ucs"]["rate"]),
-                 "final_strain": own["final_strain"],
-                 "stop_fraction": own["stop_fraction"], "rows": own["rows"]}
-    if own["max_steps"]:
-        variables["max_steps"] = own["max_steps"]
-    return variables
+    return {**labtest.loading_variables(params, data, out, d0, geometry),
+            "kw": params["material"]["kw"], "rate": repr(params["ucs"]["rate"]),
+            "final_strain": own["final_strain"], "stop_fraction": own["stop_fraction"],
+            "rows": own["rows"], "max_steps": own["max_steps"]}
 
 
 def read_test(folder):
