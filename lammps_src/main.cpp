@@ -2,21 +2,28 @@
 
    LAMMPS prints its -h style lists from the headers it was compiled with and exits in its
    constructor, before any style can be registered; so for -h this program runs itself with the
-   plain help, adds the bondgran styles to the lists and prints the result. */
+   plain help, adds the bondgran styles to the lists and prints the result.
+
+   It also defines the index variable `inputs` as the folder of the -in script (unless the
+   command line gives it), so that a script includes its companions ('include
+   ${inputs}/material.in') from wherever it is run. */
 
 #include "register.h"
 
 #include "input.h"
 #include "lammps.h"
+#include "variable.h"
 
 #include <mpi.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <climits>
 #include <cstring>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -87,12 +94,35 @@ static int help_with_bondgran_styles(char **argv)
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
 
+// the folder of the script given with -in (or -i), or empty
+static std::string script_folder(int argc, char **argv)
+{
+  for (int i = 1; i + 1 < argc; i++)
+    if (strcmp(argv[i], "-in") == 0 || strcmp(argv[i], "-i") == 0) {
+      char resolved[PATH_MAX];
+      if (!realpath(argv[i + 1], resolved)) return std::string();
+      std::string path(resolved);
+      return path.substr(0, path.find_last_of('/'));
+    }
+  return std::string();
+}
+
 int main(int argc, char **argv)
 {
   if (asks_for_help(argc, argv) && !getenv(PLAIN_HELP)) return help_with_bondgran_styles(argv);
   MPI_Init(&argc, &argv);
   auto *lmp = new LAMMPS(argc, argv, MPI_COMM_WORLD);
   bondgran_register(lmp);
+  // an index variable keeps its first value: a -var inputs of the command line wins
+  const std::string folder = script_folder(argc, argv);
+  if (!folder.empty()) {
+    // as LAMMPS's constructor defines a -var (the folder's name may hold spaces)
+    char name[] = "inputs";
+    std::vector<char> value(folder.begin(), folder.end());
+    value.push_back('\0');
+    char *values[] = {value.data()};
+    lmp->input->variable->set(name, 1, values);
+  }
   lmp->input->file();
   delete lmp;
   MPI_Finalize();
