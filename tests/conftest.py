@@ -9,7 +9,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import pytest                                            # noqa: E402
 
-from bondgran import engine                              # noqa: E402
+from bondgran import engine
 from helpers import SMALL_PACK, SMALL_SCENE, bondgran    # noqa: E402
 
 

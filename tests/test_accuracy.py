@@ -3,7 +3,7 @@ time step and the energy ledger."""
 
 import pytest
 
-from bondgran import accuracy, dimer, stability
+from bondgran.studies import accuracy, dimer, stability
 
 
 def test_dimer_converges_with_order_two(tmp_path):

@@ -7,29 +7,31 @@ import math
 import numpy as np
 import pytest
 
-from bondgran import analysis, breaklog, scene, universe
-from bondgran.analysis import AnalysisError
-from bondgran.frame_analysis import BreakMap, Fragments, StressStrain
-from bondgran.run import Run
+from bondgran.analyses import tables
+from bondgran.formats import breaklog, universe
+from bondgran import scene
+from bondgran.errors import AnalysisError, SceneError
+from bondgran.analyses.frames import BreakMap, Fragments, StressStrain
+from bondgran.pipeline.runfolder import RunFolder
 from helpers import bondgran
 
 
 def test_fragments_of_a_hand_made_graph():
     # 1-2-3 chain, 4-5 pair, 6 alone, 7-8-9-7 triangle
     pairs = np.array([[1, 2], [2, 3], [4, 5], [7, 8], [8, 9], [9, 7]])
-    np.testing.assert_array_equal(analysis.fragments(pairs, 9), [3, 3, 2, 1])
-    np.testing.assert_array_equal(analysis.fragments(pairs - 1, 9, first=0), [3, 3, 2, 1])
-    np.testing.assert_array_equal(analysis.fragments(np.zeros((0, 2), int), 3), [1, 1, 1])
+    np.testing.assert_array_equal(tables.fragments(pairs, 9), [3, 3, 2, 1])
+    np.testing.assert_array_equal(tables.fragments(pairs - 1, 9, first=0), [3, 3, 2, 1])
+    np.testing.assert_array_equal(tables.fragments(np.zeros((0, 2), int), 3), [1, 1, 1])
 
 
 def test_fragments_from_the_break_log_match_the_dumped_bond_lists(small_run):
-    run = Run(small_run / "crush")
+    run = RunFolder(small_run / "crush")
     natoms = len(run.radii)
     frames = run.bond_frames
     curve = Fragments(run, steps=sorted(frames)).run().results.curve
     assert len(frames) == 4
     for step, pairs in frames.items():
-        np.testing.assert_array_equal(curve[step], analysis.fragments(pairs, natoms))
+        np.testing.assert_array_equal(curve[step], tables.fragments(pairs, natoms))
     last = curve[max(frames)]
     assert (last > 1).sum() > 1                  # the crushed sample fell apart
 
@@ -38,7 +40,7 @@ def test_the_analyses_of_a_universe_give_the_run_s_numbers(movie_run):
     """StressStrain, Fragments and BreakMap on universe.load(data, dump), with the steps table
     and break log given, equal those on the Run; per frame the fragments are those of the
     dumped bond lists and each sphere's lost bonds those its intact-bond count says."""
-    run = Run(movie_run)
+    run = RunFolder(movie_run)
     u = universe.load(run.data_file, movie_run / "snap.lammpstrj")
     table = np.genfromtxt(movie_run / "steps.dat", names=True)
     breaks = breaklog.read(movie_run / "breaks.txt")
@@ -59,7 +61,7 @@ def test_the_analyses_of_a_universe_give_the_run_s_numbers(movie_run):
     fragments = Fragments(u, breaks=breaks).run().results
     np.testing.assert_array_equal(fragments.steps, frame_steps)
     for step, sizes in zip(fragments.steps, fragments.sizes):
-        np.testing.assert_array_equal(sizes, analysis.fragments(run.bond_frames[step], 417))
+        np.testing.assert_array_equal(sizes, tables.fragments(run.bond_frames[step], 417))
     assert fragments.largest[0] > 400 and fragments.fragments_2_or_more[-1] > 1
 
     breakmap = BreakMap(u, breaks=breaks).run().results
@@ -86,7 +88,7 @@ def test_analysis_commands_write_csv_json_png(small_run, tmp_path):
         data = json.loads((tmp_path / files[1]).read_text())
         assert data["parameters"]["crush"]["steps"] == 850          # re-runnable
     breaks = json.loads((tmp_path / "breakmap.json").read_text())
-    table = Run(small_run / "crush").steps
+    table = RunFolder(small_run / "crush").steps
     assert breaks["tension"] == table["broken_tension"][-1]
     assert breaks["compression"] == table["broken_compression"][-1]
 
@@ -112,7 +114,7 @@ def test_modulus_of_a_simple_cubic_lattice_matches_the_hand_estimate(tmp_path):
              "--set", "crush.steps=1200", "--set", "crush.skin=5e-4")
     bonds = json.loads((out / "bond" / "bond.json").read_text())["bonds"]
     assert bonds == 3 * 5 * 5 * 8 - 5 * 8 - 5 * 8 - 5 * 5      # axial neighbours only
-    result = StressStrain(Run(out / "crush"), fit=(0.0, 0.01)).run().results
+    result = StressStrain(RunFolder(out / "crush"), fit=(0.0, 0.01)).run().results
     k = kw = 1000.0
     area = math.pi * r**2
     column = 1.0 / ((n[2] - 1) / (k * area) + 2 / (kw * area))
@@ -137,7 +139,7 @@ def test_modulus_of_a_simple_cubic_lattice_matches_the_hand_estimate(tmp_path):
     (["crush.dt"], "expected section.key=value"),
 ])
 def test_bad_scene_parameters_are_refused(tmp_path, sets, message):
-    with pytest.raises(scene.SceneError, match=None) as info:
+    with pytest.raises(SceneError, match=None) as info:
         scene.load(None, sets)
     assert message in str(info.value)
     args = [a for s in sets for a in ("--set", s)]
@@ -163,7 +165,7 @@ def test_units_and_files(tmp_path):
     assert params["crush"]["dt"] == pytest.approx(0.005)
     assert params["literal"]["accel"] == pytest.approx(0.001)
     (tmp_path / "bad.toml").write_text("[pack\nN = 3\n")
-    with pytest.raises(scene.SceneError, match="not valid TOML"):
+    with pytest.raises(SceneError, match="not valid TOML"):
         scene.load(tmp_path / "bad.toml")
 
 

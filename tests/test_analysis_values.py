@@ -10,7 +10,7 @@ from collections import deque
 import numpy as np
 import pytest
 
-from bondgran.run import Run
+from bondgran.pipeline.runfolder import RunFolder
 from helpers import bondgran
 
 STEPS = 850                       # tests/small_scene.toml: crush.steps
@@ -46,7 +46,7 @@ def write_table(run, columns):
 
 
 def test_stress_strain_of_a_curve_known_by_construction(synthetic_run, tmp_path):
-    info = Run(synthetic_run).info
+    info = RunFolder(synthetic_run).info
     lo, hi = np.array(info["pack_lo"]), np.array(info["pack_hi"])
     area = (hi[0] - lo[0]) * (hi[1] - lo[1])
     height = 0.02
@@ -54,7 +54,7 @@ def test_stress_strain_of_a_curve_known_by_construction(synthetic_run, tmp_path)
     strain = 0.8 * step / STEPS
     stress = synthetic_stress(strain)
     bonds = np.where(step <= 400, 1100, 1100 - (step - 400))
-    columns = {name: np.zeros(STEPS + 1) for name in Run(synthetic_run).steps.dtype.names}
+    columns = {name: np.zeros(STEPS + 1) for name in RunFolder(synthetic_run).steps.dtype.names}
     columns.update(bonds=bonds, F_top=stress * area, F_bottom=stress * area,
                    z_bottom=0.5 * height * strain, z_top=height - 0.5 * height * strain)
     write_table(synthetic_run, columns)
@@ -154,9 +154,9 @@ def test_fragments_and_break_map_of_a_known_break_log(synthetic_run, small_run, 
                                                      if p not in gone]), step
     # the analysis's own per-frame counts: pieces of two or more spheres leave the loose ones
     # out, which the last frame has (the three lowest IDs)
-    from bondgran.frame_analysis import Fragments
-    from bondgran.run import Run
-    result = Fragments(Run(synthetic_run)).run().results
+    from bondgran.analyses.frames import Fragments
+    from bondgran.pipeline.runfolder import RunFolder
+    result = Fragments(RunFolder(synthetic_run)).run().results
     for step, n2, n in zip(result.steps, result.fragments_2_or_more, result.fragments):
         gone = {(a, b) for s, a, b, _ in rows if s <= int(step)}
         sizes = components(natoms, [p for p in map(tuple, bonds) if p not in gone])

@@ -4,7 +4,8 @@ not tests."""
 
 import pytest
 
-from bondgran import bench, bench_crush, bench_record, scene as scn
+from bondgran.bench import frozen, users, record
+from bondgran import scene as scn
 
 LOG = """Loop time of 0.5 on 1 procs for 10 steps with 100 atoms
 Pair    | 9.0  | 9.0  | 9.0  |   0.0 | 1.0
@@ -20,7 +21,7 @@ Output  | 0.125      | 0.125      | 0.125      |   0.0 |  6.2
 
 
 def test_the_sections_are_the_last_loops_averages():
-    assert bench.loop_sections(LOG) == {"Pair": 1.25, "Bond": 0.5, "Output": 0.125}
+    assert frozen.loop_sections(LOG) == {"Pair": 1.25, "Bond": 0.5, "Output": 0.125}
 
 
 def crush_run(loop_s, steps, atoms, total_s, ranks, bonds_final=40):
@@ -46,7 +47,7 @@ def test_crush_summary_pairs_each_crush_with_the_frozen_runs_after_it():
               {"bondgran/np1": frozen_run(0.25), "bondgran/np2": frozen_run(0.2),
                "builtin/np1": frozen_run(0.6), "builtin/np2": frozen_run(0.5)}]
     params = scn.defaults()
-    entry = bench_crush.summarise(params, {"np1": one, "np2": two, "frozen": frozen})
+    entry = users.summarise(params, {"np1": one, "np2": two, "frozen": frozen})
     loop = entry["loop"]
     # crush 3000 / 4000 ns per atom-step against frozen 2000 / 2500
     assert loop["crush_over_frozen"]["all"] == pytest.approx([1.5, 1.6])
@@ -61,7 +62,7 @@ def test_crush_summary_pairs_each_crush_with_the_frozen_runs_after_it():
     assert entry["rows"]["np2"]["maxrss_mb"] == 100.0
     travel, _ = scn.platen_travel(params["crush"])
     assert entry["strain"] == pytest.approx(2 * travel / params["pack"]["side"])
-    tables = "\n".join(bench_record.crush_tables({"1000": entry}))
+    tables = "\n".join(record.crush_tables({"1000": entry}))
     assert "| 1000 | 3000.0 / 3500.0 | 2000.0 / 2250.0 | 1.50 / 1.55 |" in tables
 
 
@@ -77,11 +78,11 @@ def ucs_row(spheres, steps, test_s, max_steps=0):
 def test_a_stopped_uniaxial_test_is_projected_over_the_whole_tests_steps():
     rows = {"100/np2": ucs_row(100, 90000, 600.0),
             "1000/np2": ucs_row(1000, 3000, 60.0, max_steps=3000)}
-    text = "\n".join(bench_record.ucs_table(rows))
+    text = "\n".join(record.ucs_table(rows))
     # 15 s of pack, bonds and report, and 60 s for 3000 of 90000 steps: 15 + 1800
     assert "| 1000 | 2 | first 3000 | 10 | 5 | 60 | **1815 projected** (the test at 90000 " \
            "steps)" in text
     assert "| 100 | 2 | 90000 | 10 | 5 | 600 | 615 |" in text
     # a test that ended before its cap is whole
     rows["1000/np2"]["steps"] = 2500
-    assert "projected" not in "\n".join(bench_record.ucs_table(rows))
+    assert "projected" not in "\n".join(record.ucs_table(rows))

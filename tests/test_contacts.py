@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import spheres
-from bondgran import datafile
+from bondgran.formats import datafile
 from bondgran.engine import run_subprocess
 from helpers import SMALL_PACK
 from lmpscripts import preamble, styles

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bondgran import datafile
+from bondgran.formats import datafile
 from bondgran.scene import load as load_scene
 from bondgran.engine import INPUTS, ROOT
 from helpers import bondgran
@@ -68,7 +68,7 @@ def test_a_compress_run_is_the_debian_12_builds(small_run, tmp_path, scene):
     header line (the 2025 LAMMPS leaves out a trailing space); else the forces to 1e-9 of their
     largest and the positions to 1e-9 m (the masses' last-place rounding, grown by the
     crush)."""
-    from bondgran import breaklog, dumpfile, steptable
+    from bondgran.formats import breaklog, dumpfile, steptable
     variables = json.loads((small_run / scene / "run.json").read_text())["variables"]
     variables.update(data=small_run / "bond" / "bonded.data", out=tmp_path / scene)
     log = current(INPUTS / "compress.in", variables, tmp_path, tmp_path / f"{scene}.log")

@@ -3,7 +3,7 @@
 
 import pytest
 
-from bondgran.datafile import REFERENCE_SECTION
+from bondgran.formats.datafile import REFERENCE_SECTION
 from lmpscripts import create, fails_with, preamble, run, runs_ok, styles, two_spheres
 
 

@@ -1,4 +1,4 @@
-"""Ensembles of packs (ensemble.py), their studies and the calibration: the statistics against
+"""Ensembles of packs (pipeline.ensemble, studies.crush), their studies and the calibration: the statistics against
 hand computations, the paired comparison of variants, the spreading over sub-communicators,
 the scaling law the calibration relies on, and a small calibration with its check run.
 
@@ -12,7 +12,10 @@ import math
 import numpy as np
 import pytest
 
-from bondgran import accuracy, calibrate, crush, geometry, members, scene, statistics, studies
+from bondgran.studies import calibration, crush, variants as crush_variants
+from bondgran.pipeline import geometry, ensemble
+from bondgran import scene
+from bondgran.analyses import statistics
 from helpers import bondgran
 
 SMALL = {"pack": {"N": 1000, "side": 0.0342}, "crush": {"steps": 600}}
@@ -81,12 +84,12 @@ def test_compare_gives_paired_errors_in_reference_sigma_and_the_recommendation()
 
 def test_ladders_reach_the_same_strain_and_sizes_keep_porosity_and_platen_speed():
     p = scene.defaults()
-    for v in studies.rate_variants(p).values():
+    for v in crush_variants.rate_variants(p).values():
         travel, _ = scene.platen_travel(v["crush"])
         assert travel == pytest.approx(scene.platen_travel(p["crush"])[0], rel=1e-3)
-    for v in accuracy.dt_variants(p).values():
+    for v in crush_variants.dt_variants(p).values():
         assert v["crush"]["steps"] * v["crush"]["dt"] == pytest.approx(6.0, rel=1e-12)
-    big = studies.size_params(p, 33340)
+    big = crush_variants.size_params(p, 33340)
     assert scene.expected_porosity(big["pack"]) == pytest.approx(
         scene.expected_porosity(p["pack"]), abs=1e-12)
     travel, speed = scene.platen_travel(big["crush"])
@@ -135,12 +138,12 @@ def test_similar_run_scales_stresses_by_lambda_exactly(tmp_path):
     """k, k_c, k_w and the platen acceleration x 2, dt / sqrt(2): the same breaks at the same
     steps, every stress x 2; the break limits x 0.8 move the first break (not a scaling)."""
     p = small_params(steps=600)
-    variants = {"base": p, "lam2": calibrate.scaled(p, lam=2.0),
-                "mu0.8": calibrate.scaled(p, mu=0.8)}
-    groups = members.Groups(1)
+    variants = {"base": p, "lam2": calibration.scaled(p, lam=2.0, loading="crush"),
+                "mu0.8": calibration.scaled(p, mu_t=0.8, mu_c=0.8, loading="crush")}
+    groups = ensemble.Groups(1)
     out = crush.run_members(groups, p, [p["pack"]["seed"]], variants, tmp_path)
     base, lam2, mu = (out[k][0] for k in variants)
-    for name in calibrate.STRESSES:
+    for name in calibration.CRUSH_STRESSES:
         assert lam2["values"][name] == pytest.approx(2 * base["values"][name], rel=1e-9), name
     assert lam2["values"]["strain_at_first_break"] == base["values"]["strain_at_first_break"]
     np.testing.assert_allclose(lam2["curves"]["stress_pa"], 2 * base["curves"]["stress_pa"],
@@ -152,8 +155,8 @@ def test_similar_run_scales_stresses_by_lambda_exactly(tmp_path):
 
 def test_dt_ladder_recommends_within_the_gate(tmp_path):
     p = small_params(steps=600)
-    variants = accuracy.dt_variants(p, factors=(1, 2))
-    comparison = crush.run_ladder(members.Groups(1), p, 3, variants, list(variants)[-1],
+    variants = crush_variants.dt_variants(p, factors=(1, 2))
+    comparison = crush.run_ladder(ensemble.Groups(1), p, 3, variants, list(variants)[-1],
                                   tmp_path, "ensemble_dt", "dt ladder",
                                   sweep=lambda v: v["crush"]["dt"])
     labels = list(comparison["variants"])

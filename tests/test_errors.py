@@ -5,7 +5,7 @@ import time
 
 import pytest
 
-from bondgran.datafile import REFERENCE_SECTION
+from bondgran.formats.datafile import REFERENCE_SECTION
 from bondgran.engine import REFERENCE_FIX, run_subprocess, run_subprocesses
 from lmpscripts import create, fails_with, preamble, run, runs_ok, styles, two_spheres
 

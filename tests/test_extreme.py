@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from bondgran.dimer import dimer_omega, run_dimer
+from bondgran.studies.dimer import dimer_omega, run_dimer
 from lmpscripts import create, fails_with, preamble, run, runs_ok, styles, two_spheres
 
 

@@ -9,8 +9,9 @@ import matplotlib
 import numpy as np
 import pytest
 
-from bondgran import datafile, figstyle, plots
-from bondgran.run import Run
+from bondgran.formats import datafile
+from bondgran.figures import style as figstyle, runs as plots
+from bondgran.pipeline.runfolder import RunFolder
 from helpers import bondgran
 
 
@@ -20,7 +21,7 @@ def draw(fig):
 
 
 def test_the_section_shows_the_cut_spheres_coloured_by_their_intact_bonds(small_run, tmp_path):
-    run = Run(small_run / "crush")
+    run = RunFolder(small_run / "crush")
     fig = draw(plots.snapshots(run, "crush", tmp_path / "s.png"))
     assert (tmp_path / "s.png").exists()
     panels = [ax for ax in fig.axes if ax.get_label() != "<colorbar>"]
@@ -56,7 +57,7 @@ def test_the_section_shows_the_cut_spheres_coloured_by_their_intact_bonds(small_
 
 
 def test_time_series_are_against_time_and_strain_in_plain_units(small_run, tmp_path):
-    runs = [(f"{s} scene", Run(small_run / s)) for s in ("literal", "crush")]
+    runs = [(f"{s} scene", RunFolder(small_run / s)) for s in ("literal", "crush")]
     fig = draw(plots.forces_vs_step(runs, tmp_path / "f.png"))
     panels = [ax for ax in fig.axes if ax.get_xlabel() == "time [s]"]
     assert len(panels) == 2
@@ -100,8 +101,8 @@ def test_a_largest_stress_at_the_end_is_not_called_a_peak(tmp_path):
 
 
 def test_the_break_map_counts_each_kind_where_it_broke_in_the_sample(small_run, tmp_path):
-    from bondgran.frame_analysis import BreakMap
-    run = Run(small_run / "crush")
+    from bondgran.analyses.frames import BreakMap
+    run = RunFolder(small_run / "crush")
     result = BreakMap(run).run().results
     data = datafile.read(run.data_file)
     fig = plots.break_map(result, data, "crush", tmp_path / "m.png")
@@ -154,7 +155,7 @@ def test_a_movie_has_a_frame_per_snapshot(movie_run, tmp_path):
     from PIL import Image
     from matplotlib import animation
     proc = bondgran("movie", movie_run, "--fps", 4, "--out", tmp_path)
-    frames = len(Run(movie_run).dump_frames)
+    frames = len(RunFolder(movie_run).dump_frames)
     assert f"movie: {frames} frames in" in proc.stdout and frames >= 10
     if animation.writers.is_available("ffmpeg"):
         assert (tmp_path / "movie.mp4").stat().st_size > 1000
@@ -169,7 +170,7 @@ def test_a_scene_that_breaks_nothing_shows_how_the_load_went_in(small_run, tmp_p
     displacement since the start (the data file's positions), in the SI prefix that fits, on a
     scale symmetric about 0; the spheres next to the top platen moved down, those at the
     bottom up."""
-    run = Run(small_run / "literal")
+    run = RunFolder(small_run / "literal")
     assert run.steps["bonds"][-1] == run.steps["bonds"][0]
     fig = plots.snapshots(run, "literal", tmp_path / "l.png")
     (bar,) = [ax for ax in fig.axes if ax.get_label() == "<colorbar>"]

@@ -10,11 +10,11 @@ import sys
 import numpy as np
 import pytest
 
-from bondgran import datafile, dumpfile, universe
-from bondgran.analysis import fragments
-from bondgran.datafile import REFERENCE_SECTION
+from bondgran.formats import datafile, dumpfile, universe
+from bondgran.analyses.tables import fragments
+from bondgran.formats.datafile import REFERENCE_SECTION
 from bondgran.engine import ROOT
-from bondgran.run import Run
+from bondgran.pipeline.runfolder import RunFolder
 from helpers import SMALL_PACK, bondgran, small_pack, write_geo
 from lmpscripts import preamble, run as run_steps, runs_ok, styles
 
@@ -126,7 +126,7 @@ def test_a_run_opens_as_a_universe_frame_by_frame(movie_run):
     """Universe(data, dump): per frame the positions of the dump (read independently), the
     intact bonds of bonds.dump agree with the c_nbonds column and are a subset of the initial
     bonds; the last frame is the final state (spheres.csv)."""
-    run = Run(movie_run)
+    run = RunFolder(movie_run)
     info = json.loads((movie_run / "run.json").read_text())
     assert info["variables"]["dump_every"] == "100"         # kept for resume
     u = MDA.Universe(str(run.data_file), str(movie_run / "snap.lammpstrj"),
@@ -207,7 +207,7 @@ def test_the_rows_of_a_dump_come_sorted_by_id(tmp_path):
 def test_a_large_run_read_frame_by_frame_gives_the_same_universe(movie_run, monkeypatch):
     """A trajectory above universe.IN_MEMORY_BYTES is read by MDAnalysis's dump reader, a frame
     each visit; its frames are those of the one read into memory."""
-    run = Run(movie_run)
+    run = RunFolder(movie_run)
     in_memory = universe.load(run.data_file, movie_run / "snap.lammpstrj", run.bond_frames)
     monkeypatch.setattr(universe, "IN_MEMORY_BYTES", 0)
     from_file = universe.load(run.data_file, movie_run / "snap.lammpstrj", run.bond_frames)
@@ -222,20 +222,20 @@ def test_a_large_run_read_frame_by_frame_gives_the_same_universe(movie_run, monk
 
 
 def test_mdanalysis_is_imported_without_its_deprecation_warning():
-    code = "from bondgran import universe; universe.mdanalysis(); import MDAnalysis"
+    code = "from bondgran.formats import universe; universe.mdanalysis(); import MDAnalysis"
     proc = subprocess.run([sys.executable, "-W", "default", "-c", code], capture_output=True,
                           text=True, cwd=ROOT, env={"PYTHONPATH": str(ROOT / "scripts")})
     assert proc.returncode == 0 and proc.stderr == "", proc.stderr
 
 
 def test_gathered_spheres_outlive_their_lammps_object():
-    """stages.pack_spheres hands back views of the buffers gather_atoms filled, not of LAMMPS's
+    """geometry.pack_spheres hands back views of the buffers gather_atoms filled, not of LAMMPS's
     own arrays: after its lammps object has closed and another has taken the freed memory, they
     still hold the data file's positions and radii, in atom-ID order."""
-    from bondgran import stages
+    from bondgran.pipeline import geometry
     from bondgran.engine import Runner
-    x, r = stages.pack_spheres(Runner(screen=False), SMALL_PACK)
-    stages.open_data(Runner(screen=False), SMALL_PACK).close()
+    x, r = geometry.pack_spheres(Runner(screen=False), SMALL_PACK)
+    geometry.open_data(Runner(screen=False), SMALL_PACK).close()
     pack = datafile.read(SMALL_PACK)       # sorted by ID
     np.testing.assert_array_equal(x, pack.positions)
     np.testing.assert_array_equal(2 * r, pack.diameters)

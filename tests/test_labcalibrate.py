@@ -7,7 +7,8 @@ import math
 
 import pytest
 
-from bondgran import labcalibrate, scene
+from bondgran.studies import calibration
+from bondgran import scene
 from helpers import SMALL_PACK, SMALL_SCENE, bondgran
 
 SMALL = ["--set", "pack.N=1000", "--set", "pack.side=0.0342", "--set", "ucs.rate=0.005",
@@ -21,7 +22,7 @@ def test_stiffness_times_lambda_scales_every_stress_by_lambda(tmp_path):
     base = scene.load(SMALL_SCENE, ["ucs.rate=0.005", "ucs.final_strain=0.2"])
     found = {}
     for lam in (1.0, 4.0):
-        p = labcalibrate.scaled(base, lam=lam)
+        p = calibration.scaled(base, lam=lam)
         assert p["material"]["k"] == 1000.0 * lam and p["ucs"]["rate"] == 0.005 * math.sqrt(lam)
         out = tmp_path / f"lam{lam:g}"
         config = out.with_suffix(".toml")
@@ -47,7 +48,7 @@ def test_the_search_finds_the_limits_of_a_model_with_a_known_answer():
                 "tensile_strength_pa": stat(e * 0.15 * mu_t ** 0.9 * mu_c ** 0.15, 1e-4)}
 
     targets = {"E": 5.0, "ucs": 0.9, "tensile": 0.2}
-    done, best = labcalibrate.search(evaluate, targets, 12)
+    done, best = calibration.tests_search(evaluate, targets, 12)
     mu_t, mu_c, stats, lam = done[best]
     assert lam * stats["youngs_modulus_tangent_pa"]["mean"] == pytest.approx(5.0, rel=1e-12)
     assert lam * stats["ucs_pa"]["mean"] == pytest.approx(0.9, abs=0.25 * 1e-4 * lam)

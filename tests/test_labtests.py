@@ -11,9 +11,11 @@ import re
 import numpy as np
 import pytest
 
-from bondgran import brazilian, breaklog, datafile, dumpfile, engine, scene, tension, triaxial
-from bondgran import uniaxial_analysis as ua
-from bondgran.analysis import AnalysisError
+from bondgran.labtests import brazilian, tension, triaxial
+from bondgran.formats import breaklog, datafile, dumpfile
+from bondgran import engine, scene
+from bondgran.labtests import loading as ua
+from bondgran.errors import AnalysisError, SceneError
 from helpers import SMALL_PACK, SMALL_SCENE, bondgran
 
 # --- known answers -------------------------------------------------------------------------
@@ -198,7 +200,7 @@ def test_the_disc_keeps_the_scene_solid_fraction():
     assert (pk["side"], pk["thickness"]) == (0.1, 0.05)
     assert scene.expected_porosity(pk) == pytest.approx(
         scene.expected_porosity(scene.defaults()["pack"]), abs=1e-4)
-    with pytest.raises(scene.SceneError, match="no thicker than"):
+    with pytest.raises(SceneError, match="no thicker than"):
         brazilian.disc_params(scene.load(None, ["brazilian.diameter=0.03"]))
 
 

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from bondgran import datafile, scene
+from bondgran.formats import datafile
+from bondgran import scene
 from helpers import bondgran
 
 N, SIDE = 3334, 0.05          # the reference pack: porosity 0.351

@@ -7,7 +7,9 @@ import json
 import numpy as np
 import pytest
 
-from bondgran import datafile, geometry, packfiles, packs, spherecsv
+from bondgran.errors import PackFormatError
+from bondgran.formats import datafile, packs, spherecsv
+from bondgran.pipeline import geometry
 from bondgran.engine import ROOT
 from helpers import SMALL_SCENE, bondgran, small_pack, write_geo
 
@@ -44,7 +46,7 @@ def test_a_geo_pack_runs_with_its_own_bonds_or_the_gap_rule(small_run, tmp_path)
 def test_the_gengeo_sample_reads_in_mm_without_spurious_overlaps():
     """GenGeo's sample (3338 spheres, 10772 connections, gaps of nanometres): in double
     precision no pair overlaps (float32 distances made 3493 of them)."""
-    pack = packfiles.read_pack(GENGEO_SAMPLE, "mm", "file")
+    pack = packs.read_pack(GENGEO_SAMPLE, "mm", "file")
     assert len(pack.ids) == 3338 and len(pack.bonds) == 10772 and pack.first_id == 0
     assert pack.radii.min() == pytest.approx(1.0e-3, rel=1e-3)
     assert pack.radii.max() == pytest.approx(4.96e-3, rel=1e-3)
@@ -75,7 +77,7 @@ def test_a_csv_numbered_from_0_is_shifted(tmp_path):
     proc = bondgran("import", path, tmp_path / "zero.data")
     assert "(ids 0..2 shifted to 1..3)" in proc.stdout
     np.testing.assert_array_equal(datafile.read(tmp_path / "zero.data").ids, [1, 2, 3])
-    pack = packfiles.read_pack(path, "mm")
+    pack = packs.read_pack(path, "mm")
     np.testing.assert_array_equal(pack.radii, [1e-6, 1e-6, 2e-6])
 
 
@@ -108,8 +110,8 @@ def test_a_malformed_geo_file_is_refused_with_its_line(tmp_path, change, message
     fields = {"periodic": "0 0 0", "count": "2", "rows": "1 1 1 1 0 0\n3 1 1 1 1 0",
               "connection": "0 1 0"}
     (tmp_path / "pack.geo").write_text(GEO.format(**(fields | change)))
-    with pytest.raises(packs.PackFormatError) as info:
-        packfiles.read_pack(tmp_path / "pack.geo", "mm", "file")
+    with pytest.raises(PackFormatError) as info:
+        packs.read_pack(tmp_path / "pack.geo", "mm", "file")
     assert message in str(info.value)
 
 

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from bondgran.engine import run_subprocess
-from bondgran import breaklog
+from bondgran.formats import breaklog
 
 SCRIPT = Path(__file__).parent / "inputs" / "cluster.in"
 GHOST_CUTOFF = 0.008     # comm_modify cutoff in cluster.in

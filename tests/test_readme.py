@@ -84,10 +84,10 @@ def test_neighbor_multi_gives_the_same_forces_as_bin(small_run, tmp_path):
 def test_compress_script_runs_without_python_into_a_new_folder(small_run, tmp_path):
     """inputs/compress.in as the README shows it, with only -var values: it makes -var out."""
     from bondgran.engine import INPUTS, run_subprocess
-    from bondgran.run import Run
+    from bondgran.pipeline.runfolder import RunFolder
     out = tmp_path / "new" / "run"
     run_subprocess(INPUTS / "compress.in", {"data": small_run / "bond" / "bonded.data", "out": out,
                                        "steps": 20, "dump1": 5, "dump2": 10, "dump3": 15,
                                        "dump4": 20})
-    table = Run(out).steps
+    table = RunFolder(out).steps
     assert table["step"][-1] == 20 and table["F_bottom"][-1] > 0

@@ -12,8 +12,9 @@ import subprocess
 import numpy as np
 import pytest
 
-from bondgran import engine, runfiles
-from bondgran.run import Run
+from bondgran import engine
+from bondgran.pipeline import compress
+from bondgran.pipeline.runfolder import RunFolder
 from helpers import COMMAND, SMALL_SCENE, bondgran
 
 OUTPUTS = ("steps.dat", "breaks.txt", "snap.lammpstrj", "bonds.dump", "spheres.csv")
@@ -38,7 +39,7 @@ def crush(small_run, out, *extra):
 def whole(small_run, tmp_path_factory):
     out = tmp_path_factory.mktemp("whole") / "run"
     bondgran(*crush(small_run, out))
-    assert len(Run(out).breaks) > 100
+    assert len(RunFolder(out).breaks) > 100
     return out
 
 
@@ -51,7 +52,7 @@ def test_killed_at_20_random_moments_the_run_resumes_bit_identical(small_run, wh
     kills, finished = 0, 0
 
     def launch():
-        started = out.exists() and runfiles.newest_restart(out)[1] is not None
+        started = out.exists() and compress.newest_restart(out)[1] is not None
         args = ["resume", out] if started else crush(small_run, out)
         return subprocess.Popen([str(COMMAND), "--quiet", *map(str, args)],
                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
@@ -82,7 +83,7 @@ def test_resume_from_a_restart_written_at_a_compression_break_is_bit_identical(s
     byte-identical to the same run uninterrupted. Fails if the resumed set-up does not put the
     step's broken bonds back for its evaluation to break again (fix bondgran/bonds' replay):
     the pair's force then comes from the contact style, summed in another order."""
-    breaks = Run(whole).breaks
+    breaks = RunFolder(whole).breaks
     step = int(breaks[breaks[:, 3] == 2][0, 0])         # the first compression break
     out, resumed = tmp_path / "run", tmp_path / "resumed"
     bondgran(*crush(small_run, out, "--set", f"crush.steps={step + 1000}",
@@ -248,7 +249,7 @@ def test_4_and_8_ranks_give_the_breaks_and_positions_of_1(small_run, tmp_path, n
     grid = [int(g) for g in re.search(r"(\d+) by (\d+) by (\d+) MPI processor grid",
                                       (runs[nprocs] / "compress.log").read_text()).groups()]
     assert sum(g > 1 for g in grid) >= 2, grid
-    b1, bn = Run(runs[1]).breaks, Run(runs[nprocs]).breaks
+    b1, bn = RunFolder(runs[1]).breaks, RunFolder(runs[nprocs]).breaks
     assert len(b1) > 100
     np.testing.assert_array_equal(bn[:, :4], b1[:, :4])
     x1, xn = (np.loadtxt(r / "spheres.csv", delimiter=",", skiprows=1)[:, 1:4]

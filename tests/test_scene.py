@@ -7,8 +7,11 @@ import subprocess
 import numpy as np
 import pytest
 
-from bondgran import analysis, packs, plots, spherecsv
-from bondgran.run import Run
+from bondgran.analyses import tables
+from bondgran.errors import PackFormatError
+from bondgran.formats import spherecsv
+from bondgran.figures import runs as plots
+from bondgran.pipeline.runfolder import RunFolder
 from helpers import SMALL_PACK, SMALL_SCENE, SMALL_SCENE as CONFIG, bondgran
 
 
@@ -43,7 +46,7 @@ def test_bond_rule_exactly(one_rank):
     # no pair sits so close to a limit that the brute-force round-off could decide it
     assert np.min(np.abs(gap - s["d0"])) > 1e-12
     expected = {(a + 1, b + 1) for a, b in zip(i[rule], j[rule])}
-    first = min(Run(one_rank / "literal").bond_frames.items())[1]
+    first = min(RunFolder(one_rank / "literal").bond_frames.items())[1]
     created = {tuple(sorted(pair)) for pair in first.tolist()}
     assert created == expected
     assert s["bonds"] == len(expected)
@@ -59,7 +62,7 @@ def test_overlap_deeper_than_dp_stops_the_bond_stage(one_rank, tmp_path):
 
 @pytest.mark.parametrize("scene_name", ["literal", "crush"])
 def test_platen_forces_and_bond_counts(one_rank, scene_name):
-    table = Run(one_rank / scene_name).steps
+    table = RunFolder(one_rank / scene_name).steps
     assert np.all(table["F_top"] >= 0) and np.all(table["F_bottom"] >= 0)
     assert table["F_top"][-1] > 0 and table["F_bottom"][-1] > 0
     assert np.all(np.diff(table["bonds"]) <= 0)
@@ -69,7 +72,7 @@ def test_platen_forces_and_bond_counts(one_rank, scene_name):
 
 def test_crush_platen_forces_are_symmetric(one_rank):
     """Once the load has crossed the sample (quasi-static), top and bottom carry the same."""
-    table = Run(one_rank / "crush").steps
+    table = RunFolder(one_rank / "crush").steps
     late = table[len(table) // 2:]
     assert late["F_top"].mean() == pytest.approx(late["F_bottom"].mean(), rel=0.05)
 
@@ -102,7 +105,7 @@ def test_snapshot_axes_hold_the_sample_and_not_a_flung_sphere(movie_run):
     """The snapshot figures' axes are fitted to the sample in its own coordinates: every sphere
     of the crushed frames lies inside them when none is far out, and one flung 0.2 m sideways
     does not stretch the view (the quantiles of the spheres' extent set it)."""
-    run = Run(movie_run)
+    run = RunFolder(movie_run)
     frames = run.snapshots()
     r = run.radii
     (x_lo, x_hi), (z_lo, z_hi) = plots.snapshot_limits(frames, r, [0.0, 0.03], keep=1.0)
@@ -118,15 +121,15 @@ def test_snapshot_axes_hold_the_sample_and_not_a_flung_sphere(movie_run):
 def test_one_and_two_ranks_agree(one_rank, two_ranks):
     assert summary(two_ranks)["scenes"]["crush"]["ranks"] == 2
     assert summary(two_ranks)["bond"]["bonds"] == summary(one_rank)["bond"]["bonds"]
-    lit1, lit2 = (Run(o / "literal").steps for o in (one_rank, two_ranks))
+    lit1, lit2 = (RunFolder(o / "literal").steps for o in (one_rank, two_ranks))
     # potential energy is a sum with cancelling terms (bonded pairs' contact energy, which the
     # bonds subtract again), so compare it on the scale of its largest value
     for name in ("F_top", "F_bottom", "kinetic", "potential"):
         scale = np.max(np.abs(lit1[name]))
         np.testing.assert_allclose(lit2[name], lit1[name], rtol=1e-9, atol=1e-9 * scale)
-    c1, c2 = (Run(o / "crush").steps for o in (one_rank, two_ranks))
-    first, _ = analysis.first_break(c1)
-    assert analysis.first_break(c2)[0] == first
+    c1, c2 = (RunFolder(o / "crush").steps for o in (one_rank, two_ranks))
+    first, _ = tables.first_break(c1)
+    assert tables.first_break(c2)[0] == first
     before = c1["step"] < first
     np.testing.assert_allclose(c2["F_top"][before], c1["F_top"][before], rtol=1e-7, atol=1e-30)
 
@@ -150,7 +153,7 @@ def test_malformed_csv_rows_are_refused_with_their_line(tmp_path, row, message):
     """Every row is checked; the message names the file and line (a spreadsheet's BOM is fine)."""
     path = tmp_path / "bad.csv"
     path.write_text("\ufeffid,x,y,z,r\n2,0.01,0,0,0.001\n" + row + "\n", encoding="utf-8")
-    with pytest.raises(packs.PackFormatError, match=message) as info:
+    with pytest.raises(PackFormatError, match=message) as info:
         spherecsv.read_spheres(path)
     assert "bad.csv:3:" in str(info.value)
 

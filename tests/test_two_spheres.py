@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from bondgran import breaklog
+from bondgran.formats import breaklog
 from spheres import bookkeeping, by_id, forces, move, nbonds, system
 
 K = 1000.0          # N/m^3, bond and contact stiffness

@@ -11,7 +11,11 @@ import re
 import numpy as np
 import pytest
 
-from bondgran import affine, datafile, engine, scene, uniaxial, uniaxial_analysis as ua
+from bondgran.analyses import affine
+from bondgran.formats import datafile
+from bondgran import engine, scene
+from bondgran.errors import SceneError
+from bondgran.labtests import uniaxial, loading as ua
 from helpers import SMALL_PACK, SMALL_SCENE, bondgran
 
 K_MODEL = 1000.0
@@ -178,15 +182,15 @@ def test_ucs_members_are_the_same_on_one_and_two_ranks(tmp_path):
 def test_break_limits_given_as_strains_reach_the_bond_style(tmp_path):
     """material.tension_strain and compression_strain replace the lengths: the input script gets
     'bond_coeff * k strain et ec', and the ghost cut-off the reach of the longest bond."""
-    from bondgran import stages
+    from bondgran.pipeline import compress
     p = scene.load(None, ["material.tension_strain=0.05", "material.compression_strain=0.08"])
     geometry = {"dmax": 0.01, "lo": [0, 0, 0], "hi": [0.05, 0.05, 0.05]}
     v = uniaxial.test_variables(p, "x.data", tmp_path, 1e-4, geometry)
     assert (v["limits"], v["tension"], v["compression"]) == ("strain", 0.05, 0.08)
     assert float(v["ghost"]) == pytest.approx(0.0101 * 1.05 + 2 * p["ucs"]["skin"], rel=1e-5)
-    assert stages.compress_variables(p, "crush", "x.data", tmp_path, 1e-4,
+    assert compress.compress_variables(p, "crush", "x.data", tmp_path, 1e-4,
                                      geometry)["limits"] == "strain"
-    with pytest.raises(scene.SceneError, match="give both"):
+    with pytest.raises(SceneError, match="give both"):
         scene.load(None, ["material.tension_strain=0.05"])
     out = tmp_path / "ucs"
     bondgran("--quiet", "ucs", "--config", SMALL_SCENE, "--pack", SMALL_PACK, "--out", out,

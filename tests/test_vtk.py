@@ -5,12 +5,12 @@ import xml.etree.ElementTree as ET
 import meshio
 import numpy as np
 
-from bondgran.run import Run
+from bondgran.pipeline.runfolder import RunFolder
 from helpers import bondgran
 
 
 def test_vtk_files_hold_the_dumped_spheres_and_bonds(movie_run, tmp_path):
-    run = Run(movie_run)
+    run = RunFolder(movie_run)
     bondgran("vtk", movie_run, "--out", tmp_path)
     dt = float(run.info["variables"]["dt"])
     series = {}

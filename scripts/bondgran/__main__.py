@@ -12,13 +12,13 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import argparse                                                      # noqa: E402
 import sys                                                           # noqa: E402
 
-from . import figstyle, scene                                        # noqa: E402
-from .analysis import AnalysisError                                  # noqa: E402
+from . import scene                                                  # noqa: E402
 from .commands import (analyses, bench, calibration, ensembles, imports,  # noqa: E402
-                       labtests, params, reports, scenes, ucs)
-from .engine import EngineMissing, relaunch_under_mpirun             # noqa: E402
-from .packs import PackFormatError                                   # noqa: E402
-from .runfiles import OutputError                                         # noqa: E402
+                       labtests, params, scenes, timesteps, ucs)
+from .engine import relaunch_under_mpirun                            # noqa: E402
+from .errors import (AnalysisError, EngineMissing, OutputError,      # noqa: E402
+                     PackFormatError, SceneError)
+from .figures import style as figstyle                               # noqa: E402
 
 DESCRIPTION = """\
 bondgran: bonded-sphere DEM on Debian's LAMMPS.
@@ -34,8 +34,8 @@ is importable only from /usr/bin/python3). In parallel: --np 2, or
 PYTHONPATH=scripts mpirun -np 2 /usr/bin/python3 -m bondgran ... (mpi4py)."""
 
 # in the order of './bondgran --help'
-COMMANDS = (scenes, imports, ucs, labtests, calibration, ensembles, reports, bench, analyses,
-            params)
+COMMANDS = (scenes, imports, ucs, labtests, calibration, ensembles, timesteps, bench,
+            analyses, params)
 
 
 def build_parser():
@@ -76,8 +76,7 @@ def main(argv=None):
         if (getattr(args, "np", None) or 1) > 1:
             relaunch_under_mpirun(args.np)
         args.func(args)
-    except (scene.SceneError, PackFormatError, AnalysisError, EngineMissing,
-            OutputError) as exc:
+    except (SceneError, PackFormatError, AnalysisError, EngineMissing, OutputError) as exc:
         sys.exit(f"bondgran: error: {exc}")
     except FileNotFoundError as exc:
         sys.exit(f"bondgran: error: {exc.filename} not found" if exc.filename else

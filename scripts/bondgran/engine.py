@@ -20,6 +20,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from .errors import EngineMissing
 
 
 def _checkout():
@@ -50,10 +51,6 @@ REFERENCE_FIX = "bgref"
 MAXRSS = "bondgran-maxrss-kb"          # /usr/bin/time's line with a rank's peak memory
 
 
-class EngineMissing(RuntimeError):
-    """The styles are not built, or the lammps Python module is not importable."""
-
-
 def _require_build():
     if not LIBRARY.exists() or not LAUNCHER.exists():
         raise EngineMissing(
@@ -62,13 +59,24 @@ def _require_build():
             "installed away from its checkout finds it with BONDGRAN_ROOT=<checkout>")
 
 
-def _check_declared(script, variables):
-    """A -var the script does not declare would be ignored by LAMMPS without a word."""
-    text = Path(script).read_text()
-    # an optional one the script asks about with is_defined() counts as declared
+def _declared(script, seen=()):
+    """The -var names a script takes: its 'variable NAME index' lines, an optional one it asks
+    about with is_defined(), and those of the companions it includes from ${inputs}/ (the
+    material; a name in the path, e.g. ${model}, stands for each file it can be)."""
+    script = Path(script)
+    text = script.read_text()
     declared = set(re.findall(r"^\s*variable\s+(\S+)\s+index\b", text, re.M)
                    + re.findall(r"is_defined\(variable,\s*(\w+)\)", text))
-    unknown = sorted(set(variables or {}) - declared)
+    for name in re.findall(r"^\s*include\s+\$\{inputs\}/(\S+)", text, re.M):
+        for companion in script.parent.glob(re.sub(r"\$\{\w+\}", "*", name)):
+            if companion not in seen:
+                declared |= _declared(companion, seen + (script,))
+    return declared
+
+
+def _check_declared(script, variables):
+    """A -var the script does not declare would be ignored by LAMMPS without a word."""
+    unknown = sorted(set(variables or {}) - _declared(script))
     if unknown:
         raise ValueError(f"{script} declares no 'variable NAME index' for -var "
                          f"{', '.join(unknown)}")
@@ -76,11 +84,13 @@ def _check_declared(script, variables):
 
 def lammps_args(variables=None, log=None, screen=None):
     """Command-line arguments in lmp syntax: -var name value ..., -log, -screen FILE (None:
-    stdout)."""
+    stdout). Every run gets -var inputs INPUTS, the folder its scripts include their companions
+    from (inputs/material.in): lmp_bondgran defines it as the -in script's folder itself, but
+    an in-process run and another LAMMPS (BONDGRAN_LAUNCHER) do not."""
     args = ["-nocite", "-log", str(log) if log else "none"]
     if screen:
         args += ["-screen", str(screen)]
-    for name, value in (variables or {}).items():
+    for name, value in {"inputs": INPUTS, **(variables or {})}.items():
         args += ["-var", name, str(value)]
     return args
 
@@ -272,7 +282,7 @@ class Runner:
     """In-process LAMMPS runs on all ranks of one communicator, reporting on its rank 0:
     serially, or under ``mpirun -np N /usr/bin/python3 -m bondgran ...`` (mpi4py), where rank 0
     alone writes JSON, CSV and figures. ``comm``: an mpi4py communicator, default
-    MPI.COMM_WORLD (an ensemble gives each of its groups of ranks its own, see ensemble.py)."""
+    MPI.COMM_WORLD (an ensemble gives each of its groups of ranks its own: pipeline.ensemble)."""
 
     def __init__(self, screen=True, comm=None):
         if comm is None:

@@ -14,6 +14,8 @@ import tomllib
 from copy import deepcopy
 from pathlib import Path
 
+from .errors import SceneError
+
 # units accepted in strings, by dimension, as factors to SI
 UNITS = {
     "length": {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "um": 1e-6},
@@ -28,7 +30,7 @@ UNITS = {
 
 # name: (default, kind, dimension, meaning). kind: "int+" > 0, "int0+" >= 0, "+" > 0,
 # "0+" >= 0, "auto/0+" the string "auto" or >= 0, "off/+" the string "off" or > 0, "a|b|c" one
-# of these words
+# of these words ("a": the only one so far)
 PARAMETERS = {
     "pack": {
         "method": ("geometric", "geometric|squeeze", None,
@@ -58,6 +60,9 @@ PARAMETERS = {
         "dp": (1e-4, "0+", "length", "largest allowed overlap [m]; deeper stops the set-up"),
     },
     "material": {
+        "model": ("central", "central", None, "the model (inputs/material_<model>.in): central: "
+                  "spheres that translate only, bonds and contacts that push and pull along the "
+                  "centre line"),
         "k": (1000.0, "+", "stiffness", "bond stiffness [N/m^3]"),
         "kc": (1000.0, "+", "stiffness", "contact stiffness [N/m^3]"),
         "kw": (1000.0, "+", "stiffness", "platen stiffness [N/m^3]"),
@@ -160,10 +165,6 @@ PARAMETERS = {
 SCENES = ("literal", "crush")
 
 
-class SceneError(ValueError):
-    """A scene parameter is unknown, malformed or unphysical."""
-
-
 def to_toml(params, header=""):
     """A parameter set as a TOML scene file (each key with its meaning), which --config
     reads back; `header` lines go first as comments."""
@@ -207,7 +208,7 @@ def _coerce(section, key, value):
     where = f"{section}.{key}"
     if kind == "auto/0+" and value == "auto" or kind == "off/+" and value == "off":
         return value
-    if "|" in kind:
+    if kind.replace("|", "").isalpha():       # one of these words
         if value not in kind.split("|"):
             raise SceneError(f"{where} = {value!r}: expected one of {kind.replace('|', ', ')}")
         return value
@@ -357,10 +358,3 @@ def dump_steps(steps):
     """Snapshot steps: 10 %, 50 %, 75 % and 100 % of the run (10/50/75/100 for 100 steps)."""
     return [max(1, round(steps * f)) for f in (0.1, 0.5, 0.75, 1.0)]
 
-
-def break_limits(material):
-    """The bond_coeff limits of the material: ("length", tension, compression) or ("strain",
-    tension_strain, compression_strain)."""
-    if material["tension_strain"] != "off":
-        return "strain", material["tension_strain"], material["compression_strain"]
-    return "length", material["tension"], material["compression"]

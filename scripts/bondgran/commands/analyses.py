@@ -3,9 +3,11 @@ files for ParaView."""
 
 from pathlib import Path
 
-from .. import figstyle, report, vtkfiles
-from ..results import output_folder
-from ..run import Run
+from ..figures import style as figstyle
+from ..formats import vtk
+from ..formats.runinfo import output_folder
+from ..pipeline.runfolder import RunFolder
+from ..studies import reference
 
 
 def register(commands):
@@ -49,10 +51,10 @@ def _register_movie(commands):
 
 
 def cmd_movie(args):
-    from .. import plots
+    from ..figures import runs as plots
     if args.fps < 1:
         raise SystemExit(f"movie: --fps {args.fps} must be at least 1")
-    path, frames = plots.movie(Run(args.run), _analysis_out(args) / "movie", args.fps)
+    path, frames = plots.movie(RunFolder(args.run), _analysis_out(args) / "movie", args.fps)
     print(f"movie: {frames} frames in {path}")
 
 
@@ -62,7 +64,10 @@ def _analysis_out(args):
 
 def cmd_stress_strain(args):
     out = _analysis_out(args)
-    r = report.stress_strain(Run(args.run), out, fit=args.fit)
+    run = RunFolder(args.run)
+    r, result = reference.stress_strain(run, out, fit=args.fit)
+    from ..figures import reference as reference_figures    # matplotlib: only to draw
+    reference_figures.stress_strain(result, run, out)
     print(f"E = {r['youngs_modulus_pa']:.4g} Pa (strain {r['fit_strain_range'][0]:.3g} to "
           f"{r['fit_strain_range'][1]:.3g}), peak {r['peak_stress_pa']:.4g} Pa at strain "
           f"{r['strain_at_peak']:.3g}" + (" (the last step)" if r["peak_is_last_step"] else ""))
@@ -71,7 +76,10 @@ def cmd_stress_strain(args):
 
 def cmd_fragments(args):
     out = _analysis_out(args)
-    r = report.fragments(Run(args.run), out)
+    run = RunFolder(args.run)
+    r, analysed = reference.fragments(run, out)
+    from ..figures import reference as reference_figures    # matplotlib: only to draw
+    reference_figures.fragments(analysed, run, out)
     for step, d in r["dumped"].items():
         print(f"step {step}: {d['fragments_2_or_more']} fragments of >= 2 spheres, largest "
               f"{d['largest']} of {r['spheres']} spheres")
@@ -80,7 +88,10 @@ def cmd_fragments(args):
 
 def cmd_breakmap(args):
     out = _analysis_out(args)
-    r = report.breakmap(Run(args.run), out)
+    run = RunFolder(args.run)
+    r, result = reference.breakmap(run, out)
+    from ..figures import reference as reference_figures    # matplotlib: only to draw
+    reference_figures.breakmap(result, run, out)
     print(f"{r['breaks']} breaks: {r['tension']} tension, {r['compression']} compression")
     print(f"breaks.csv, breakmap.json and {figstyle.name('breakmap')} in {out}")
 
@@ -102,6 +113,6 @@ def _register_vtk(commands):
 
 def cmd_vtk(args):
     out = args.out or args.run / "vtk"
-    frames = vtkfiles.write_run(Run(args.run), out)
+    frames = vtk.write_run(RunFolder(args.run), out)
     print(f"{frames} frames: spheres_<step>.vtu, bonds_<step>.vtu, spheres.pvd and bonds.pvd "
           f"in {out}")

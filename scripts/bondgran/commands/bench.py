@@ -8,9 +8,11 @@ import subprocess
 from datetime import date
 from pathlib import Path
 
-from .. import bench, bench_crush, bench_record, datafile, stages
+from ..bench import frozen, record, users
 from ..engine import ROOT
-from ..results import write_json, write_text
+from ..formats import datafile
+from ..formats.files import write_json, write_text
+from ..pipeline import geometry as geo
 from .common import add_scene_arguments, add_source_arguments, start_report
 
 
@@ -83,8 +85,8 @@ def cmd_bench(args):
     if args.ucs_max_steps < 0:
         raise ValueError(f"--ucs-max-steps {args.ucs_max_steps}: give 0 (whole tests) or more")
     for spec in args.copies:
-        bench.copy_counts(spec)
-    half_spec = bench.half_copies(args.copies[0]) if "ranks" in args.parts else None
+        frozen.copy_counts(spec)
+    half_spec = frozen.half_copies(args.copies[0]) if "ranks" in args.parts else None
     runner, out, data, d0 = start_report(args)
     say = runner.say
     previous = out / "bench.json"
@@ -96,7 +98,7 @@ def cmd_bench(args):
         path = out / f"pack_{spec}.data"
         if not path.exists():
             say(f"bench: writing {spec} copies of the reference pack")
-            bench.replicate_pack(runner, data, bench.copy_counts(spec),
+            frozen.replicate_pack(runner, data, frozen.copy_counts(spec),
                                  args.params["pack"]["density"], path)
         return path
 
@@ -106,44 +108,44 @@ def cmd_bench(args):
     if "styles" in args.parts:
         for label in list(datas)[:2]:
             result[f"styles_{label}"] = dict(
-                bench.style_comparison(datas[label], args.repeats, say,
-                                 steps=bench.steps_for(natoms[label])), repeats=args.repeats)
+                frozen.style_comparison(datas[label], args.repeats, say,
+                                 steps=frozen.steps_for(natoms[label])), repeats=args.repeats)
     if "builds" in args.parts:
-        result["builds"] = bench.list_build_scaling(
-            datas, args.repeats, say, {label: bench.steps_for(n) for label, n in natoms.items()})
+        result["builds"] = frozen.list_build_scaling(
+            datas, args.repeats, say, {label: frozen.steps_for(n) for label, n in natoms.items()})
         result["builds_atoms"], result["builds_repeats"] = natoms, args.repeats
     if "sizes" in args.parts:
-        steps = {label: bench.steps_for(n) for label, n in natoms.items()}
-        table, speedup = bench.size_scaling(datas, args.repeats, say, steps)
+        steps = {label: frozen.steps_for(n) for label, n in natoms.items()}
+        table, speedup = frozen.size_scaling(datas, args.repeats, say, steps)
         result["sizes"] = {"runs": table, "speedup_2_ranks": speedup, "atoms": natoms,
                            "repeats": args.repeats}
     if "ranks" in args.parts:
         spec = args.copies[0]
         result["ranks"] = dict(
-            bench.rank_scaling(datas[spec], copies_pack(half_spec), args.repeats, say,
-                         bench.steps_for(natoms[spec])),
+            frozen.rank_scaling(datas[spec], copies_pack(half_spec), args.repeats, say,
+                         frozen.steps_for(natoms[spec])),
             repeats=args.repeats, atoms=natoms[spec], copies=spec)
     if "endtoend" in args.parts:
         result.setdefault("endtoend", {}).update(
-            bench.end_to_end_table(args.params, args.endtoend_sizes, args.endtoend_repeats, out,
+            users.end_to_end_table(args.params, args.endtoend_sizes, args.endtoend_repeats, out,
                                    say))
     if "crush" in args.parts:
         result.setdefault("crush", {}).update(
-            bench_crush.crush_table(args.params, args.crush_sizes, args.crush_repeats, out, say))
+            users.crush_table(args.params, args.crush_sizes, args.crush_repeats, out, say))
     if "ucs" in args.parts:
         result.setdefault("ucs", {}).update(
-            bench_crush.ucs_rows(args.params, args.ucs_sizes, args.ucs_ranks, out, say,
+            users.ucs_rows(args.params, args.ucs_sizes, args.ucs_ranks, out, say,
                                  args.ucs_max_steps))
     if "outputs" in args.parts:
-        result["outputs"] = bench.output_costs(args.params, data, d0,
-                                         stages.pack_geometry(runner, data), out,
+        result["outputs"] = users.output_costs(args.params, data, d0,
+                                         geo.pack_geometry(runner, data), out,
                                          args.repeats, say)
     write_json(out / "bench.json", result)
-    tables = bench_record.markdown(result)
+    tables = record.markdown(result)
     write_text(out / "bench.md", tables)
     say(f"bench: bench.json and bench.md in {out}")
     if str(args.record) != "none":
-        bench_record.update_record(args.record, tables, _when(args.parts))
+        record.update_record(args.record, tables, _when(args.parts))
         say(f"bench: the tables of {', '.join(args.parts)} in {args.record}")
     print(tables)
 

@@ -7,10 +7,18 @@ import json
 import time
 from pathlib import Path
 
-from .. import calibrate, crush, figstyle, labcalibrate, members, scene as scn, stages
-from .. import statistics as st
-from ..results import write_json, write_rows, write_text
+from .. import model, scene as scn
+from ..analyses import statistics as st
+from ..errors import SceneError
+from ..figures import style as figstyle
+from ..formats.files import write_json, write_rows, write_text
+from ..labtests import ensembles, tension, uniaxial
+from ..pipeline import ensemble, stages
+from ..studies import calibration, crush, reach
 from .common import add_member_arguments, lammps_command, start_groups
+
+# the tests the calibration to the quasi-static tests runs on each ensemble
+TESTS = (uniaxial.TEST, tension.TEST)
 
 
 def register(commands):
@@ -69,29 +77,30 @@ def _register_calibrate(commands):
 def cmd_calibrate(args):
     lab = args.ucs is not None or args.tensile is not None
     if lab == (args.strength is not None) or (lab and (args.ucs is None or args.tensile is None)):
-        raise scn.SceneError("calibrate needs --E with either --ucs and --tensile (the "
+        raise SceneError("calibrate needs --E with either --ucs and --tensile (the "
                              "quasi-static tests) or --strength (the crush)")
     if lab:
         return cmd_calibrate_tests(args)
     for name in ("E", "strength", "first_break_strain"):
         value = getattr(args, name)
         if value is not None and not value > 0:
-            raise scn.SceneError(f"--{name.replace('_', '-')} {value}: must be > 0")
+            raise SceneError(f"--{name.replace('_', '-')} {value}: must be > 0")
     groups = start_groups(args)
     world = groups.world
     targets = {"E": args.E, "strength": args.strength,
                "first_break_strain": args.first_break_strain}
-    seeds = members.seeds(args.params, args.members)
+    seeds = ensemble.seeds(args.params, args.members)
     prepared = stages.prepare_members(groups, args.params, seeds, args.out)
 
-    def crush_ensemble(label, params):
+    def crush_ensemble(mu, params):
+        label = f"limits_x{mu:.6g}"
         results = crush.crush_members(groups, prepared, seeds, {label: params}, args.out)
         return groups.share(results)[label]
 
-    search = calibrate.Search(crush_ensemble, args.params, targets)
-    mu, observations, lam = calibrate.search_mu(search, args.iterations)
-    calibrated = scn.merge(calibrate.scaled(args.params, lam, mu), {})
-    stats = calibrate.scaled_statistics(observations, lam, crush.OBSERVABLES)
+    (mu, observations, lam), evaluated = calibration.crush_search(crush_ensemble, args.params,
+                                                                  targets, args.iterations)
+    calibrated = scn.merge(calibration.scaled(args.params, lam, mu, mu, loading="crush"), {})
+    stats = calibration.scaled_statistics(observations, lam, crush.OBSERVABLES)
     world.say(f"calibrate: lambda = {lam:.5g}, mu = {mu:.5g}: k = {calibrated['material']['k']:.5g}"
               f" N/m^3, tension/compression limits {calibrated['material']['tension']:.4g} / "
               f"{calibrated['material']['compression']:.4g} m")
@@ -101,9 +110,9 @@ def cmd_calibrate(args):
     if not world.root:
         return
     values = check["check"][0]["values"]
-    verdicts = calibrate.verdicts(targets, stats, values)
+    verdicts = calibration.crush_verdicts(targets, stats, values)
     for name, verdict in verdicts.items():
-        s, got, value = stats[calibrate.TARGETS[name]], verdict["check_run"], verdict["target"]
+        s, got, value = stats[calibration.CRUSH_TARGETS[name]], verdict["check_run"], verdict["target"]
         world.say(f"calibrate: {name} target {value:.4g}, ensemble {s['mean']:.4g} +- "
                   f"{s['std']:.2g} (95 % for one more pack {s['pi'][0]:.4g} .. {s['pi'][1]:.4g}),"
                   f" check run on seed {fresh[0]}: "
@@ -119,8 +128,8 @@ def cmd_calibrate(args):
         "parameters": args.params, "calibrated_parameters": calibrated, "targets": targets,
         "lambda": lam, "mu": mu, "members": args.members,
         "search": [{"mu": m, **{name: st.statistics([o["values"][name] for o in obs])
-                                for name in calibrate.TARGETS.values()}}
-                   for m, obs in search.evaluated],
+                                for name in calibration.CRUSH_TARGETS.values()}}
+                   for m, obs in evaluated],
         "calibrated_statistics": stats, "check_seed": fresh[0],
         "check": {"values": values}, "verdicts": verdicts}))
     world.say(f"calibrate: calibrated.toml (use with --config) and calibration.json in {args.out}")
@@ -155,12 +164,15 @@ def cmd_reach(args):
     began = time.perf_counter()
     groups = start_groups(args)
     world = groups.world
-    seeds = members.seeds(args.params, args.members)
+    seeds = ensemble.seeds(args.params, args.members)
     world.say(f"reach: {len(args.bonds_per_sphere)} x {len(args.limit_ratios)} cells, "
               f"{args.members} packs each (seeds {seeds[0]}..{seeds[-1]}), uniaxial and tension "
               "tests")
-    rows = labcalibrate.reach(groups, args.params, seeds, args.bonds_per_sphere,
-                              args.limit_ratios, args.out, world.say)
+    rows = reach.reach(
+        lambda params, folder: stages.prepare_members(groups, params, seeds, folder),
+        lambda prepared, params, label, folder: ensembles.run_tests(
+            TESTS, groups, prepared, seeds, params, label, folder),
+        args.params, args.bonds_per_sphere, args.limit_ratios, args.out, world.say)
     if not world.root:
         return
     write_rows(args.out / "reach.csv", rows)
@@ -170,20 +182,20 @@ def cmd_reach(args):
         "bonds_per_sphere": args.bonds_per_sphere, "limit_ratios": args.limit_ratios,
         "rows": rows, "ucs_over_tensile_range": [min(ratios), max(ratios)],
         "wall_time_s": time.perf_counter() - began}))
-    from .. import study_plots
+    from ..figures import studies as study_plots
     study_plots.reach(rows, args.bonds_per_sphere, args.limit_ratios, args.out / "reach.png")
     world.say(f"reach: UCS / tensile strength from {min(ratios):.3g} to {max(ratios):.3g} over "
               f"these cells; reach.json, reach.csv and {figstyle.name('reach')} in {args.out}")
 
 
-def say_reach(world, reach, params, wanted, path):
+def say_reach(world, reached, params, wanted, path):
     """Whether the target UCS / T lies within what the map reached at the scene's bonds per
     sphere (the map's nearest row: the calibration moves the limits only) and anywhere on it."""
     bps = params["bond"]["bonds_per_sphere"]
-    nearest = min({r["bonds_per_sphere"] for r in reach["rows"]}, key=lambda b: abs(b - bps))
-    row = [r["ucs_over_tensile_mean"] for r in reach["rows"] if r["bonds_per_sphere"] == nearest]
+    nearest = min({r["bonds_per_sphere"] for r in reached["rows"]}, key=lambda b: abs(b - bps))
+    row = [r["ucs_over_tensile_mean"] for r in reached["rows"] if r["bonds_per_sphere"] == nearest]
     low, high = min(row), max(row)
-    anywhere = reach["ucs_over_tensile_range"]
+    anywhere = reached["ucs_over_tensile_range"]
     inside = low <= wanted <= high
     world.say(f"calibrate: target UCS / T = {wanted:.3g}; at {nearest:g} bonds per sphere (the "
               f"map's nearest to bond.bonds_per_sphere = {bps:g}) the model reached {low:.3g} "
@@ -209,13 +221,13 @@ def cmd_calibrate_tests(args):
     if args.reach is not None:
         say_reach(world, json.loads(Path(args.reach).read_text()), args.params,
                   args.ucs / args.tensile, args.reach)
-    seeds = members.seeds(args.params, args.members)
+    seeds = ensemble.seeds(args.params, args.members)
     prepared = stages.prepare_members(groups, args.params, seeds, args.out)
 
     def evaluate(mu_t, mu_c):
         label = f"limits_t{mu_t:.4g}_c{mu_c:.4g}"
-        stats = labcalibrate.summary(labcalibrate.run_tests(
-            groups, prepared, seeds, labcalibrate.scaled(args.params, mu_t=mu_t, mu_c=mu_c),
+        stats = calibration.tests_summary(ensembles.run_tests(
+            TESTS, groups, prepared, seeds, calibration.scaled(args.params, mu_t=mu_t, mu_c=mu_c),
             label, args.out))
         world.say(f"calibrate: mu_t {mu_t:.4g}, mu_c {mu_c:.4g}: E "
                   f"{stats['youngs_modulus_tangent_pa']['mean']:.4g} Pa, UCS "
@@ -223,29 +235,26 @@ def cmd_calibrate_tests(args):
                   f" Pa, UCS/T {stats['ucs_over_tensile']['mean']:.3g}")
         return stats
 
-    done, best = labcalibrate.search(evaluate, targets, args.iterations)
+    done, best = calibration.tests_search(evaluate, targets, args.iterations)
     mu_t, mu_c, stats, lam = done[best]
-    calibrated = scn.merge(labcalibrate.scaled(args.params, lam, mu_t, mu_c), {})
-    t_key, c_key = labcalibrate.limit_keys(calibrated["material"])
+    calibrated = scn.merge(calibration.scaled(args.params, lam, mu_t, mu_c), {})
+    t_key, c_key = model.limit_keys(calibrated["material"])
     world.say(f"calibrate: lambda = {lam:.5g}, mu_t = {mu_t:.5g}, mu_c = {mu_c:.5g}: k = "
               f"{calibrated['material']['k']:.5g} N/m^3, limits {calibrated['material'][t_key]:.4g}"
               f" (tension) / {calibrated['material'][c_key]:.4g} (compression)")
     fresh = [args.params["pack"]["seed"] + args.members]
     check_prepared = stages.prepare_members(groups, calibrated, fresh, args.out / "check")
-    check = labcalibrate.summary(labcalibrate.run_tests(groups, check_prepared, fresh,
-                                                        calibrated, "check", args.out / "check"))
+    check = calibration.tests_summary(ensembles.run_tests(
+        TESTS, groups, check_prepared, fresh, calibrated, "check", args.out / "check"))
     if not world.root:
         return
     verdicts = {}
-    for name, (_, observable) in labcalibrate.TARGETS.items():
+    for name, (_, observable) in calibration.TEST_TARGETS.items():
         s = stats[observable]
         mean, std = s["mean"] * lam, s["std"] * lam
         pi = [v * lam for v in s["pi"]]
         got = check[observable]["mean"]
-        verdicts[name] = {"target": targets[name], "ensemble_mean": mean, "ensemble_std": std,
-                          "prediction_interval": pi, "check_run": got,
-                          "target_in_interval": pi[0] <= targets[name] <= pi[1],
-                          "check_in_interval": pi[0] <= got <= pi[1]}
+        verdicts[name] = calibration.verdict(targets[name], mean, std, pi, got)
         world.say(f"calibrate: {name} target {targets[name]:.4g}, ensemble {mean:.4g} +- "
                   f"{std:.2g} (95 % for one more pack {pi[0]:.4g} .. {pi[1]:.4g}), check run on "
                   f"seed {fresh[0]}: {got:.4g}"

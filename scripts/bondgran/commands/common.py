@@ -1,11 +1,12 @@
 """Arguments the commands share, and what several commands start from."""
 
+import argparse
 from pathlib import Path
 
-from .. import labtest, members, stages
 from ..engine import Runner
-from ..packfiles import LENGTH_UNITS
-from ..results import output_folder
+from ..formats.packs import LENGTH_UNITS
+from ..formats.runinfo import output_folder
+from ..pipeline import ensemble, stages
 
 
 def add_scene_arguments(parser):
@@ -18,10 +19,23 @@ def add_scene_arguments(parser):
                         help="override one parameter, e.g. --set crush.steps=800 (repeatable)")
 
 
+def ranks_argument(text):
+    """--np's value: a whole number of MPI ranks, at least 1 (0 or a negative count would run on
+    1 rank, and a run begun so would later resume on another count)."""
+    try:
+        ranks = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number of MPI ranks") \
+            from None
+    if ranks < 1:
+        raise argparse.ArgumentTypeError(f"{ranks}: the number of MPI ranks must be at least 1")
+    return ranks
+
+
 def add_np_argument(parser):
     """--np N of the commands that run LAMMPS in-process (the command line re-runs them under
     mpirun)."""
-    parser.add_argument("--np", type=int, default=1, metavar="N",
+    parser.add_argument("--np", type=ranks_argument, default=1, metavar="N",
                         help="MPI ranks: re-runs this command under mpirun -np N (default 1)")
 
 
@@ -33,7 +47,7 @@ def lammps_command(commands, name, **kwargs):
     return parser
 
 
-def add_member_arguments(parser, count=members.DEFAULT_MEMBERS):
+def add_member_arguments(parser, count=ensemble.DEFAULT_MEMBERS):
     """--members K and --ranks-per-member R of the commands that run ensembles."""
     parser.add_argument("--members", type=int, default=count, metavar="K",
                         help=f"packs in the ensemble, seeds pack.seed .. pack.seed + K - 1 "
@@ -46,8 +60,8 @@ def add_member_arguments(parser, count=members.DEFAULT_MEMBERS):
 def start_groups(args):
     """What the ensemble commands start from: --members checked, the Groups of
     --ranks-per-member ranks, the --out folder made."""
-    members.check_count(args.members)
-    groups = members.Groups(args.ranks_per_member)
+    ensemble.check_count(args.members)
+    groups = ensemble.Groups(args.ranks_per_member)
     if groups.world.root:
         output_folder(args.out)
     groups.world.barrier()
@@ -94,25 +108,10 @@ def add_own_pack_arguments(parser):
     add_pack_arguments(parser, bonds=False)
 
 
-def bond_own_pack(args):
-    """The pack of --pack bonded by the gap rule in --out: (runner, bonded data file, d0)."""
-    runner = Runner(screen=not args.quiet)
-    out = output_folder(args.out)
-    data, _, _ = stages.prepare_pack(runner, args.params, out, args.pack, args.unit)
-    bond = stages.run_bond(runner, args.params, data, out / "bond")
-    return runner, out / "bond" / "bonded.data", bond["d0"]
-
-
-def own_pack_test(args, test, folder="test", extra=None):
-    """A lab test (labtest.LabTest) of one given pack: its bonds by the gap rule, then the test
-    in --out/<folder>; (runner, [the observation]) on world rank 0 ([None] elsewhere)."""
-    runner, data, d0 = bond_own_pack(args)
-    labtest.run_test(test, runner, args.params, data, d0, args.out / folder, extra)
-    if not runner.root:
-        return runner, [None]
-    o = test.observe(args.out / folder)
-    o.update(seed=None, group=0, setup_s=0.0)
-    return runner, [o]
+def start_own_pack(args):
+    """What the lab tests of a pack of one's own (--pack) start from: a Runner and their --out
+    folder (made); labtests.ensembles.bond_pack bonds the pack there."""
+    return Runner(screen=not args.quiet), output_folder(args.out)
 
 
 def add_restart_every_argument(parser):

@@ -4,8 +4,11 @@ compared pack by pack (its calibration: commands/calibration.py)."""
 import time
 from pathlib import Path
 
-from .. import crush, figstyle, members, statistics as st, studies
-from ..results import write_json, write_rows
+from ..analyses import statistics as st
+from ..figures import style as figstyle
+from ..formats.files import write_json, write_rows
+from ..pipeline import ensemble
+from ..studies import crush, variants
 from .common import add_member_arguments, lammps_command, start_groups
 
 
@@ -32,11 +35,10 @@ def _register_ensemble(commands):
     ens.set_defaults(func=cmd_ensemble)
 
 
-
 def cmd_ensemble(args):
     groups = start_groups(args)
     world = groups.world
-    seeds = members.seeds(args.params, args.members)
+    seeds = ensemble.seeds(args.params, args.members)
     world.say(f"ensemble: {args.members} packs (seeds {seeds[0]}..{seeds[-1]}) on "
               f"{groups.count} group(s) of {args.ranks_per_member} rank(s)")
     began = time.perf_counter()
@@ -44,9 +46,14 @@ def cmd_ensemble(args):
     if not world.root:
         return
     wall = time.perf_counter() - began
-    report = crush.write_ensemble(args.out, args.params, results["crush"],
-                            {"ranks": world.size, "groups": groups.count,
-                             "ranks_per_member": args.ranks_per_member, "wall_time_s": wall})
+    observations = results["crush"]
+    report = crush.write_ensemble(args.out, args.params, observations,
+                                  {"ranks": world.size, "groups": groups.count,
+                                   "ranks_per_member": args.ranks_per_member,
+                                   "wall_time_s": wall})
+    from ..figures import studies as study_plots     # matplotlib: loaded only to draw
+    study_plots.ensemble(st.summarise(observations), observations, crush.CURVES,
+                         crush.OBSERVABLES, args.out / "ensemble.png")
     for name in crush.OBSERVABLES:
         s = report["statistics"][name]
         if s["ci"] is not None:
@@ -80,8 +87,8 @@ def _register_studies(commands):
                     "the platens at a L0/L for steps L/L0 (the same strain at the same platen "
                     "speed). Writes size_effect.json/.csv/.png.")
     add_member_arguments(size)
-    size.add_argument("--sizes", type=int, nargs="+", default=list(studies.SIZES), metavar="N",
-                      help=f"sphere counts (default {' '.join(map(str, studies.SIZES))})")
+    size.add_argument("--sizes", type=int, nargs="+", default=list(variants.SIZES), metavar="N",
+                      help=f"sphere counts (default {' '.join(map(str, variants.SIZES))})")
     size.add_argument("--out", type=Path, default=Path("results/size_effect"),
                       help="output folder (default results/size_effect)")
     size.set_defaults(func=cmd_size_effect)
@@ -89,13 +96,16 @@ def _register_studies(commands):
 
 def cmd_loading_rate(args):
     groups = start_groups(args)
-    variants = studies.rate_variants(args.params)
-    slowest = min(variants, key=lambda label: variants[label]["crush"]["accel"])
-    comparison = crush.run_ladder(groups, args.params, args.members, variants, slowest, args.out,
-                                  "loading_rate", "platen acceleration against the slowest",
-                                  sweep=lambda p: p["crush"]["accel"])
+    rates = variants.rate_variants(args.params)
+    slowest = min(rates, key=lambda label: rates[label]["crush"]["accel"])
+    meaning = "platen acceleration against the slowest"
+    comparison = crush.run_ladder(groups, args.params, args.members, rates, slowest, args.out,
+                                  "loading_rate", meaning, sweep=lambda p: p["crush"]["accel"])
     if comparison is None:
         return
+    from ..figures import studies as study_plots     # matplotlib: loaded only to draw
+    study_plots.ladder(comparison, f"loading_rate: {meaning}", crush.CURVES, crush.OBSERVABLES,
+                       args.out / "loading_rate.png")
     for label, v in comparison["variants"].items():
         e = v["observables"]
         worst = max((abs(x["error_sigma"]), name) for name, x in e.items()
@@ -119,12 +129,12 @@ def cmd_size_effect(args):
                          f"cube, {p['crush']['steps']} steps at a = {p['crush']['accel']:.4g} "
                          "m/s^2")
 
-    scenes = {f"N{n}": studies.size_params(args.params, n) for n in args.sizes}
+    scenes = {f"N{n}": variants.size_params(args.params, n) for n in args.sizes}
     found = crush.run_ensembles(groups, scenes, args.members, args.out, say)
     if found is None:
         return
-    from .. import study_plots     # matplotlib: loaded only to draw
-    rows = studies.size_rows(found)
+    from ..figures import studies as study_plots     # matplotlib: loaded only to draw
+    rows = crush.size_rows(found)
     write_rows(args.out / "size_effect.csv", rows)
     write_json(args.out / "size_effect.json", st.jsonable({
         "parameters": args.params, "ranks": groups.world.size, "groups": groups.count,

@@ -2,7 +2,7 @@
 
 from pathlib import Path
 
-from .. import packfiles, packs
+from ..formats import packs
 from .common import add_pack_arguments
 
 
@@ -25,8 +25,8 @@ def register(commands):
 
 
 def cmd_import(args):
-    pack = packfiles.read_pack(args.pack, args.unit, args.bonds)
-    packfiles.import_pack(pack, args.pack, args.data, args.density, args.bonds)
+    pack = packs.read_pack(args.pack, args.unit, args.bonds)
+    packs.import_pack(pack, args.pack, args.data, args.density, args.bonds)
     print(f"{len(pack.ids)} spheres from {args.pack} -> {args.data}" + packs.describe(pack))
     if args.bonds == "file":
         d0 = packs.longest_bond_gap(pack)

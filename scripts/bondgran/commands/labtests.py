@@ -8,9 +8,12 @@ import json
 import time
 from pathlib import Path
 
-from .. import brazilian, figstyle, labtest, members, statistics as st, tension, triaxial
+from ..analyses import statistics as st
+from ..figures import style as figstyle
+from ..labtests import base as labtest, brazilian, ensembles, tension, triaxial
+from ..pipeline import ensemble
 from .common import add_member_arguments, add_own_pack_arguments, lammps_command, \
-    own_pack_test, start_groups
+    start_groups, start_own_pack
 
 
 def register(commands):
@@ -80,6 +83,16 @@ def register(commands):
     cell.set_defaults(func=cmd_triaxial)
 
 
+def _own_pack(args, test):
+    """The test of --pack (bonded by the gap rule) in --out/test: (runner, [its observation] on
+    rank 0, else None), and the report's extra keys."""
+    runner, out = start_own_pack(args)
+    data, d0 = ensembles.bond_pack(runner, args.params, args.pack, args.unit, out)
+    observations = ensembles.test_pack(test, runner, args.params, data, d0, out / "test")
+    return runner, observations if runner.root else None, \
+        {"pack": str(args.pack), "ranks": runner.size}
+
+
 def _ensemble_extra(groups, args):
     return {"ranks": groups.world.size, "groups": groups.count,
             "ranks_per_member": args.ranks_per_member}
@@ -88,19 +101,17 @@ def _ensemble_extra(groups, args):
 def cmd_tension(args):
     began = time.perf_counter()
     if args.pack is not None:
-        world, observations = own_pack_test(args, tension.TEST)
-        extra = {"pack": str(args.pack), "ranks": world.size}
-        observations = observations if world.root else None
+        world, observations, extra = _own_pack(args, tension.TEST)
     else:
         groups = start_groups(args)
         world = groups.world
-        seeds = members.seeds(args.params, args.members)
+        seeds = ensemble.seeds(args.params, args.members)
         world.say(f"tension: {args.members} packs (seeds {seeds[0]}..{seeds[-1]}), strain rate "
                   f"{args.params['tension']['rate']:g} 1/s, grips of "
                   f"{args.params['tension']['grip']:g} x the height, on {groups.count} "
                   "group(s)")
-        results = labtest.run_members(tension.TEST, groups, args.params, seeds,
-                                      {"tension": args.params}, args.out)
+        results = ensembles.run_members(tension.TEST, groups, args.params, seeds,
+                                        {"tension": args.params}, args.out)
         observations = results["tension"] if results else None
         extra = _ensemble_extra(groups, args)
     if observations is None:
@@ -110,6 +121,9 @@ def cmd_tension(args):
         extra["ucs_over_tensile"] = ucs_over_tensile(args.ucs, observations)
     report = labtest.write_report(tension.TEST, args.out, args.params, observations, extra,
                                   "strain_at_peak")
+    from ..figures import studies as study_plots     # matplotlib: loaded only to draw
+    study_plots.loading(observations, report, "tensile_strength_pa", "tensile strength",
+                        "tensile", args.out / "tension.png")
     labtest.say_properties(world, tension.TEST, report)
     if args.ucs is not None:
         r = report["ucs_over_tensile"]
@@ -135,27 +149,32 @@ def cmd_triaxial(args):
     if len(confinements) < 2 or min(confinements) <= 0:
         raise SystemExit("triaxial: --sigma3 needs at least two different confining stresses, "
                          f"each > 0 (got {' '.join(f'{s:g}' for s in args.sigma3)})")
+    variants, sigma3 = triaxial.variants(args.params, confinements)
     if args.pack is not None:
-        results = {}
-        for s in confinements:
-            world, found = own_pack_test(args, triaxial.TEST, triaxial.label(s),
-                                         {"sigma3": repr(float(s))})
-            results[s] = found
+        world, out = start_own_pack(args)
+        data, d0 = ensembles.bond_pack(world, args.params, args.pack, args.unit, out)
+        found = {name: ensembles.test_pack(triaxial.TEST, world, args.params, data, d0,
+                                           out / name, sigma3[name]) for name in variants}
         extra = {"pack": str(args.pack), "ranks": world.size}
-        results = results if world.root else None
+        results = triaxial.by_confinement(found, confinements) if world.root else None
     else:
         groups = start_groups(args)
         world = groups.world
-        seeds = members.seeds(args.params, args.members)
+        seeds = ensemble.seeds(args.params, args.members)
         world.say(f"triaxial: {args.members} packs (seeds {seeds[0]}..{seeds[-1]}) at sigma3 = "
                   + ", ".join(f"{s:g}" for s in confinements) + " Pa, axial strain rate "
                   f"{args.params['ucs']['rate']:g} 1/s, on {groups.count} group(s)")
-        results = triaxial.run_members(groups, args.params, seeds, confinements, args.out)
+        found = ensembles.run_members(triaxial.TEST, groups, args.params, seeds, variants,
+                                      args.out, sigma3)
+        results = None if found is None else triaxial.by_confinement(found, confinements)
         extra = _ensemble_extra(groups, args)
     if results is None:
         return
     extra["wall_time_s"] = time.perf_counter() - began
     report = triaxial.write_report(args.out, args.params, results, extra)
+    from ..figures import studies as study_plots     # matplotlib: loaded only to draw
+    study_plots.triaxial(results, triaxial.properties(results), report["envelope_pooled"],
+                         args.out / "triaxial.png")
     for s in confinements:
         stats = report["by_confinement"][f"{s:g}"]["statistics"]
         world.say(f"triaxial: sigma3 {s:g} Pa: " + ", ".join(
@@ -186,21 +205,19 @@ def cmd_triaxial(args):
 def cmd_brazilian(args):
     began = time.perf_counter()
     if args.pack is not None:
-        world, observations = own_pack_test(args, brazilian.TEST)
-        extra = {"pack": str(args.pack), "ranks": world.size}
-        observations = observations if world.root else None
+        world, observations, extra = _own_pack(args, brazilian.TEST)
     else:
         params = brazilian.disc_params(args.params)
         groups = start_groups(args)
         world = groups.world
-        seeds = members.seeds(params, args.members)
+        seeds = ensemble.seeds(params, args.members)
         pk = params["pack"]
         world.say(f"brazilian: {args.members} discs (seeds {seeds[0]}..{seeds[-1]}) of diameter "
                   f"{pk['side']:g} m and thickness {pk['thickness']:g} m, {pk['N']} spheres "
                   f"each, strain rate {params['brazilian']['rate']:g} 1/s, on {groups.count} "
                   "group(s)")
-        results = labtest.run_members(brazilian.TEST, groups, params, seeds,
-                                      {"brazilian": params}, args.out)
+        results = ensembles.run_members(brazilian.TEST, groups, params, seeds,
+                                        {"brazilian": params}, args.out)
         observations = results["brazilian"] if results else None
         extra = _ensemble_extra(groups, args)
         args.params = params
@@ -209,6 +226,8 @@ def cmd_brazilian(args):
     extra["wall_time_s"] = time.perf_counter() - began
     report = labtest.write_report(brazilian.TEST, args.out, args.params, observations, extra,
                                   "platen_strain_at_peak")
+    from ..figures import studies as study_plots     # matplotlib: loaded only to draw
+    study_plots.brazilian(observations, report, args.out / "brazilian.png")
     labtest.say_properties(world, brazilian.TEST, report)
     world.say("brazilian: " + ("every test quasi-static" if report["all_quasi_static"] else
                                "NOT every test was quasi-static (members.csv: "

@@ -2,13 +2,17 @@
 
 from pathlib import Path
 
-from .. import report, scene as scn, stages
+import time
+
+from .. import scene as scn
 from ..engine import Runner, relaunch_under_mpirun
-from ..results import output_folder
-from ..run import Run
-from ..runfiles import OutputError
+from ..errors import OutputError
+from ..formats.runinfo import output_folder
+from ..pipeline import compress, stages
+from ..pipeline.runfolder import RunFolder
+from ..studies import reference
 from .common import (add_dump_every_argument, add_pack_arguments,
-                     add_restart_every_argument, lammps_command)
+                     add_restart_every_argument, lammps_command, ranks_argument)
 
 
 def register(commands):
@@ -59,7 +63,7 @@ def register(commands):
                                           "restart.<step> and continues with the run's own "
                                           "settings (run.json), to the same result as an "
                                           "uninterrupted run.")
-    res.add_argument("--np", type=int, default=None, metavar="N",
+    res.add_argument("--np", type=ranks_argument, default=None, metavar="N",
                      help="MPI ranks (default: those the run ran on, which a bit-identical "
                           "continuation needs)")
     res.add_argument("run", type=Path, help="a compress run folder, e.g. results/reference/crush")
@@ -85,10 +89,15 @@ def cmd_run(args):
         bond_summary = stages.file_bonds(runner, file_pack, args.pack, args.params, out / "bond")
     data = out / "bond" / "bonded.data"
     for scene in args.scenes:
-        stages.run_compress(runner, args.params, scene, data, bond_summary["d0"], out / scene)
+        compress.run_compress(runner, args.params, scene, data, bond_summary["d0"], out / scene)
     if runner.root:
-        summary = report.make(out, args.params, pack_summary, bond_summary,
-                              {scene: Run(out / scene) for scene in args.scenes})
+        from ..figures import reference as reference_figures    # matplotlib: only to draw
+        began = time.perf_counter()
+        runs = {scene: RunFolder(out / scene) for scene in args.scenes}
+        analysed = reference.analyse(out, runs)
+        figures = reference_figures.draw(out, args.params, bond_summary, runs, analysed)
+        summary = reference.write_summary(out, args.params, pack_summary, bond_summary, runs,
+                                          analysed, figures, began)
         for name, s in summary["scenes"].items():
             first = ("no bond broke" if s["first_break_step"] is None else
                      f"first break at step {s['first_break_step']}")
@@ -115,8 +124,8 @@ def cmd_compress(args):
         if not bond_json.exists():
             raise FileNotFoundError(f"--d0 not given and no {bond_json} to read it from")
         d0 = stages.read_d0(args.data.parent)
-    stages.run_compress(Runner(screen=not args.quiet), args.params, args.scene, args.data, d0,
-                 args.out)
+    compress.run_compress(Runner(screen=not args.quiet), args.params, args.scene, args.data, d0,
+                          args.out)
 
 
 def cmd_resume(args):
@@ -124,7 +133,7 @@ def cmd_resume(args):
     --np, a run begun on N > 1 ranks is re-launched under mpirun -np N; with another --np it
     resumes there and says that the result will differ in the last digits."""
     runner = Runner(screen=not args.quiet)
-    ranks = stages.recorded_ranks(args.run)
+    ranks = compress.recorded_ranks(args.run)
     if args.np is None and ranks and ranks > 1 and runner.size == 1:
         runner.say(f"resume: {args.run} ran on {ranks} ranks: resuming under mpirun -np {ranks}")
         relaunch_under_mpirun(ranks)
@@ -133,4 +142,4 @@ def cmd_resume(args):
                    f"{runner.size}: the forces are summed in another order, so the result will "
                    "not be bit-identical to the uninterrupted run (resume with --np "
                    f"{ranks} for that)")
-    stages.resume_compress(runner, args.run)
+    compress.resume_compress(runner, args.run)

@@ -5,9 +5,12 @@ ladder, which says at what strain rate the test is quasi-static."""
 import time
 from pathlib import Path
 
-from .. import figstyle, labtest, members, uniaxial
+from ..figures import style as figstyle
+from ..labtests import base as labtest, ensembles, uniaxial
+from ..pipeline import ensemble
+from ..studies import rates
 from .common import add_member_arguments, add_own_pack_arguments, lammps_command, \
-    own_pack_test, start_groups
+    start_groups, start_own_pack
 
 
 def register(commands):
@@ -51,18 +54,21 @@ def register(commands):
 def cmd_ucs(args):
     began = time.perf_counter()
     if args.pack is not None:
-        world, observations = own_pack_test(args, uniaxial.TEST)
+        world, out = start_own_pack(args)
+        data, d0 = ensembles.bond_pack(world, args.params, args.pack, args.unit, out)
+        observations = ensembles.test_pack(uniaxial.TEST, world, args.params, data, d0,
+                                           out / "test")
         observations = observations if world.root else None
         extra = {"pack": str(args.pack), "ranks": world.size}
     else:
         groups = start_groups(args)
         world = groups.world
-        seeds = members.seeds(args.params, args.members)
+        seeds = ensemble.seeds(args.params, args.members)
         u = args.params["ucs"]
         world.say(f"ucs: {args.members} packs (seeds {seeds[0]}..{seeds[-1]}), strain rate "
                   f"{u['rate']:g} 1/s, damping {u['damping']:g}, on {groups.count} group(s)")
-        results = uniaxial.run_members(groups, args.params, seeds, {"ucs": args.params},
-                                       args.out)
+        results = ensembles.run_members(uniaxial.TEST, groups, args.params, seeds,
+                                        {"ucs": args.params}, args.out)
         observations = results["ucs"] if results else None
         extra = {"ranks": world.size, "groups": groups.count,
                  "ranks_per_member": args.ranks_per_member}
@@ -70,6 +76,9 @@ def cmd_ucs(args):
         return
     extra["wall_time_s"] = time.perf_counter() - began
     report = uniaxial.write_report(args.out, args.params, observations, extra)
+    from ..figures import studies as study_plots     # matplotlib: loaded only to draw
+    study_plots.loading(observations, report, "ucs_pa", "UCS", "compressive",
+                        args.out / "ucs.png")
     labtest.say_properties(world, uniaxial.TEST, report)
     world.say("ucs: " + ("every test quasi-static" if report["all_quasi_static"] else
                          "NOT every test was quasi-static (see members.csv: "
@@ -82,10 +91,16 @@ def cmd_ucs(args):
 
 def cmd_ucs_rates(args):
     groups = start_groups(args)
-    comparisons = uniaxial.ladder(groups, args.params, args.members, args.factors,
-                                  args.dampings, args.out)
-    if comparisons is None:
+    began = time.perf_counter()
+    variants = rates.rate_variants(args.params, args.factors, args.dampings)
+    results = ensembles.run_members(uniaxial.TEST, groups, args.params,
+                                    ensemble.seeds(args.params, args.members), variants,
+                                    args.out)
+    if results is None:
         return
+    comparisons = rates.ladder(uniaxial.TEST, results, args.params, args.factors, args.dampings,
+                               args.out, {"members": args.members, "ranks": groups.world.size,
+                                          "wall_time_s": time.perf_counter() - began})
     for alpha, comparison in comparisons.items():
         for label, v in comparison["variants"].items():
             e = v["observables"]

@@ -1,0 +1,140 @@
+"""What every laboratory test of a bonded sample shares (uniaxial.py, tension.py, brazilian.py,
+triaxial.py): its input script run on one bonded pack into a folder with its table and
+test.json, read back, one CSV row per member and the statistics with 95 % intervals of every
+observable, and the report (<name>.json, members.csv); labtests.ensembles runs a test on the
+packs of an ensemble, figures.studies draws what a report holds.
+
+A test is a LabTest: its input script and table, the -var values it takes from the scene's
+parameters, how one folder is read (observe) and described in a progress line, and the
+observables and diagnostics it reports."""
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from . import loading
+from .. import model
+from ..analyses import statistics as st
+from ..engine import INPUTS
+from ..formats import runinfo, steptable
+from ..formats.files import write_json, write_rows
+from ..formats.runinfo import TEST_INFO, output_folder
+from ..pipeline import geometry as geo
+
+# the report's key for "every member's flag held"
+FLAG_KEYS = {"quasi_static": "all_quasi_static", "peak_is_real": "all_real_peaks"}
+
+
+# how quasi-static a test ran (not material properties), for every test; each adds its own
+# peak_is_real and what else it checks
+QUASI_STATIC = {
+    "unbalanced_loading_median": "median unbalanced-force ratio on the loading branch",
+    "kinetic_over_elastic_loading_median": "median kinetic / elastic energy on the loading "
+                                           "branch",
+    "quasi_static": f"the loading branch met unbalanced <= {loading.UNBALANCED_LIMIT} and "
+                    f"kinetic/elastic <= {loading.KINETIC_LIMIT} (medians)",
+}
+
+
+def loading_variables(params, data, out, d0, geometry):
+    """The -var values every test's script shares: the sample, the material and the ghost
+    cut-off for the longest bond (model.variables with ucs.skin), and the quasi-static settings
+    of ucs.* (ramp, damping, time step). Each test adds its rate, stops and rows."""
+    u = params["ucs"]
+    return {**model.variables(params, data, out, d0, geometry, u["skin"]),
+            "ramp_strain": u["ramp_strain"], "damping": u["damping"],
+            "dt_fraction": u["dt_fraction"]}
+
+
+@dataclass(frozen=True)
+class LabTest:
+    name: str              # "uniaxial compression"
+    report: str            # the report's name: <report>.json and <report>.png
+    script: str            # its input script in inputs/
+    table: str             # the table it writes
+    variables: Callable    # (params, data, out, d0, geometry) -> {-var name: value}
+    observe: Callable      # folder -> {"values", "curves", ...}
+    describe: Callable     # observation -> progress line
+    observables: dict      # name -> meaning (unit): what a user reads off the test
+    diagnostics: dict      # name -> meaning: how quasi-static it ran (booleans included)
+
+    @property
+    def path(self):
+        return INPUTS / self.script
+
+
+def run_test(test, runner, params, data, d0, out, extra=None):
+    """test's input script on the bonded sample `data` (its bond stage's gap d0) into out/;
+    extra: further -var values. Returns the test's info (also out/test.json)."""
+    out = output_folder(out)
+    geometry = geo.pack_geometry(runner, data)
+    lo, hi = geometry["lo"], geometry["hi"]
+    variables = {**test.variables(params, data, out, d0, geometry), **(extra or {})}
+    lmp, wall = runner.script(test.script, variables, out / f"{Path(test.script).stem}.log")
+    dt = lmp.extract_global("dt")
+    lmp.close()
+    info = {"test": test.name, "parameters": params, **runinfo.var_fields(variables),
+            "data_file": str(Path(data).resolve()), "pack_lo": lo, "pack_hi": hi,
+            "area_m2": (hi[0] - lo[0]) * (hi[1] - lo[1]), "height_m": hi[2] - lo[2],
+            "dt": dt, "wall_time_s": wall, "ranks": runner.size}
+    if runner.root:
+        runinfo.write(out / TEST_INFO, info)
+    runner.barrier()
+    return info
+
+
+def read_test(folder, table):
+    """(info, table) of a test folder: test.json with its var_values (runinfo.read) and the
+    test's table."""
+    folder = Path(folder)
+    return runinfo.read(folder / TEST_INFO), steptable.read(folder / table)
+
+
+def member_rows(observations):
+    """One CSV row per member: seed, group, times and every number of its test."""
+    return [{"member": i, "seed": o["seed"], "group": o["group"], "setup_s": o["setup_s"],
+             "test_s": o["wall_s"], **o["values"]} for i, o in enumerate(observations)]
+
+
+def properties(test, observations, peak_strain):
+    """The statistics (mean, std, 95 % intervals) of every observable and numeric diagnostic,
+    whether every test was quasi-static and went past a real peak, and the mean curves with
+    their bands on a strain grid up to the smallest value of the observable peak_strain."""
+    flags = [n for n in test.diagnostics if isinstance(observations[0]["values"][n], bool)]
+    stats = {name: st.statistics([o["values"][name] for o in observations])
+             for name in {**test.observables, **test.diagnostics} if name not in flags}
+    top = min(o["values"][peak_strain] for o in observations)
+    grid = np.linspace(0.0, top, st.GRID_POINTS)
+    return {"statistics": stats, "strain": grid, "curves": st.curve_bands(observations, grid),
+            **{FLAG_KEYS.get(name, f"all_{name}"): all(o["values"][name] for o in observations)
+               for name in flags}}
+
+
+def write_report(test, out, params, observations, extra, peak_strain):
+    """<report>.json (parameters, every member's numbers, the statistics, the mean curves) and
+    members.csv; returns the report (what figures.studies draws with the observations)."""
+    props = properties(test, observations, peak_strain)
+    report = {"test": test.name, "parameters": params, **extra,
+              "members": member_rows(observations),
+              **{k: v for k, v in props.items() if k not in ("curves", "strain")},
+              "quasi_static_criterion": test.diagnostics.get("quasi_static"),
+              "strain": props["strain"],
+              "curves": {name: {k: v for k, v in band.items() if k != "members"}
+                         for name, band in props["curves"].items()}}
+    write_json(Path(out) / f"{test.report}.json", st.jsonable(report))
+    write_rows(Path(out) / "members.csv", member_rows(observations))
+    return report
+
+
+def say_properties(world, test, report):
+    """The report's observables, one line each: mean +- std (95 % of the mean lo .. hi)."""
+    for name, meaning in test.observables.items():
+        s = report["statistics"][name]
+        if s["mean"] is None:       # e.g. no bond broke
+            world.say(f"{test.report}: {meaning}: none")
+            continue
+        spread = (f" +- {s['std']:.2g} (95 % of the mean {s['ci'][0]:.4g} .. {s['ci'][1]:.4g})"
+                  if s["ci"] else "")
+        world.say(f"{test.report}: {meaning}: {s['mean']:.4g}{spread}")

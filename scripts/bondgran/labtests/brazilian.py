@@ -1,0 +1,193 @@
+"""The Brazilian (diametral compression) test of a bonded disc: its disc (the scene's pack
+statistics in a cylinder), inputs/brazilian.in on one disc, read back, on an ensemble of discs
+(labtest).
+
+Reading: the load F = the mean platen force; the splitting tensile strength BTS = 2 F_peak /
+(pi D t) (ISRM's formula, from the elastic solution for a disc under two opposite point loads:
+a uniform horizontal tension 2F / (pi D t) along the loaded diameter); the platen strain (D0 -
+gap) / D0 at the peak and at the first break. The check of that solution: the mean stress of the
+spheres in a central cylinder of radius c D (their virial), against the elastic solution's mean
+over the same circle, sigma_x = m_x(c) 2F / (pi D t) and sigma_z = -m_z(c) 2F / (pi D t)
+(elastic_centre_means: m_x = 0.91, m_z = 2.91 for c = 0.15; 1 and 3 at the centre), as the
+median ratio over the rows before the first break with F >= 25 % of the load then."""
+
+import math
+from copy import deepcopy
+
+import numpy as np
+
+from . import base as labtest, loading
+from ..formats import breaklog
+from .. import scene as scn
+from ..errors import AnalysisError
+
+TABLE = "brazilian.dat"
+DISC = "disc.txt"
+CHECK_FROM = 0.25       # the elastic check's rows: load >= 25 % of the load at the first break
+FIRST_BREAKS = 10       # where the cracking began: the median distance of the first breaks
+
+OBSERVABLES = {
+    "bts_pa": "BTS = 2 F_peak / (pi D t), the splitting tensile strength [Pa]",
+    "platen_strain_at_peak": "platen strain (D0 - gap) / D0 at the peak",
+    "bts_at_first_break_pa": "2 F / (pi D t) at the first break [Pa]",
+    "platen_strain_at_first_break": "platen strain at the first break",
+    "centre_tension_ratio": "centre's horizontal stress / the elastic solution's, before the "
+                            "first break",
+    "centre_compression_ratio": "centre's vertical stress / the elastic solution's, before the "
+                                "first break",
+    "centre_tension_at_peak_pa": "centre's horizontal stress at the peak [Pa]",
+    "first_breaks_distance": f"median distance of the first {FIRST_BREAKS} breaks from the "
+                             "centre / the disc's radius",
+    "breaks_in_centre_at_peak": "share of the breaks up to the peak in the central region",
+    "broken_tension_at_peak": "bonds broken in tension at the peak",
+    "broken_compression_at_peak": "bonds broken in compression at the peak",
+}
+DIAGNOSTICS = {
+    **labtest.QUASI_STATIC,
+    "peak_is_real": "the test went on past the peak to below brazilian.stop_fraction of it",
+    "split_from_centre": "the cracking began in the central region (the first breaks' median "
+                         "distance within its radius), as the BTS formula assumes (ISRM)",
+}
+
+
+def disc_params(params):
+    """The parameters with the pack a disc of diameter brazilian.diameter and thickness
+    brazilian.thickness_ratio x it, holding as many spheres as keep the scene's solid
+    fraction (pack.N in pack.side^3)."""
+    p = deepcopy(params)
+    b, pk = p["brazilian"], p["pack"]
+    diameter = b["diameter"]
+    thickness = b["thickness_ratio"] * diameter
+    volume = math.pi / 4 * diameter ** 2 * thickness
+    pk["N"] = int(round(params["pack"]["N"] * volume / scn.pack_volume(params["pack"])))
+    pk["side"], pk["thickness"] = diameter, thickness
+    scn.validate(p)
+    return p
+
+
+def elastic_centre_means(fraction, points=801):
+    """(m_x, m_z): the elastic solution's mean horizontal stress over the central circle of
+    radius fraction x D, in units of 2F / (pi D t), and its mean vertical compression (the
+    disc under two opposite point loads F: Frocht's closed form, tension positive)."""
+    a = fraction * 2.0                                     # the disc's radius is 1
+    g = np.linspace(-a, a, points)
+    x, z = np.meshgrid(g, g)
+    inside = x ** 2 + z ** 2 <= a * a
+    x, z = x[inside], z[inside]
+    r1, r2 = x ** 2 + (1 - z) ** 2, x ** 2 + (1 + z) ** 2
+    unit = 2 / (np.pi * 2.0)                               # 2F / (pi D t) with F = t = 1, D = 2
+    sx = -(2 / np.pi) * (x ** 2 * (1 - z) / r1 ** 2 + x ** 2 * (1 + z) / r2 ** 2 - 0.5)
+    sz = -(2 / np.pi) * ((1 - z) ** 3 / r1 ** 2 + (1 + z) ** 3 / r2 ** 2 - 0.5)
+    return float(sx.mean() / unit), float(-sz.mean() / unit)
+
+
+def test_variables(params, data, out, d0, geometry):
+    """The -var values of brazilian.in (the ramp, damping, time step and skin are ucs.*'s)."""
+    own = params["brazilian"]
+    return {**labtest.loading_variables(params, data, out, d0, geometry),
+            "rate": repr(params["brazilian"]["rate"]),
+            "final_strain": own["final_strain"],
+            "stop_fraction": own["stop_fraction"], "centre_fraction": own["centre_fraction"],
+            "rows": own["rows"]}
+
+
+def analyse(table, disc, centre_fraction, stop_fraction, final_strain):
+    """The test's numbers (the module's notes) from a brazilian.dat table and the disc's
+    (centre x, centre z, D, t, central radius, its spheres)."""
+    if len(table) < 5:
+        raise AnalysisError(f"the test's table has {len(table)} rows; it needs at least 5")
+    diameter, thickness = disc[2], disc[3]
+    load = 0.5 * (table["F_top"] + table["F_bottom"])
+    unit = 2 * load / (math.pi * diameter * thickness)
+    gap = table["z_top"] - table["z_bottom"]
+    platen = (gap[0] - gap) / gap[0]
+    k = int(np.argmax(load))
+    if not load[k] > 0:
+        raise AnalysisError("the platens never loaded the disc (the largest load is 0)")
+    broken = table["broken_tension"] + table["broken_compression"]
+    first = np.nonzero(broken > 0)[0]
+    end = first[0] if first.size else len(table)
+    rows = np.arange(end)
+    rows = rows[load[rows] >= CHECK_FROM * load[end - 1]] if end else rows
+    if rows.size < 3:
+        raise AnalysisError(f"only {rows.size} rows load the disc before its first break: the "
+                            "table is too coarse (raise brazilian.rows)")
+    m_x, m_z = elastic_centre_means(centre_fraction)
+    return {
+        "bts_pa": float(unit[k]), "peak_load_n": float(load[k]),
+        "platen_strain_at_peak": float(platen[k]),
+        "bts_at_first_break_pa": float(unit[first[0]]) if first.size else None,
+        "platen_strain_at_first_break": float(platen[first[0]]) if first.size else None,
+        "centre_tension_ratio": float(np.median(table["sxx_centre"][rows] / (m_x * unit[rows]))),
+        "centre_compression_ratio": float(np.median(-table["szz_centre"][rows]
+                                                    / (m_z * unit[rows]))),
+        "centre_tension_at_peak_pa": float(table["sxx_centre"][k]),
+        "elastic_centre_means": [m_x, m_z], "diameter_m": diameter, "thickness_m": thickness,
+        "centre_spheres": int(disc[5]),
+        "broken_tension_at_peak": int(table["broken_tension"][k]),
+        "broken_compression_at_peak": int(table["broken_compression"][k]),
+        "broken_tension_final": int(table["broken_tension"][-1]),
+        "broken_compression_final": int(table["broken_compression"][-1]),
+        **loading.quasi_static_check(table, load, k),
+        "peak_is_real": bool(stop_fraction > 0 and platen[-1] < final_strain * (1 - 1e-9)
+                             and k < len(table) - 1),
+        "steps": int(table["step"][-1]),
+    }
+
+
+def where_it_cracked(log, disc, peak_step):
+    """Where the breaks lie in the disc's plane (x-z): the first breaks' median distance from
+    the centre over the disc's radius, the share of the breaks up to the peak step within the
+    central region, and whether the cracking began there."""
+    distance = np.hypot(log.column("x") - disc[0], log.column("z") - disc[1]) / (0.5 * disc[2])
+    central = disc[4] / (0.5 * disc[2])
+    if len(log) == 0:
+        return {"first_breaks_distance": None, "breaks_in_centre_at_peak": None,
+                "split_from_centre": False}
+    first = float(np.median(distance[:FIRST_BREAKS]))
+    upto = log.column("step") <= peak_step
+    share = float(np.mean(distance[upto] <= central)) if upto.any() else None
+    return {"first_breaks_distance": first, "breaks_in_centre_at_peak": share,
+            "split_from_centre": bool(first <= central)}
+
+
+def observe(folder):
+    """The numbers and curves of one test folder, with its breaks for the crack pattern."""
+    info, table = labtest.read_test(folder, TABLE)
+    b = info["parameters"]["brazilian"]
+    disc = np.loadtxt(f"{folder}/{DISC}")
+    values = analyse(table, disc, b["centre_fraction"], b["stop_fraction"], b["final_strain"])
+    load = 0.5 * (table["F_top"] + table["F_bottom"])
+    unit = 2 * load / (math.pi * disc[2] * disc[3])
+    gap = table["z_top"] - table["z_bottom"]
+    m_x, m_z = values["elastic_centre_means"]
+    log = breaklog.read(f"{folder}/breaks.txt")
+    values.update(where_it_cracked(log, disc, int(table["step"][np.argmax(load)])))
+    return {"values": values,
+            "curves": {"strain": np.maximum.accumulate((gap[0] - gap) / gap[0]),
+                       "stress_pa": unit, "intact_fraction": table["bonds"] / table["bonds"][0]},
+            "centre": {"elastic_x_pa": m_x * unit, "sxx_pa": table["sxx_centre"],
+                       "elastic_z_pa": m_z * unit, "szz_pa": -table["szz_centre"],
+                       "before_first_break": (table["broken_tension"]
+                                              + table["broken_compression"]) == 0},
+            "breaks": {"x": log.column("x") - disc[0], "z": log.column("z") - disc[1],
+                       "tension": log.column("kind") == log.kinds["tension"]},
+            "disc": disc.tolist(),
+            "unbalanced": table["unbalanced"], "wall_s": info["wall_time_s"], "dt": info["dt"]}
+
+
+def _describe(o):
+    v = o["values"]
+    return (f"BTS {v['bts_pa']:.4g} Pa at platen strain {v['platen_strain_at_peak']:.3g}"
+            + ("" if v["peak_is_real"] else " (no drop past the peak before final_strain)")
+            + f", centre tension {v['centre_tension_ratio']:.2f} x the elastic solution's, "
+            + ("split from the centre, " if v["split_from_centre"] else
+               f"cracking began at {v['first_breaks_distance']:.2f} R (NOT a central split), ")
+            + f"unbalanced {v['unbalanced_loading_median']:.2g}, {v['steps']} steps in "
+            f"{o['wall_s']:.1f} s")
+
+
+TEST = labtest.LabTest(
+    name="Brazilian disc", report="brazilian", script="brazilian.in", table=TABLE,
+    variables=test_variables, observe=observe, describe=_describe, observables=OBSERVABLES,
+    diagnostics=DIAGNOSTICS)

@@ -1,0 +1,137 @@
+"""The reading of a uniaxial compression test, as rock mechanics reads one (ISRM's suggested
+methods for the UCS test; what PFC's and YADE's users compute): numbers from the table of
+inputs/ucs.in, no files (uniaxial.py runs the test and writes them).
+
+Signs: compression positive. Stress = mean platen force / initial cross-section A0. Axial strain:
+the platens' (H0 - H) / H0, and the sample's own, -strain_zz of compute bondgran/strain (the
+homogeneous strain that best fits every sphere's displacement: what a gauge over the whole
+sample reads, free of the platens' seating and contact springs); lateral strain
+(strain_xx + strain_yy) / 2 of the same fit (> 0 when the sample widens).
+
+  UCS       the largest stress of the test; a real peak when the test went on past it until the
+            stress fell below stop_fraction of it, which stops the test before final_strain
+            (the stop compares the platens' force at every step, the table samples it)
+  E         tangent: the least-squares slope of stress against the sample's axial strain over
+            the rows before the peak whose stress lies within 50 % +- half_window of the peak;
+            secant: stress / axial strain where the stress first reaches 50 % of the peak
+  nu        tangent: the slope of lateral against axial strain over the same rows; secant: their
+            ratio at 50 % of the peak
+  E_platens the tangent on the platens' strain, for comparison
+  initial   E and nu as tangents over the rows with stress within 2-10 % of the peak: the
+            sample's small-strain response, before contacts add to its bonds (compare with the
+            affine bound of its bond network, affine.py)
+  quasi-static   the loading branch (rows before the peak with stress >= 10 % of it): median
+            unbalanced-force ratio (compute bondgran/balance) <= UNBALANCED_LIMIT and median
+            kinetic / elastic energy <= KINETIC_LIMIT
+"""
+
+import numpy as np
+
+from ..errors import AnalysisError
+
+HALF_WINDOW = 0.1           # the tangent's rows: stress within 50 % +- 10 % of the peak
+INITIAL = (0.02, 0.1)       # the initial tangent's rows: stress within 2-10 % of the peak
+LOADING_FROM = 0.1          # the loading branch of the quasi-static check: stress >= 10 % of it
+UNBALANCED_LIMIT = 0.01     # YADE's usual threshold on the unbalanced-force ratio
+KINETIC_LIMIT = 0.01        # kinetic / elastic energy
+
+
+def curves(table, area):
+    """(stress, platen strain, axial strain, lateral strain) of every row of a ucs.dat table
+    (steptable.read) for a sample of initial cross-section `area`."""
+    gap = table["z_top"] - table["z_bottom"]
+    stress = 0.5 * (table["F_top"] + table["F_bottom"]) / area
+    return (stress, (gap[0] - gap) / gap[0], -table["strain_zz"],
+            0.5 * (table["strain_xx"] + table["strain_yy"]))
+
+
+def _fit(x, y):
+    slope, _ = np.polyfit(x, y, 1)
+    return float(slope)
+
+
+def _at_half(stress, strain, peak_row, level):
+    """The strain where the stress first reaches `level` before the peak, interpolated between
+    rows."""
+    k = int(np.argmax(stress[:peak_row + 1] >= level))
+    if k == 0:
+        return float(strain[0])
+    s0, s1 = stress[k - 1], stress[k]
+    return float(strain[k - 1] + (level - s0) / (s1 - s0) * (strain[k] - strain[k - 1]))
+
+
+def analyse(table, area, stop_fraction, final_strain):
+    """The test's numbers (see the module's notes) from a ucs.dat table; stop_fraction and
+    final_strain: the test's (it stopped before final_strain only past a real peak)."""
+    values = read_loading(*curves(table, area), table, stop_fraction, final_strain)
+    values["ucs_pa"] = values.pop("peak_pa")
+    return values
+
+
+def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_strain):
+    """The numbers of a loading to past a peak (the module's notes; the peak as peak_pa) from
+    its curves, each counted positive in the test's own sense (compression or tension), and
+    the table's columns bonds, broken_tension, broken_compression, unbalanced, kinetic,
+    potential and step; tension.py and triaxial.py read theirs with it too."""
+    if len(table) < 5:
+        raise AnalysisError(f"the test's table has {len(table)} rows; it needs at least 5")
+    peak_row = int(np.argmax(stress))
+    peak = float(stress[peak_row])
+    if not peak > 0:
+        raise AnalysisError("the test never loaded the sample (the largest stress is 0)")
+    before = np.arange(peak_row + 1)
+    window = before[np.abs(stress[before] / peak - 0.5) <= HALF_WINDOW]
+    if window.size < 3:
+        raise AnalysisError(f"only {window.size} rows before the peak lie within 50 % +- "
+                            f"{100 * HALF_WINDOW:.0f} % of it: the table is too coarse (raise "
+                            "the test's rows: ucs.rows, tension.rows, triaxial.rows)")
+    initial = before[(stress[before] >= INITIAL[0] * peak) & (stress[before] <= INITIAL[1] * peak)]
+    half = 0.5 * peak
+    axial_half = _at_half(stress, axial, peak_row, half)
+    lateral_half = float(np.interp(axial_half, axial[before], lateral[before]))
+    broken = table["broken_tension"] + table["broken_compression"]
+    first = np.nonzero(broken > 0)[0]
+    past_peak = bool(stop_fraction > 0 and platen[-1] < final_strain * (1 - 1e-9)
+                     and peak_row < len(stress) - 1)
+    return {
+        "peak_pa": peak, "peak_is_real": past_peak,
+        "strain_at_peak": float(axial[peak_row]), "platen_strain_at_peak": float(platen[peak_row]),
+        "youngs_modulus_tangent_pa": _fit(axial[window], stress[window]),
+        "youngs_modulus_secant_pa": half / axial_half if axial_half > 0 else None,
+        "poisson_ratio_tangent": _fit(axial[window], lateral[window]),
+        "poisson_ratio_secant": lateral_half / axial_half if axial_half > 0 else None,
+        "youngs_modulus_platens_pa": _fit(platen[window], stress[window]),
+        "youngs_modulus_initial_pa": _fit(axial[initial], stress[initial])
+        if initial.size >= 3 else None,
+        "poisson_ratio_initial": _fit(axial[initial], lateral[initial])
+        if initial.size >= 3 else None,
+        "fit_rows": int(window.size),
+        "fit_stress_range_pa": [float(stress[window].min()), float(stress[window].max())],
+        "platen_strain_at_first_break": float(platen[first[0]]) if first.size else None,
+        "stress_at_first_break_pa": float(stress[first[0]]) if first.size else None,
+        "broken_tension_at_peak": int(table["broken_tension"][peak_row]),
+        "broken_compression_at_peak": int(table["broken_compression"][peak_row]),
+        "broken_tension_final": int(table["broken_tension"][-1]),
+        "broken_compression_final": int(table["broken_compression"][-1]),
+        "intact_fraction_final": float(table["bonds"][-1] / table["bonds"][0]),
+        "platen_strain_final": float(platen[-1]),
+        **quasi_static_check(table, stress, peak_row),
+        "steps": int(table["step"][-1]),
+    }
+
+
+def quasi_static_check(table, load, peak_row):
+    """The quasi-static criterion of a test's loading branch (the rows up to peak_row whose load,
+    a stress or a force, is >= LOADING_FROM of the peak's): the medians and largest values of
+    the unbalanced-force ratio and of kinetic / elastic energy, and whether the medians meet
+    UNBALANCED_LIMIT and KINETIC_LIMIT. Every lab test reads its quasi-statics here."""
+    before = np.arange(peak_row + 1)
+    loading = before[load[before] >= LOADING_FROM * load[peak_row]]
+    unbalanced = table["unbalanced"][loading]
+    kinetic = table["kinetic"][loading] / np.maximum(table["potential"][loading], 1e-300)
+    return {"unbalanced_loading_median": float(np.median(unbalanced)),
+            "unbalanced_loading_max": float(unbalanced.max()),
+            "kinetic_over_elastic_loading_median": float(np.median(kinetic)),
+            "kinetic_over_elastic_loading_max": float(kinetic.max()),
+            "quasi_static": bool(np.median(unbalanced) <= UNBALANCED_LIMIT
+                                 and np.median(kinetic) <= KINETIC_LIMIT)}

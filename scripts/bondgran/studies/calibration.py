@@ -1,0 +1,237 @@
+"""Calibration: the stiffnesses k, k_c, k_w and the break limits that give target properties,
+either on the crush (E and its strength, the peak stress, or its strain at the first break: one
+factor mu on both limits) or on the quasi-static tests (E, UCS and the direct tensile strength
+T: a factor mu_t on the tension limit and mu_c on the compression limit), with a check run on a
+fresh pack. One core for both: the scaling, the gate and the search; the caller runs the
+ensembles (the search's evaluate) and reports.
+
+The scaling (tested): multiplying k, k_c, k_w by lambda with the loading made dynamically
+similar (the crush: platen acceleration x lambda, dt / sqrt(lambda); the quasi-static tests:
+strain rates x sqrt(lambda), their time step a fraction of the critical one) gives the same
+positions at each step, so every stress scales by exactly lambda and no strain or ratio
+changes: lambda gives the E target exactly. The break limits set the dimensionless ratios
+(strength / E or the first-break strain; UCS / E and T / E), which depend on the limits in ways
+only an ensemble of packs tells (the intact pack stiffens with strain, the fit and the peak move
+with the breaking): Broyden's method in the logs of the limit factors (in one dimension the
+secant method), started from the guess that each ratio follows its own limit, until the targets
+are within a gate of the pack-to-pack scatter."""
+
+import math
+from copy import deepcopy
+
+import numpy as np
+
+from .. import model
+from ..analyses import statistics as st
+
+# the crush's targets: name -> observable (studies.crush.OBSERVABLES), its stresses, the range
+# of its limit factor
+CRUSH_TARGETS = {"E": "youngs_modulus_pa", "strength": "peak_stress_pa",
+                 "first_break_strain": "strain_at_first_break"}
+CRUSH_STRESSES = ("youngs_modulus_pa", "peak_stress_pa", "stress_at_first_break_pa")
+CRUSH_MU_RANGE = (0.2, 5.0)
+# the quasi-static tests' targets: name -> (test report, observable); the range of mu_t, mu_c
+TEST_TARGETS = {"E": ("ucs", "youngs_modulus_tangent_pa"), "ucs": ("ucs", "ucs_pa"),
+                "tensile": ("tension", "tensile_strength_pa")}
+TEST_MU_RANGE = (0.05, 20.0)
+# a trust region of the tests' search: no limit changes by more than this factor in one step
+# (near a target UCS / T the model barely moves, the Jacobian is nearly singular and a full
+# step flies off)
+STEP_FACTOR = 2.0
+# the tests' targets are met within a quarter of the pack-to-pack std (with 4 packs the ensemble
+# mean's own standard error is half of it: a tighter gate would chase the packs' noise); the
+# crush's within st.GATE_SIGMA
+TEST_GATE = 0.25
+
+
+def scaled(params, lam=1.0, mu_t=1.0, mu_c=1.0, loading="tests"):
+    """The scene with k, k_c, k_w x lam, its loading dynamically similar (loading "crush": the
+    crush's acceleration x lam and dt / sqrt(lam); "tests": the quasi-static tests' strain
+    rates x sqrt(lam)), the tension limit x mu_t and the compression limit x mu_c (the active
+    ones: lengths, or strains when they are given)."""
+    p = deepcopy(params)
+    for key in ("k", "kc", "kw"):
+        p["material"][key] *= lam
+    if loading == "crush":
+        p["crush"]["accel"] *= lam
+        p["crush"]["dt"] /= math.sqrt(lam)
+    else:
+        for section in ("ucs", "tension", "brazilian"):
+            p[section]["rate"] *= math.sqrt(lam)
+    t, c = model.limit_keys(p["material"])
+    p["material"][t] *= mu_t
+    p["material"][c] *= mu_c
+    return p
+
+
+def within(stats, wanted, lam, gate):
+    """Whether each wanted (observable, target, is a stress) has its ensemble mean (stats:
+    {observable: statistics}), stresses x lam, within `gate` of its pack-to-pack std."""
+    for name, target, stress in wanted:
+        factor = lam if stress else 1.0
+        if not abs(stats[name]["mean"] * factor - target) < gate * stats[name]["std"] * factor:
+            return False
+    return True
+
+
+def search(evaluate, mismatch, met, jacobian, bounds, iterations, step_factor=None):
+    """Broyden's method in x = the logs of the limit factors, from x = 0 (every factor 1) with
+    the Jacobian guess `jacobian` of mismatch(evaluation) in x, each factor kept within `bounds`
+    and, with step_factor, each step shortened to change no factor by more than that, until
+    met(evaluation) or `iterations` evaluations: evaluate(*factors) runs the ensemble. Returns
+    the evaluations [(factors, evaluation)] in the order run and the index of the one whose
+    mismatch is the smallest (the sum of its magnitudes)."""
+    jacobian = np.array(jacobian, dtype=float)
+    x = np.zeros(len(jacobian))
+    low, high = math.log(bounds[0]), math.log(bounds[1])
+    done, previous = [], None
+    for _ in range(iterations):
+        factors = tuple(math.exp(v) for v in x)
+        evaluation = evaluate(*factors)
+        done.append((factors, evaluation))
+        if met(evaluation):
+            break
+        f = mismatch(evaluation)
+        if previous is not None:
+            dx, df = x - previous[0], f - previous[1]
+            if dx @ dx > 0:
+                jacobian += np.outer(df - jacobian @ dx, dx) / (dx @ dx)
+        previous = (x.copy(), f)
+        try:
+            step = np.linalg.solve(jacobian, -f)
+        except np.linalg.LinAlgError:
+            step = -f[::-1]
+        if step_factor is not None:
+            step *= min(1.0, math.log(step_factor) / max(float(np.abs(step).max()), 1e-300))
+        x = np.clip(x + step, low, high)
+    best = min(range(len(done)), key=lambda k: float(np.abs(mismatch(done[k][1])).sum()))
+    return done, best
+
+
+def verdict(target, mean, std, interval, got):
+    """A calibrated ensemble's mean, std and 95 % interval for one more pack against the target,
+    and the check run's value (got, a fresh pack's): whether each lies in that interval."""
+    return {"target": target, "ensemble_mean": mean, "ensemble_std": std,
+            "prediction_interval": interval, "check_run": got,
+            "target_in_interval": interval[0] <= target <= interval[1],
+            "check_in_interval": got is not None and interval[0] <= got <= interval[1]}
+
+
+# the crush
+
+def crush_lam(observations, targets):
+    """The stiffness factor that gives the E target exactly (stresses scale with it)."""
+    return targets["E"] / st.statistics(
+        [o["values"]["youngs_modulus_pa"] for o in observations])["mean"]
+
+
+def crush_mismatch(observations, targets):
+    """[log(first-break strain / target)] with a first-break strain target, else
+    [log((strength / E) / (target strength / target E))] (lambda scales both alike)."""
+    mean = {name: st.statistics([o["values"][name] for o in observations])["mean"]
+            for name in CRUSH_TARGETS.values()}
+    if targets.get("first_break_strain") is not None:
+        return np.array([math.log(mean["strain_at_first_break"]
+                                  / targets["first_break_strain"])])
+    return np.array([math.log(mean["peak_stress_pa"] / mean["youngs_modulus_pa"]
+                              / (targets["strength"] / targets["E"]))])
+
+
+def crush_met(observations, targets):
+    """The limit target (the first-break strain, else the strength) within st.GATE_SIGMA of the
+    ensemble's pack-to-pack std, stresses x crush_lam (the E target is met exactly by it)."""
+    name = "first_break_strain" if targets.get("first_break_strain") is not None else "strength"
+    observable = CRUSH_TARGETS[name]
+    stats = {observable: st.statistics([o["values"][observable] for o in observations])}
+    return within(stats, [(observable, targets[name], observable in CRUSH_STRESSES)],
+                  crush_lam(observations, targets), st.GATE_SIGMA)
+
+
+def crush_search(crush, params, targets, iterations):
+    """The crush's limit factor: mu = 1, then the scaling's guess (strains at break and the
+    strength in proportion to mu, E not: a Jacobian of 1), then secant steps in log mu, until
+    the target is met. crush(mu, parameters) returns the observations (studies.crush.observe)
+    of the ensemble's members, on every rank. Returns (mu, observations, lambda) of the
+    evaluation closest to the target, and every (mu, observations) in the order run."""
+    done, best = search(lambda mu: crush(mu, scaled(params, mu_t=mu, mu_c=mu, loading="crush")),
+                        lambda obs: crush_mismatch(obs, targets),
+                        lambda obs: crush_met(obs, targets), [[1.0]], CRUSH_MU_RANGE,
+                        iterations)
+    (mu,), observations = done[best]
+    return (mu, observations, crush_lam(observations, targets)), [(m, o) for (m,), o in done]
+
+
+def scaled_statistics(observations, lam, names):
+    """The ensemble's statistics of the crush's observables `names` with its stresses x lam:
+    those of the calibrated scene."""
+    out = {}
+    for name in names:
+        factor = lam if name in CRUSH_STRESSES else 1.0
+        out[name] = st.statistics([None if o["values"][name] is None else
+                                   o["values"][name] * factor for o in observations])
+    return out
+
+
+def crush_verdicts(targets, stats, values):
+    """Per target: the calibrated ensemble's statistics (scaled_statistics) against it and the
+    check run's value (values: the observables of a fresh pack)."""
+    return {name: verdict(value, stats[CRUSH_TARGETS[name]]["mean"],
+                          stats[CRUSH_TARGETS[name]]["std"], stats[CRUSH_TARGETS[name]]["pi"],
+                          values[CRUSH_TARGETS[name]])
+            for name, value in targets.items() if value is not None}
+
+
+# the quasi-static tests
+
+def tests_summary(found):
+    """The statistics of E, nu, UCS and T over the members ({test report: observations}: the
+    uniaxial and tension tests on the same packs), and of UCS / T pack by pack."""
+    ucs, pull = found["ucs"], found["tension"]
+    ratio = [u["values"]["ucs_pa"] / t["values"]["tensile_strength_pa"]
+             for u, t in zip(ucs, pull)]
+    return {"youngs_modulus_tangent_pa": st.statistics(
+                [o["values"]["youngs_modulus_tangent_pa"] for o in ucs]),
+            "poisson_ratio_tangent": st.statistics(
+                [o["values"]["poisson_ratio_tangent"] for o in ucs]),
+            "ucs_pa": st.statistics([o["values"]["ucs_pa"] for o in ucs]),
+            "tensile_strength_pa": st.statistics(
+                [o["values"]["tensile_strength_pa"] for o in pull]),
+            "youngs_modulus_tension_pa": st.statistics(
+                [o["values"]["youngs_modulus_tangent_pa"] for o in pull]),
+            "ucs_over_tensile": st.statistics(ratio),
+            "all_quasi_static": all(o["values"]["quasi_static"] for o in ucs + pull),
+            "all_real_peaks": all(o["values"]["peak_is_real"] for o in ucs + pull)}
+
+
+def tests_lam(stats, targets):
+    """The stiffness factor that gives the E target exactly."""
+    return targets["E"] / stats["youngs_modulus_tangent_pa"]["mean"]
+
+
+def tests_mismatch(stats, targets):
+    """(log((UCS/E) / target's), log((T/E) / target's)) of an ensemble (tests_summary)."""
+    e = stats["youngs_modulus_tangent_pa"]["mean"]
+    return np.array([math.log(stats["ucs_pa"]["mean"] / e / (targets["ucs"] / targets["E"])),
+                     math.log(stats["tensile_strength_pa"]["mean"] / e
+                              / (targets["tensile"] / targets["E"]))])
+
+
+def tests_met(stats, targets, gate=TEST_GATE):
+    """Whether UCS and T, stresses x tests_lam, are within `gate` pack-to-pack std of their
+    targets (E is met exactly by lambda)."""
+    return within(stats, [("ucs_pa", targets["ucs"], True),
+                          ("tensile_strength_pa", targets["tensile"], True)],
+                  tests_lam(stats, targets), gate)
+
+
+def tests_search(evaluate, targets, iterations):
+    """Broyden's method in (log mu_t, log mu_c) on tests_mismatch, from the Jacobian guess
+    [[0, 1], [1, 0]] (UCS follows the compression limit, T the tension limit), each step within
+    STEP_FACTOR, until both targets are met; evaluate(mu_t, mu_c) returns the tests_summary of
+    that ensemble. Returns the evaluations [(mu_t, mu_c, summary, lambda)] and the best's
+    index."""
+    done, best = search(evaluate, lambda stats: tests_mismatch(stats, targets),
+                        lambda stats: tests_met(stats, targets), [[0.0, 1.0], [1.0, 0.0]],
+                        TEST_MU_RANGE, iterations, STEP_FACTOR)
+    return [(mu_t, mu_c, stats, tests_lam(stats, targets))
+            for (mu_t, mu_c), stats in done], best
