@@ -357,4 +357,3 @@ def platen_travel(scene):
 def dump_steps(steps):
     """Snapshot steps: 10 %, 50 %, 75 % and 100 % of the run (10/50/75/100 for 100 steps)."""
     return [max(1, round(steps * f)) for f in (0.1, 0.5, 0.75, 1.0)]
-

@@ -69,8 +69,8 @@ def replicate_pack(runner, data, copies, density, out):
     R = np.tile(r, len(shifts))
     B = (bonds[None, :, :] + n * np.arange(len(shifts))[:, None, None]).reshape(-1, 2)
     datafile.write(out, f"LAMMPS data file: {'x'.join(map(str, copies))} copies of {data}, "
-               "bondgran bench", (X.min(axis=0) - 0.02, X.max(axis=0) + 0.02),
-               np.arange(1, len(R) + 1), X, R, density, bonds=B, reference=REF)
+                   "bondgran bench", (X.min(axis=0) - 0.02, X.max(axis=0) + 0.02),
+                   np.arange(1, len(R) + 1), X, R, density, bonds=B, reference=REF)
     return out
 
 
@@ -193,8 +193,6 @@ def size_scaling(datas, repeats, say, steps, neigh_style="bin"):
     return table, speedup
 
 
-
-
 def rank_scaling(full, half, repeats, say, steps):
     """Where the 2-rank time goes, for each set of styles: the pack on 1 and on 2 ranks, and a pack
     of half its size (the same spheres per copy, half the copies) alone on 1 rank and twice at
@@ -262,4 +260,3 @@ def loop_sections(log):
 def steps_for(natoms, atom_steps=3e7):
     """Steps (a multiple of 10, at least 50) for a run of about `atom_steps` atom-steps."""
     return max(50, int(math.ceil(atom_steps / natoms / 10.0)) * 10)
-

@@ -126,7 +126,7 @@ def ucs_rows(params, sizes, nprocs, out, say, max_steps=0):
         write_json(folder / "scene.json", scene)
         config = ["--config", str(folder / "scene.json")]
         packed, pack_s = bondgran_process(["pack", *config, "--out", str(folder / "pack")],
-                                                nprocs)
+                                          nprocs)
         proc, ucs_s = bondgran_process(
             ["ucs", "--pack", str(folder / "pack" / "pack.data"), *config,
              "--out", str(folder / "run")], nprocs)
@@ -264,4 +264,3 @@ def output_costs(params, data, d0, geometry, out, repeats, say):
                    "relative": frozen.paired_ratio(runs, name, "all outputs"),
                    "output_s": t["sections"]["Output"], "modify_s": t["sections"]["Modify"]}
             for name, t in table.items()}
-

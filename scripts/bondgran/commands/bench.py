@@ -109,7 +109,8 @@ def cmd_bench(args):
         for label in list(datas)[:2]:
             result[f"styles_{label}"] = dict(
                 frozen.style_comparison(datas[label], args.repeats, say,
-                                 steps=frozen.steps_for(natoms[label])), repeats=args.repeats)
+                                        steps=frozen.steps_for(natoms[label])),
+                repeats=args.repeats)
     if "builds" in args.parts:
         result["builds"] = frozen.list_build_scaling(
             datas, args.repeats, say, {label: frozen.steps_for(n) for label, n in natoms.items()})
@@ -123,7 +124,7 @@ def cmd_bench(args):
         spec = args.copies[0]
         result["ranks"] = dict(
             frozen.rank_scaling(datas[spec], copies_pack(half_spec), args.repeats, say,
-                         frozen.steps_for(natoms[spec])),
+                                frozen.steps_for(natoms[spec])),
             repeats=args.repeats, atoms=natoms[spec], copies=spec)
     if "endtoend" in args.parts:
         result.setdefault("endtoend", {}).update(
@@ -135,11 +136,11 @@ def cmd_bench(args):
     if "ucs" in args.parts:
         result.setdefault("ucs", {}).update(
             users.ucs_rows(args.params, args.ucs_sizes, args.ucs_ranks, out, say,
-                                 args.ucs_max_steps))
+                           args.ucs_max_steps))
     if "outputs" in args.parts:
         result["outputs"] = users.output_costs(args.params, data, d0,
-                                         geo.pack_geometry(runner, data), out,
-                                         args.repeats, say)
+                                               geo.pack_geometry(runner, data), out,
+                                               args.repeats, say)
     write_json(out / "bench.json", result)
     tables = record.markdown(result)
     write_text(out / "bench.md", tables)

@@ -78,7 +78,7 @@ def cmd_calibrate(args):
     lab = args.ucs is not None or args.tensile is not None
     if lab == (args.strength is not None) or (lab and (args.ucs is None or args.tensile is None)):
         raise SceneError("calibrate needs --E with either --ucs and --tensile (the "
-                             "quasi-static tests) or --strength (the crush)")
+                         "quasi-static tests) or --strength (the crush)")
     if lab:
         return cmd_calibrate_tests(args)
     for name in ("E", "strength", "first_break_strain"):
@@ -112,7 +112,8 @@ def cmd_calibrate(args):
     values = check["check"][0]["values"]
     verdicts = calibration.crush_verdicts(targets, stats, values)
     for name, verdict in verdicts.items():
-        s, got, value = stats[calibration.CRUSH_TARGETS[name]], verdict["check_run"], verdict["target"]
+        s = stats[calibration.CRUSH_TARGETS[name]]
+        got, value = verdict["check_run"], verdict["target"]
         world.say(f"calibrate: {name} target {value:.4g}, ensemble {s['mean']:.4g} +- "
                   f"{s['std']:.2g} (95 % for one more pack {s['pi'][0]:.4g} .. {s['pi'][1]:.4g}),"
                   f" check run on seed {fresh[0]}: "

@@ -63,7 +63,6 @@ def cmd_ensemble(args):
               f"and ensemble.png in {args.out}")
 
 
-
 def _register_studies(commands):
     rate = lammps_command(
         commands, "loading-rate", help="is the crush quasi-static? the platen acceleration "

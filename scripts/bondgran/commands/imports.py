@@ -23,7 +23,6 @@ def register(commands):
     imp.set_defaults(func=cmd_import)
 
 
-
 def cmd_import(args):
     pack = packs.read_pack(args.pack, args.unit, args.bonds)
     packs.import_pack(pack, args.pack, args.data, args.density, args.bonds)

@@ -70,7 +70,6 @@ def register(commands):
     res.set_defaults(func=cmd_resume)
 
 
-
 def cmd_run(args):
     runner = Runner(screen=not args.quiet)
     stale = [scene for scene in scn.SCENES if scene not in args.scenes

@@ -179,7 +179,7 @@ def time_and_strain(ax, run):
     ax.set_xlabel("time [s]")
     if np.all(np.diff(percent) > 0):     # a monotonic map, both ways
         top = ax.secondary_xaxis("top", functions=(lambda t: np.interp(t, time, percent),
-                                                    lambda s: np.interp(s, percent, time)))
+                                                   lambda s: np.interp(s, percent, time)))
         ticks = MaxNLocator(nbins=5).tick_values(0.0, percent[-1])
         top.set_xticks(ticks[ticks <= percent[-1] * 1.0001])
         top.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
@@ -350,7 +350,7 @@ def break_map(result, data, title, path):
     """Where bonds broke in the sample as it was made (the broken bonds' midpoints at the data
     file's positions: the sample's own coordinates), as the density of breaks of each kind in a
     side view (x-z) and a top view (x-y), and the cumulative counts of each kind against step
-    (result: frame_analysis.BreakMap's; data: datafile.read of the run's data file). Returns the
+    (result: analyses.frames.BreakMap's; data: datafile.read of the run's data file). Returns the
     figure (closed)."""
     breaks, cumulative = result.breaks, result.cumulative
     fig = plt.figure(figsize=(figstyle.PAGE, 0.58 * figstyle.PAGE), constrained_layout=True)

@@ -59,7 +59,7 @@ def load(path, dump=None, bond_frames=None, dt=None, frames=None, bonds=True):
     """
     # what the Universe takes: a dump's frames give the coordinates
     data = datafile.read(path, sections=None if dump is None else
-                     ("Atoms", "Bonds") if bonds else ("Atoms",))
+                         ("Atoms", "Bonds") if bonds else ("Atoms",))
     lazy = False
     if dump is not None:
         frames = DumpFrames(dump) if frames is None else frames

@@ -1,6 +1,6 @@
 """The reading of a uniaxial compression test, as rock mechanics reads one (ISRM's suggested
 methods for the UCS test; what PFC's and YADE's users compute): numbers from the table of
-inputs/ucs.in, no files (uniaxial.py runs the test and writes them).
+inputs/ucs.in, no files (labtests.base runs the test and writes them).
 
 Signs: compression positive. Stress = mean platen force / initial cross-section A0. Axial strain:
 the platens' (H0 - H) / H0, and the sample's own, -strain_zz of compute bondgran/strain (the

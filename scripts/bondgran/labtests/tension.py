@@ -94,7 +94,7 @@ def observe(folder):
     info, table = labtest.read_test(folder, TABLE)
     t = info["parameters"]["tension"]
     values = loading.read_loading(*curves(table, info["area_m2"]), table, t["stop_fraction"],
-                             t["final_strain"])
+                                  t["final_strain"])
     values["tensile_strength_pa"] = values.pop("peak_pa")
     data = datafile.read(info["data_file"])
     values["youngs_modulus_affine_pa"] = affine.of_bonded_data(

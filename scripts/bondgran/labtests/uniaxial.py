@@ -41,7 +41,8 @@ DIAGNOSTICS = {
 
 
 def test_variables(params, data, out, d0, geometry):
-    """The -var values of ucs.in for the sample in `data` (geometry: pipeline.geometry.pack_geometry)."""
+    """The -var values of ucs.in for the sample in `data` (geometry:
+    pipeline.geometry.pack_geometry)."""
     own = params["ucs"]
     return {**labtest.loading_variables(params, data, out, d0, geometry),
             "rate": repr(params["ucs"]["rate"]),

@@ -206,4 +206,3 @@ def recorded_ranks(out):
     grid = re.search(r"(\d+) by (\d+) by (\d+) MPI processor grid", log.read_text()) \
         if log.exists() else None
     return int(np.prod([int(g) for g in grid.groups()])) if grid else None
-

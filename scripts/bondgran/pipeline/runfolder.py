@@ -121,5 +121,3 @@ class RunFolder:
                 self.data_file, self.folder / SNAPSHOTS, frames,
                 dt=self.dt, frames=self.dump_frames, bonds=bonds)
         return self._universes[bonds]
-
-

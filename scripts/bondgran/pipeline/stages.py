@@ -102,14 +102,14 @@ def file_bonds(runner, pack, source, params, out):
     gaps = packs.bond_gaps(pack)
     d0 = packs.longest_bond_gap(pack)
     summary = dict(geo.bond_statistics(geo.gap_curve(pack.positions, pack.radii, max(1e-3, d0)), d0,
-                                   float(max(0.0, -gaps.min())), len(pack.bonds),
-                                   len(pack.ids)),
+                                       float(max(0.0, -gaps.min())), len(pack.bonds),
+                                       len(pack.ids)),
                    source="file", bond_gap_min=float(gaps.min()),
                    target_bonds=geo.target_bonds(params["bond"], len(pack.ids)), wall_time_s=0.0,
                    ranks=runner.size)
     if runner.root:
         packs.import_pack(pack, source, out / "bonded.data",
-                           params["pack"]["density"], bonds="file")
+                          params["pack"]["density"], bonds="file")
         write_json(out / BOND_JSON, summary)
     runner.barrier()
     runner.say(f"bond: {len(pack.bonds)} bonds from the pack file (gaps "
@@ -140,12 +140,12 @@ def prepare_pack(runner, params, out, source=None, unit=None, bonds="gap"):
         source = data
     elif bonds == "file":
         raise PackFormatError(f"{source}: --bonds file needs a .geo pack (a data "
-                                     "file's bonds are used as they are by 'compress')")
+                              "file's bonds are used as they are by 'compress')")
     elif source.suffix.lower() not in (".data", ".lmp", ".gz", ""):
         raise PackFormatError(f"{source}: not a pack format bondgran reads "
-                                    f"('{source.suffix}'): a CSV id,x,y,z,r (.csv), a GenGeo "
-                                    "geometry file (.geo, with --unit) or a LAMMPS data file "
-                                    "(.data)")
+                              f"('{source.suffix}'): a CSV id,x,y,z,r (.csv), a GenGeo "
+                              "geometry file (.geo, with --unit) or a LAMMPS data file "
+                              "(.data)")
     elif source.resolve() != (out / "pack" / "pack.data").resolve():
         # the run folder keeps its pack, as it does one it made; a file that is no data file is
         # named as the user gave it, not as its copy
@@ -153,7 +153,7 @@ def prepare_pack(runner, params, out, source=None, unit=None, bonds="gap"):
             datafile.atom_count(source)
         except (ValueError, UnicodeDecodeError):
             raise PackFormatError(f"{source}: no 'N atoms' header line: not a LAMMPS data "
-                                        "file (packs are read from .csv, .geo and data files)") \
+                                  "file (packs are read from .csv, .geo and data files)") \
                 from None
         if runner.root:
             write_text(out / "pack" / "pack.data", source.read_text())
@@ -183,4 +183,3 @@ def prepare_members(groups, params, seeds, out):
                         folder / "bond")
         prepared[i] = (bond["d0"], time.perf_counter() - began)
     return prepared
-

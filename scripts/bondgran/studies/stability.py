@@ -37,7 +37,7 @@ def pack_estimate(runner, params, data, d0, geometry, out):
     run = Path(out) / "estimate"
     run.mkdir(parents=True, exist_ok=True)
     lmp, _ = runner.script("compress.in", compress.compress_variables(p, "literal", data, run, d0,
-                                                                  geometry),
+                                                                      geometry),
                            run / "compress.log")
     estimate = lmp.extract_fix("bondgran_dt", 0, 0)
     lmp.close()
