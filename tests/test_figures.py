@@ -20,6 +20,7 @@ def draw(fig):
     return fig
 
 
+@pytest.mark.slow
 def test_the_section_shows_the_cut_spheres_coloured_by_their_intact_bonds(small_run, tmp_path):
     run = RunFolder(small_run / "crush")
     fig = draw(plots.snapshots(run, "crush", tmp_path / "s.png"))
@@ -56,6 +57,7 @@ def test_the_section_shows_the_cut_spheres_coloured_by_their_intact_bonds(small_
     assert np.nanmin(np.ma.filled(panels[-1].collections[0].get_array(), np.nan)) < 1
 
 
+@pytest.mark.slow
 def test_time_series_are_against_time_and_strain_in_plain_units(small_run, tmp_path):
     runs = [(f"{s} scene", RunFolder(small_run / s)) for s in ("literal", "crush")]
     fig = draw(plots.forces_vs_step(runs, tmp_path / "f.png"))
@@ -100,6 +102,7 @@ def test_a_largest_stress_at_the_end_is_not_called_a_peak(tmp_path):
     assert fig.axes[0].get_title() == "test scene: nominal stress and strain"
 
 
+@pytest.mark.slow
 def test_the_break_map_counts_each_kind_where_it_broke_in_the_sample(small_run, tmp_path):
     from bondgran.analyses.frames import BreakMap
     run = RunFolder(small_run / "crush")
@@ -121,6 +124,7 @@ def test_the_break_map_counts_each_kind_where_it_broke_in_the_sample(small_run, 
     assert np.all(mid <= reference.max(axis=0) + 1e-12)
 
 
+@pytest.mark.slow
 def test_figure_format_and_dpi_options(small_run, tmp_path):
     out = tmp_path / "svg"
     proc = bondgran("--figure-format", "svg", "stress-strain", small_run / "crush", "--out", out)
@@ -149,6 +153,7 @@ def test_prefixes_and_the_style():
     assert figstyle.size(1)[0] == figstyle.COLUMN and figstyle.size(2)[0] == figstyle.PAGE
 
 
+@pytest.mark.slow
 def test_a_movie_has_a_frame_per_snapshot(movie_run, tmp_path):
     """./bondgran movie: one frame per frame of the snapshot dump (12 with --dump-every 100);
     a GIF where Debian's ffmpeg is not installed, MP4 where it is."""
@@ -165,6 +170,7 @@ def test_a_movie_has_a_frame_per_snapshot(movie_run, tmp_path):
         assert gif.info["duration"] == 250          # ms per frame at 4 frames per second
 
 
+@pytest.mark.slow
 def test_a_scene_that_breaks_nothing_shows_how_the_load_went_in(small_run, tmp_path):
     """No bond broke in the literal scene: its sections are coloured by each sphere's vertical
     displacement since the start (the data file's positions), in the SI prefix that fits, on a

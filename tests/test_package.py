@@ -1,7 +1,7 @@
 """The package's shape as users and maintainers depend on it: it installs and runs from a virtual
 environment, importing it changes nothing, its import rules hold (the library never imports the
-command line, no cycles, each subpackage imports only those below it, short import chains), and
-the input scripts run from any folder."""
+command line, no cycles, each subpackage imports only those below it, short import chains), the
+input scripts run from any folder, and every family of tests has a test in the fast subset."""
 
 import ast
 import os
@@ -9,9 +9,12 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from bondgran.engine import INPUTS, LAUNCHER, ROOT
 
 PACKAGE = ROOT / "scripts" / "bondgran"
+TESTS = Path(__file__).parent
 # the floors of the package, from the bottom: a module imports only from its own floor and those
 # below; "" is the root's modules but __main__ (errors, scene, engine, model: what every floor
 # takes), __main__ the command line's entry
@@ -20,8 +23,13 @@ FLOORS = ("", "formats", "analyses", "pipeline", "labtests", "studies", "figures
 # modules, __main__ included: __main__, a command, commands.common, pipeline.stages,
 # formats.packs, formats.datafile, formats.files (main, a command, five library floors)
 LONGEST_CHAIN = 7
+# the families of tests, the word after test_ in a file's name: every subpackage, the root's
+# modules, the C++ styles (through LAMMPS), the package's shape
+FAMILIES = ("styles", "formats", "analyses", "pipeline", "labtests", "studies", "figures",
+            "bench", "commands", "scene", "engine", "model", "package")
 
 
+@pytest.mark.slow
 def test_the_package_installs_into_a_venv_and_runs(tmp_path):
     """pip install -e . (no build isolation: offline) into a venv that sees Debian's packages
     gives the bondgran entry point and python -m bondgran, from any folder."""
@@ -148,3 +156,28 @@ def test_an_input_script_runs_from_any_folder(tmp_path):
     assert proc.returncode == 0, proc.stdout[-2000:]
     assert len((tmp_path / "dimer.dat").read_text().splitlines()) == 22
     assert Path(tmp_path).resolve() != ROOT
+
+
+def fast_tests():
+    """{family: the test functions -m "not slow" runs}: neither marked slow nor skipped by a
+    decorator, in a module without a slow pytestmark."""
+    fast = {}
+    for path in sorted(TESTS.glob("test_*.py")):
+        tree = ast.parse(path.read_text())
+        module_slow = any(isinstance(node, ast.Assign) and "slow" in ast.unparse(node.value)
+                          and any(getattr(t, "id", "") == "pytestmark" for t in node.targets)
+                          for node in tree.body)
+        for node in tree.body:
+            if isinstance(node, ast.FunctionDef) and node.name.startswith("test_") and not \
+                    module_slow and not any(word in ast.unparse(d) for d in node.decorator_list
+                                            for word in ("mark.slow", "skip")):
+                fast.setdefault(path.stem.split("_")[1], []).append(node.name)
+    return fast
+
+
+def test_every_family_has_a_test_in_the_fast_subset():
+    subpackages = {p.name for p in PACKAGE.iterdir() if (p / "__init__.py").exists()}
+    assert subpackages <= set(FAMILIES), f"a subpackage without a family: {subpackages}"
+    fast = fast_tests()
+    assert not set(FAMILIES) - set(fast), f"families without a fast test: " \
+                                          f"{sorted(set(FAMILIES) - set(fast))}"

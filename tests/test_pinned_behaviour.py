@@ -12,6 +12,7 @@ from pinned import LAB_TESTS, PINNED, lab_members, reference
 PIN = json.loads(PINNED.read_text())
 
 
+@pytest.mark.slow
 def test_the_reference_run_writes_the_pinned_files_and_numbers(tmp_path):
     bondgran("--quiet", "run", "--out", tmp_path)
     found = reference(tmp_path)

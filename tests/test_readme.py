@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from bondgran.engine import ROOT
 from lmpscripts import preamble, runs_ok
@@ -19,6 +20,7 @@ def readme_example():
     return re.search(r"```\n(.*?)```", text[start:], re.S).group(1)
 
 
+@pytest.mark.slow
 def test_the_readme_example_runs(small_run, tmp_path):
     (tmp_path / "pack.data").write_bytes((small_run / "pack" / "pack.data").read_bytes())
     out = runs_ok(tmp_path, readme_example())
@@ -31,6 +33,7 @@ def test_the_readme_example_runs(small_run, tmp_path):
     assert (tmp_path / "breaks.txt").exists()
 
 
+@pytest.mark.slow
 def test_the_readme_python_examples_run(small_run):
     """The MDAnalysis examples of 'Opening the results', on the small scene's results; the
     one through bondgran.universe prints no warning."""
@@ -65,6 +68,7 @@ write_dump all custom forces.txt id fx fy fz modify sort id format float %.17g
 """
 
 
+@pytest.mark.slow
 def test_neighbor_multi_gives_the_same_forces_as_bin(small_run, tmp_path):
     """Size-aware collections (atom2cut/radii2cut) find the same contacts as plain binning."""
     forces = {}
@@ -81,6 +85,7 @@ def test_neighbor_multi_gives_the_same_forces_as_bin(small_run, tmp_path):
                                atol=1e-12 * np.abs(f).max())
 
 
+@pytest.mark.slow
 def test_compress_script_runs_without_python_into_a_new_folder(small_run, tmp_path):
     """inputs/compress.in as the README shows it, with only -var values: it makes -var out."""
     from bondgran.engine import INPUTS, run_subprocess

@@ -89,13 +89,15 @@ def best_fit_strain(reference, displacement):
     return 0.5 * (g + g.T)
 
 
-def static_block(positions, radius, k, kw, strain=1e-3):
+def static_block(positions, radius, k, kw, strain=1e-3, area=None):
     """The static, linear response of a block of equal spheres bonded to their nearest neighbours
     (at the smallest centre distance), squeezed along z by two frictionless platens (springs
     kw pi r^2 on the spheres of the top and bottom layers, normal to the platens) that close
     in by `strain` of the block's height: solved directly (scipy's sparse solver), as the
     exact quasi-static answer a dynamic test of the same block should reach. Returns
-    (stress, best-fit strain (3, 3)) with stress = the platens' force / fcc_top_area."""
+    (stress, best-fit strain (3, 3)) with stress = the platens' force / area (default
+    fcc_top_area: a^2 / 2 per sphere of the top layer; the ucs command divides by the spheres'
+    extent, area_m2 of its test.json)."""
     from scipy.sparse import coo_matrix, identity
     from scipy.sparse.linalg import spsolve
     from scipy.spatial import cKDTree
@@ -131,5 +133,6 @@ def static_block(positions, radius, k, kw, strain=1e-3):
     u = u.reshape(n, 3)
     top = np.isclose(z, z.max())
     load = wall * (0.5 * strain * height + u[top, 2]).sum()     # the top platen's force
-    cells = round(height / (2.0 * math.sqrt(2.0) * radius))
-    return load / fcc_top_area(cells, radius), best_fit_strain(positions, u)
+    if area is None:
+        area = fcc_top_area(round(height / (2.0 * math.sqrt(2.0) * radius)), radius)
+    return load / area, best_fit_strain(positions, u)

@@ -62,12 +62,19 @@ def _analysis_out(args):
     return output_folder(args.out or args.run)
 
 
-def cmd_stress_strain(args):
+def _analyse(args, name, **options):
+    """The analysis `name` of studies.reference (its CSV and JSON) of the run folder RUN and its
+    figure (figures.reference): (the JSON summary, the output folder)."""
     out = _analysis_out(args)
     run = RunFolder(args.run)
-    r, result = reference.stress_strain(run, out, fit=args.fit)
+    summary, found = getattr(reference, name)(run, out, **options)
     from ..figures import reference as reference_figures    # matplotlib: only to draw
-    reference_figures.stress_strain(result, run, out)
+    getattr(reference_figures, name)(found, run, out)
+    return summary, out
+
+
+def cmd_stress_strain(args):
+    r, out = _analyse(args, "stress_strain", fit=args.fit)
     print(f"E = {r['youngs_modulus_pa']:.4g} Pa (strain {r['fit_strain_range'][0]:.3g} to "
           f"{r['fit_strain_range'][1]:.3g}), peak {r['peak_stress_pa']:.4g} Pa at strain "
           f"{r['strain_at_peak']:.3g}" + (" (the last step)" if r["peak_is_last_step"] else ""))
@@ -75,11 +82,7 @@ def cmd_stress_strain(args):
 
 
 def cmd_fragments(args):
-    out = _analysis_out(args)
-    run = RunFolder(args.run)
-    r, analysed = reference.fragments(run, out)
-    from ..figures import reference as reference_figures    # matplotlib: only to draw
-    reference_figures.fragments(analysed, run, out)
+    r, out = _analyse(args, "fragments")
     for step, d in r["dumped"].items():
         print(f"step {step}: {d['fragments_2_or_more']} fragments of >= 2 spheres, largest "
               f"{d['largest']} of {r['spheres']} spheres")
@@ -87,11 +90,7 @@ def cmd_fragments(args):
 
 
 def cmd_breakmap(args):
-    out = _analysis_out(args)
-    run = RunFolder(args.run)
-    r, result = reference.breakmap(run, out)
-    from ..figures import reference as reference_figures    # matplotlib: only to draw
-    reference_figures.breakmap(result, run, out)
+    r, out = _analyse(args, "breakmap")
     print(f"{r['breaks']} breaks: {r['tension']} tension, {r['compression']} compression")
     print(f"breaks.csv, breakmap.json and {figstyle.name('breakmap')} in {out}")
 

@@ -25,6 +25,7 @@ def test_a_written_file_reads_back_and_runs(bonded, tmp_path):
     runs_ok(tmp_path, read_back(bonded, tmp_path, 1))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("nprocs", [1, 2])
 @pytest.mark.parametrize("value, reason", [
     ("nan", "the reference position is not finite"),
@@ -48,6 +49,7 @@ def line_of(text, start):
     return next(n for n, line in enumerate(text.splitlines(), start=1) if line.startswith(start))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_a_short_reference_section_is_refused_with_its_line(bonded, tmp_path, nprocs):
     """One reference row for two atoms: property/atom's reader would crash. The message names
@@ -93,6 +95,7 @@ def atoms_row_with(text, column, value):
     return "\n".join(lines) + "\n", row
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("nprocs", [1, 2])
 @pytest.mark.parametrize("column, value, reason", [
     (2, "nan", "x = nan is not a finite number"),
@@ -108,6 +111,7 @@ def test_a_bad_atoms_row_is_refused_with_its_line(bonded, tmp_path, nprocs, colu
                f"in.data:{row}: section Atoms: {reason}", nprocs=nprocs)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("nprocs", [1, 2])
 @pytest.mark.parametrize("atoms, reason", [
     ("1 7", "a bond to atom 7, which the Atoms section does not have"),

@@ -71,6 +71,7 @@ def pack(small_run):
     return small_run / "bond" / "bonded.data", float(variables["ghost"])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_same_files_as_dump_custom_and_dump_local(tmp_path, pack, nprocs):
     data, ghost = pack
@@ -92,6 +93,7 @@ def test_same_files_as_dump_custom_and_dump_local(tmp_path, pack, nprocs):
     assert min(counts) > 100 and counts[0] > counts[-1]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("line, message", [
     ("dump d all bondgran/local 10 d.txt c_bl[1] index",
      "Dump bondgran/local column index is not a compute's"),

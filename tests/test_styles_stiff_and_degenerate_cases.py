@@ -55,6 +55,7 @@ def test_a_sphere_leaving_the_box_stops_the_run(tmp_path):
     fails_with(tmp_path, script, "Lost atoms")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("setting, message", [
     ("set atom 2 diameter 0.0", "atom 2 has radius 0"),
     ("set atom 2 diameter 0.2", "atom 2 has diameter 0.2, larger than the box (0.1 along x)"),
@@ -65,6 +66,7 @@ def test_zero_radius_or_mass_or_a_sphere_larger_than_the_box(tmp_path, setting, 
     fails_with(tmp_path, two_spheres() + setting + "\n" + styles() + create() + run(), message)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("field, value, message", [      # LAMMPS's own number parser
     (2, "nan", "Expected floating point parameter instead of 'nan'"),    # position
     (5, "inf", "Expected floating point parameter instead of 'inf'"),    # diameter

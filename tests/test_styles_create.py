@@ -74,6 +74,7 @@ def jittered_lattice(n=6, radius=1e-3, spacing=2.05e-3, jitter=8e-5, seed=13):
         f"set group all diameter {2 * radius!r} density 1000\n"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("nprocs", [1, 2])
 @pytest.mark.parametrize("newton_bond", ["on", "off"])
 @pytest.mark.parametrize("binsize", [0.0, 4e-3])

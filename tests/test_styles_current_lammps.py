@@ -2,7 +2,7 @@
 plugin, they give the Debian 12 build's results. Run with
 
     BONDGRAN_CURRENT_LMP=.cache/lammps-20250204/build/lmp /usr/bin/python3 -m pytest -q \\
-        tests/test_current_lammps.py
+        tests/test_styles_current_lammps.py
 
 (the plugin is taken from build-VERSION/, VERSION from that path, or from
 BONDGRAN_CURRENT_PLUGINS); skipped without it."""
@@ -60,6 +60,7 @@ def test_the_plugin_registers_every_style(tmp_path):
 SAME_MASSES = ("4 Feb 2025",)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("scene", ["literal", "crush"])
 def test_a_compress_run_is_the_debian_12_builds(small_run, tmp_path, scene):
     """The same bonded data file: the same bonds at every step and the same breaks in the same

@@ -45,6 +45,7 @@ def write_table(run, columns):
     (run / "steps.dat").write_text(" ".join(names) + "\n" + "\n".join(rows) + "\n")
 
 
+@pytest.mark.slow
 def test_stress_strain_of_a_curve_known_by_construction(synthetic_run, tmp_path):
     info = RunFolder(synthetic_run).info
     lo, hi = np.array(info["pack_lo"]), np.array(info["pack_hi"])
@@ -114,6 +115,7 @@ def components(natoms, pairs):
     return sorted(sizes, reverse=True)
 
 
+@pytest.mark.slow
 def test_fragments_and_break_map_of_a_known_break_log(synthetic_run, small_run, tmp_path):
     """A break log that cuts every bond across the pack's middle plane at step 300 and every
     bond of the spheres with the three lowest IDs at step 600: fragments against a

@@ -1,6 +1,7 @@
-"""Ensembles of packs (pipeline.ensemble, studies.crush), their studies and the calibration: the statistics against
-hand computations, the paired comparison of variants, the spreading over sub-communicators,
-the scaling law the calibration relies on, and a small calibration with its check run.
+"""The crush on ensembles of packs (studies.crush, studies.variants, pipeline.ensemble) and its
+calibration (studies.calibration): the variants reach the same strain, the members are the
+same on one and two ranks and their statistics the ensemble's, the scaling law the calibration
+relies on, the dt ladder's recommendation, and a small calibration with its check run.
 
 The runs use small packs: 1000 spheres in a 34.2 mm cube (porosity 0.39, which the geometric
 packer reaches in 0.1 s) crushed for 600 steps (the platens fit), 3 members."""
@@ -18,68 +19,16 @@ from bondgran import scene
 from bondgran.analyses import statistics
 from helpers import bondgran
 
+
 SMALL = {"pack": {"N": 1000, "side": 0.0342}, "crush": {"steps": 600}}
+
+
 SMALL_SETS = [arg for section, keys in SMALL.items() for key, value in keys.items()
               for arg in ("--set", f"{section}.{key}={value}")]
 
 
 def small_params(**crush):
     return scene.merge(scene.defaults(), {**SMALL, "crush": {**SMALL["crush"], **crush}})
-
-
-def observation(values, strain=(0.0, 1.0), stress=(0.0, 1.0), seed=0):
-    """A synthetic member: the observables `values` (the others 1.0) and straight curves."""
-    strain = np.array(strain, dtype=float)
-    curve = np.array(stress, dtype=float)
-    return {"values": {**{name: 1.0 for name in {**crush.OBSERVABLES, **crush.ENERGY}},
-                       **values},
-            "curves": {"strain": strain, "stress_pa": curve, "intact_fraction": curve,
-                       "fragments_strain": strain, "fragments": curve},
-            "wall_s": 1.0, "seed": seed, "group": 0, "setup_s": 0.0}
-
-
-def test_statistics_match_hand_computation():
-    s = statistics.statistics([1.0, 2.0, None, 3.0, 4.0])        # None: no value, left out
-    std = math.sqrt(5 / 3)                                     # sum of squares 5, n - 1 = 3
-    t = 3.182446305284263                                      # t(0.975, 3 degrees)
-    assert s["n"] == 4 and s["mean"] == pytest.approx(2.5, rel=1e-15)
-    assert s["std"] == pytest.approx(std, rel=1e-14)
-    assert s["t"] == pytest.approx(t, rel=1e-12)
-    assert s["ci"] == pytest.approx([2.5 - t * std / 2, 2.5 + t * std / 2], rel=1e-12)
-    assert s["pi"] == pytest.approx([2.5 - t * std * math.sqrt(1.25),
-                                     2.5 + t * std * math.sqrt(1.25)], rel=1e-12)
-    one = statistics.statistics([7.0])
-    assert one["mean"] == 7.0 and one["std"] is None and one["ci"] is None
-
-
-def test_curve_bands_interpolate_members_onto_the_common_grid():
-    a = observation({}, strain=(0.0, 0.5, 1.0), stress=(0.0, 1.0, 2.0))      # stress = 2 e
-    b = observation({}, strain=(0.0, 0.8), stress=(0.0, 0.8))                # stress = e
-    grid = statistics.strain_grid([a, b], points=5)
-    assert grid[-1] == 0.8                     # the smaller final strain: both defined
-    band = statistics.curve_bands([a, b], grid)["stress_pa"]
-    np.testing.assert_allclose(band["mean"], 1.5 * grid, rtol=1e-14)
-    np.testing.assert_allclose(band["std"], np.sqrt(0.5) * grid, rtol=1e-14)
-
-
-def test_compare_gives_paired_errors_in_reference_sigma_and_the_recommendation():
-    peaks = [1.0, 2.0, 3.0]                                    # reference: std 1
-    ref = [observation({"peak_stress_pa": p}) for p in peaks]
-    near = [observation({"peak_stress_pa": p + d}) for p, d in zip(peaks, (0.04, 0.05, 0.06))]
-    far = [observation({"peak_stress_pa": p + 0.5}) for p in peaks]
-    out = statistics.compare({"fine": ref, "near": near, "far": far}, "fine",
-                             gate=tuple(crush.OBSERVABLES))
-    e = out["variants"]["near"]["observables"]["peak_stress_pa"]
-    assert e["error_sigma"] == pytest.approx(0.05, rel=1e-12)
-    assert e["error_se_sigma"] == pytest.approx(0.01 / math.sqrt(3), rel=1e-9)
-    assert out["variants"]["far"]["observables"]["peak_stress_pa"]["error_sigma"] == \
-        pytest.approx(0.5)
-    # every other observable is 1.0 in every member: std 0, identical -> error 0
-    assert out["variants"]["far"]["observables"]["fragments_final"]["error_sigma"] == 0.0
-    assert [out["variants"][k]["within_gate"] for k in ("fine", "near", "far")] == \
-        [True, True, False]
-    sweep = {"fine": 1, "near": 2, "far": 4}
-    assert crush.recommend(out, {k: k for k in sweep}, sweep.get) == "near"
 
 
 def test_ladders_reach_the_same_strain_and_sizes_keep_porosity_and_platen_speed():
@@ -109,6 +58,7 @@ def spread(tmp_path_factory):
     return {n: json.loads((tmp / f"np{n}" / "ensemble.json").read_text()) for n in (1, 2)}
 
 
+@pytest.mark.slow
 def test_ensemble_members_are_the_same_on_one_and_two_ranks(spread):
     one, two = spread[1], spread[2]
     assert [m["group"] for m in one["members"]] == [0, 0, 0]
@@ -122,6 +72,7 @@ def test_ensemble_members_are_the_same_on_one_and_two_ranks(spread):
     assert len({m["youngs_modulus_pa"] for m in one["members"]}) == 3
 
 
+@pytest.mark.slow
 def test_ensemble_statistics_are_those_of_its_members(spread, tmp_path):
     report = spread[1]
     for name in ("youngs_modulus_pa", "strain_at_first_break"):
@@ -153,6 +104,7 @@ def test_similar_run_scales_stresses_by_lambda_exactly(tmp_path):
     assert mu["values"]["strain_at_first_break"] < base["values"]["strain_at_first_break"]
 
 
+@pytest.mark.slow
 def test_dt_ladder_recommends_within_the_gate(tmp_path):
     p = small_params(steps=600)
     variants = crush_variants.dt_variants(p, factors=(1, 2))
@@ -169,6 +121,7 @@ def test_dt_ladder_recommends_within_the_gate(tmp_path):
     assert [r["variant"] for r in rows] == labels
 
 
+@pytest.mark.slow
 def test_calibrate_to_a_first_break_strain(tmp_path):
     out = tmp_path / "cal"
     bondgran("--quiet", "calibrate", "--E", 2.0, "--strength", 0.6, "--first-break-strain",

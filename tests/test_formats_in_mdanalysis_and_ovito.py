@@ -64,6 +64,7 @@ def data_files(small_run, tmp_path_factory):
             "midrun": tmp / "mid.data"}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("kind", ["pack", "bonded", "csv", "geo", "midrun"])
 def test_every_data_file_opens_in_mdanalysis(data_files, kind):
     """Plain MDAnalysis (given the atom style) and universe.load read the atoms, positions,
@@ -107,6 +108,7 @@ def test_every_data_file_opens_in_mdanalysis(data_files, kind):
         assert len(bonds) > 900 and len(u.atoms.fragments) < 10
 
 
+@pytest.mark.slow
 def test_a_mid_run_data_file_keeps_the_reference_positions_exact(data_files):
     """Mid-run, the reference positions (those at bonding) differ from the positions; the
     file keeps them at full precision in the section MDAnalysis skips, with the bonds left."""
@@ -122,6 +124,7 @@ def test_a_mid_run_data_file_keeps_the_reference_positions_exact(data_files):
     np.testing.assert_allclose(u.atoms.positions, mid.positions, rtol=0, atol=4e-9)
 
 
+@pytest.mark.slow
 def test_a_run_opens_as_a_universe_frame_by_frame(movie_run):
     """Universe(data, dump): per frame the positions of the dump (read independently), the
     intact bonds of bonds.dump agree with the c_nbonds column and are a subset of the initial
@@ -161,6 +164,7 @@ def test_a_run_opens_as_a_universe_frame_by_frame(movie_run):
     np.testing.assert_array_equal(ours.atoms.radii, final[:, 4])
 
 
+@pytest.mark.slow
 def test_a_data_file_read_in_part_gives_the_sections_asked_for(data_files):
     """read_data(path, sections): those sections as a full read gives them, the others as if
     the file had none."""
@@ -173,6 +177,7 @@ def test_a_data_file_read_in_part_gives_the_sections_asked_for(data_files):
     assert len(atoms.bonds) == 0 and atoms.velocities is None and atoms.step == whole.step
 
 
+@pytest.mark.slow
 def test_frames_parsed_when_used_are_the_frames_of_the_dump(movie_run):
     """dumpfile.DumpFrames (a frame parsed when it is asked for, in any order) holds the frames
     read_dump reads one after the other."""
@@ -204,6 +209,7 @@ def test_the_rows_of_a_dump_come_sorted_by_id(tmp_path):
                                       [[1, 0.1, 4], [2, 0.2, 5], [3, 0.3, 6]])
 
 
+@pytest.mark.slow
 def test_a_large_run_read_frame_by_frame_gives_the_same_universe(movie_run, monkeypatch):
     """A trajectory above universe.IN_MEMORY_BYTES is read by MDAnalysis's dump reader, a frame
     each visit; its frames are those of the one read into memory."""
@@ -252,6 +258,7 @@ print(frame.particles.count, frame.particles.bonds.count, "Radius" in frame.part
 """
 
 
+@pytest.mark.slow
 def test_ovito_opens_the_data_files_and_the_dumps(small_run):
     """OVITO (the PyPI module 'ovito', 3.17 checked) reads a bonded data file given its atom style
     (particles with Radius, the bonds; the reference section comes last) and the snapshot dump.

@@ -15,6 +15,7 @@ SMALL = ["--set", "pack.N=1000", "--set", "pack.side=0.0342", "--set", "ucs.rate
          "--set", "tension.rate=0.005"]
 
 
+@pytest.mark.slow
 def test_stiffness_times_lambda_scales_every_stress_by_lambda(tmp_path):
     """The uniaxial test of the small pack with k, k_c, k_w x 4 and the rate x 2: the same test,
     dynamically similar: the same steps, stresses x 4, strains and ratios unchanged (to 5e-3:
@@ -56,6 +57,7 @@ def test_the_search_finds_the_limits_of_a_model_with_a_known_answer():
     assert len(done) < 12
 
 
+@pytest.mark.slow
 def test_reach_then_calibrate_on_small_packs(tmp_path):
     """reach on one cell, then calibrate with --reach: the map's files, the calibrated scene
     (k = lambda k0, the limits mu_t and mu_c times the scene's) read back by --config, the

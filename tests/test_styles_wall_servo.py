@@ -64,6 +64,7 @@ def test_servo_walls_approach_at_their_speed_limit_then_hold_the_stress(tmp_path
     np.testing.assert_allclose(ratios, 1 - RELAX, rtol=1e-3)
 
 
+@pytest.mark.slow
 def test_the_servo_state_goes_through_a_restart_file(tmp_path):
     def script(steps, restart=None):
         head = (preamble() + f"read_restart {restart}\n" if restart else one_sphere())
@@ -106,6 +107,7 @@ run 30
         == pytest.approx(SIGMA, rel=0.02)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("fix, message", [
     (f"fix w all wall/bondgran {KW} xlo 0 servo 1 0.5 1 xhi 1 servo 1 0.5 1 zlo 0 0 0",
      "servo face xlo needs both walls normal to y"),

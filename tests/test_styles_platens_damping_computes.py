@@ -13,6 +13,7 @@ from spheres import by_id, system
 K = 1000.0
 
 
+@pytest.mark.slow
 def test_a_ramped_platen_reaches_its_speed_smoothly_and_keeps_its_path_through_a_restart(
         tmp_path):
     """c0 ramp V T: the inward travel is V T (u^3 - u^4/2), u = t/T, then V (t - T/2): speed
@@ -56,6 +57,7 @@ run {steps}
     np.testing.assert_array_equal(split[:, :3], whole[:, :3])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("line, message", [
     ("fix w all wall/bondgran 1000 zlo 0 ramp 1e-3", "needs 'c0 ramp V T'"),
     ("fix w all wall/bondgran 1000 zlo 0 ramp 1e-3 -1", "ramp time T finite and >= 0"),
@@ -134,6 +136,7 @@ def test_unbalanced_ratio_counts_spheres_and_interactions():
             assert values[3] == n - 1
 
 
+@pytest.mark.slow
 def test_unbalanced_ratio_is_small_at_rest_and_large_in_motion(small_run, tmp_path):
     """The small pack between two platens that squeeze it a little: relaxed with damping, its
     unbalanced-force ratio is below the quasi-static limit; its spheres displaced at random by

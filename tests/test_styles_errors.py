@@ -1,12 +1,10 @@
-"""Bad input stops with a clear message (LAMMPS error->all), never a crash or a silent default."""
-
-import subprocess
-import time
+"""Bad input to the styles stops with a clear message (LAMMPS error->all), never a crash or a
+silent default; a script names only the styles, which make their companions."""
 
 import pytest
 
 from bondgran.formats.datafile import REFERENCE_SECTION
-from bondgran.engine import REFERENCE_FIX, run_subprocess, run_subprocesses
+from bondgran.engine import REFERENCE_FIX, run_subprocess
 from lmpscripts import create, fails_with, preamble, run, runs_ok, styles, two_spheres
 
 
@@ -17,35 +15,7 @@ def test_the_base_script_runs(tmp_path):
     run_subprocess(path, cwd=tmp_path)
 
 
-def test_runs_started_at_once_each_report_and_a_failed_one_is_its_error(tmp_path):
-    """The benchmarks start independent runs together (bench --parts ranks): each gives its
-    own complete output, the same for the same script; one mistake is LAMMPS's error."""
-    path = tmp_path / "in.ok"
-    path.write_text(two_spheres() + styles() + create() + run() + "print \"x2 $(x[2])\"\n")
-    procs = run_subprocesses(path, copies=2, cwd=tmp_path, timeout=120)
-    assert len(procs) == 2
-    finals = [[line for line in p.stdout.splitlines() if line.startswith("x2 ")] for p in procs]
-    assert len(finals[0]) == 1 and finals[0] == finals[1], finals
-    bad = tmp_path / "in.bad"
-    bad.write_text(two_spheres() + styles(k=-5) + create() + run())
-    with pytest.raises(RuntimeError, match="stiffness k = -5 must be finite and > 0"):
-        run_subprocesses(bad, copies=2, cwd=tmp_path, timeout=120)
-
-
-def test_runs_started_at_once_overlap_and_a_timeout_kills_every_process(tmp_path):
-    """Two runs of 3 s each finish within 5 s only if they run at the same time; at a timeout
-    no process of any run is left, /usr/bin/time's child and what it started included."""
-    path = tmp_path / "in.sleep"
-    path.write_text("shell sleep 3\n")
-    run_subprocesses(path, copies=2, cwd=tmp_path, timeout=5)
-    path.write_text("shell sleep 30.25\n")
-    with pytest.raises(subprocess.TimeoutExpired):
-        run_subprocesses(path, copies=2, cwd=tmp_path, timeout=1, peak_memory=True)
-    time.sleep(0.5)
-    left = subprocess.run(["pgrep", "-f", "sleep 30.25"], capture_output=True, text=True)
-    assert left.stdout == "", left.stdout
-
-
+@pytest.mark.slow
 @pytest.mark.parametrize("line, message", [
     ("bond_coeff 1 1000 1e-3", "bond_coeff for bondgran needs"),
     ("bond_coeff 1 -5 1e-3 1e-3", "stiffness k = -5 must be finite and > 0"),
@@ -140,6 +110,7 @@ def test_a_script_names_only_the_styles(tmp_path):
     assert REFERENCE_SECTION in (tmp_path / "x.data").read_text()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("line, message", [
     ("fix bonds all bondgran/bonds log breaks.txt", "bond_style bondgran creates its companion"),
     ("fix mine all BONDGRAN/BREAKS", "created by bond_style bondgran itself"),
@@ -152,6 +123,7 @@ def test_companions_are_not_made_by_hand(tmp_path, line, message):
     fails_with(tmp_path, two_spheres() + styles() + line + "\n" + create() + run(), message)
 
 
+@pytest.mark.slow
 def test_a_reference_store_of_another_kind_is_refused(tmp_path):
     """The styles make the store 'fix bgref all property/atom d2_bgref 3 ghost yes'; a fix of
     that ID that is not the same is refused, one defined by hand the same way is taken."""

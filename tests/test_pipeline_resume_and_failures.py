@@ -43,6 +43,7 @@ def whole(small_run, tmp_path_factory):
     return out
 
 
+@pytest.mark.slow
 def test_killed_at_20_random_moments_the_run_resumes_bit_identical(small_run, whole, tmp_path):
     """SIGKILL at 20 random moments (seeded), each time resumed from the newest complete restart
     file (or started again if there is none yet): every run that gets to its end, and the last
@@ -76,6 +77,7 @@ def test_killed_at_20_random_moments_the_run_resumes_bit_identical(small_run, wh
     assert digests(out) == digests(whole)
 
 
+@pytest.mark.slow
 def test_resume_from_a_restart_written_at_a_compression_break_is_bit_identical(small_run, whole,
                                                                                 tmp_path):
     """A restart file written at a step whose evaluation broke a bond in compression (so that the
@@ -94,6 +96,7 @@ def test_resume_from_a_restart_written_at_a_compression_break_is_bit_identical(s
     assert digests(resumed) == digests(out)
 
 
+@pytest.mark.slow
 def test_an_incomplete_newest_restart_is_passed_over(whole, tmp_path):
     """A kill while restart.N is written leaves it short (here: empty, and cut in half): resume
     continues from the newest complete one instead and ends byte-identical."""
@@ -112,6 +115,7 @@ def test_an_incomplete_newest_restart_is_passed_over(whole, tmp_path):
     assert digests(out) == digests(whole)
 
 
+@pytest.mark.slow
 def test_resume_changes_nothing_without_a_complete_restart(whole, tmp_path):
     out = tmp_path / "run"
     subprocess.run(["cp", "-r", str(whole), str(out)], check=True)
@@ -126,6 +130,7 @@ def test_resume_changes_nothing_without_a_complete_restart(whole, tmp_path):
     assert digests(out) == before
 
 
+@pytest.mark.slow
 def test_quiet_still_prints_the_error(small_run, tmp_path):
     """--quiet sends LAMMPS's screen output away; its error still reaches stderr."""
     proc = bondgran("--quiet", "compress", small_run / "bond" / "bonded.data", "--set",
@@ -146,6 +151,7 @@ for line in ("region b block 0 1 0 1 0 1", "create_box 1 b", "create_atoms 1 sin
 """
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_quiet_prints_an_error_that_ends_the_run_with_mpi_abort(nprocs):
     """LAMMPS's error->one (here: a dump file that cannot be opened) ends the process with
@@ -167,6 +173,7 @@ def one_error_line(proc):
     return lines[0]
 
 
+@pytest.mark.slow
 def test_clear_errors_instead_of_tracebacks(small_run, tmp_path):
     (tmp_path / "afile").write_text("x")
     line = one_error_line(bondgran("run", "--out", tmp_path / "afile", check=False))
@@ -209,6 +216,7 @@ def tiny_filesystem(tmp_path):
         yield mount
 
 
+@pytest.mark.slow
 def test_a_full_disk_stops_the_run_and_leaves_no_partial_data_file(small_run, tiny_filesystem):
     """write_data onto a full disk (room for the pack's copy and the log, 120 kB, not for the
     95 kB data file): the bond stage stops with the error, also under --quiet, and no
@@ -222,6 +230,7 @@ def test_a_full_disk_stops_the_run_and_leaves_no_partial_data_file(small_run, ti
     assert not (tiny_filesystem / "bond" / "bonded.data").exists()
 
 
+@pytest.mark.slow
 def test_a_full_disk_stops_the_break_log(small_run, tiny_filesystem):
     (tiny_filesystem / "filler").write_bytes(b"\0" * (1024 * 1024 - 120 * 1024))
     proc = bondgran("compress", small_run / "bond" / "bonded.data", "--scene", "crush",
@@ -236,6 +245,7 @@ def test_a_read_only_output_folder_is_one_clear_error(tmp_path):
     assert "Read-only file system" in line
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("nprocs", [4, 8])
 def test_4_and_8_ranks_give_the_breaks_and_positions_of_1(small_run, tmp_path, nprocs):
     """The small crush on 1, 4 and 8 ranks (2x2x1 and 2x2x2 processor grids, oversubscribed):
@@ -265,6 +275,7 @@ def test_4_and_8_ranks_give_the_breaks_and_positions_of_1(small_run, tmp_path, n
 
 
 
+@pytest.mark.slow
 def test_resume_continues_on_the_ranks_the_run_ran_on(small_run, tmp_path):
     """A crush run on 2 ranks, cut back to an earlier restart file: 'resume' without --np
     re-launches itself on 2 ranks and ends byte-identical; with --np 1 it says the result will

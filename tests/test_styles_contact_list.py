@@ -60,6 +60,7 @@ def test_contact_forces_of_a_squeezed_pack_equal_the_brute_force_sum(newton):
     lmp.close()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("newton", ["on", "off"])
 def test_contacts_after_long_runs_of_atoms_without_any(newton):
     """The contact list stores each contact's first atom as a step of at most 255 from the
@@ -112,6 +113,7 @@ def test_a_contact_that_forms_between_list_builds_gets_its_force_from_the_step_i
     lmp.close()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("nprocs", [1, 2])
 @pytest.mark.parametrize("newton", ["on", "off"])
 def test_the_global_energy_the_loops_sum_is_the_sum_of_the_per_atom_energies(

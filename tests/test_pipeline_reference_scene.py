@@ -34,6 +34,7 @@ def summary(out):
     return json.loads((out / "summary.json").read_text())
 
 
+@pytest.mark.slow
 def test_bond_rule_exactly(one_rank):
     """Every bond satisfies -dp <= gap <= d0 and no such pair is missing (brute force check)."""
     s = summary(one_rank)["bond"]
@@ -52,6 +53,7 @@ def test_bond_rule_exactly(one_rank):
     assert s["bonds"] == len(expected)
 
 
+@pytest.mark.slow
 def test_overlap_deeper_than_dp_stops_the_bond_stage(one_rank, tmp_path):
     s = summary(one_rank)["bond"]
     proc = bondgran("bond", one_rank / "pack" / "pack.data", "--config", CONFIG,
@@ -60,6 +62,7 @@ def test_overlap_deeper_than_dp_stops_the_bond_stage(one_rank, tmp_path):
     assert "overlap by" in proc.stdout and "more than dp" in proc.stdout
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("scene_name", ["literal", "crush"])
 def test_platen_forces_and_bond_counts(one_rank, scene_name):
     table = RunFolder(one_rank / scene_name).steps
@@ -70,6 +73,7 @@ def test_platen_forces_and_bond_counts(one_rank, scene_name):
                   == table["bonds"][0])
 
 
+@pytest.mark.slow
 def test_crush_platen_forces_are_symmetric(one_rank):
     """Once the load has crossed the sample (quasi-static), top and bottom carry the same."""
     table = RunFolder(one_rank / "crush").steps
@@ -77,6 +81,7 @@ def test_crush_platen_forces_are_symmetric(one_rank):
     assert late["F_top"].mean() == pytest.approx(late["F_bottom"].mean(), rel=0.05)
 
 
+@pytest.mark.slow
 def test_literal_breaks_nothing_crush_breaks_partway(one_rank):
     scenes = summary(one_rank)["scenes"]
     literal, crush = scenes["literal"], scenes["crush"]
@@ -88,6 +93,7 @@ def test_literal_breaks_nothing_crush_breaks_partway(one_rank):
     assert crush["broken_tension"] > 0 and crush["broken_compression"] > 0
 
 
+@pytest.mark.slow
 def test_energy_ledger_balances_without_breaks(one_rank):
     """kinetic + potential + released by breaks - platen work stays constant: to O(dt^2) in
     the literal scene (no break); breaks make the crush scene's error first order in dt."""
@@ -96,11 +102,13 @@ def test_energy_ledger_balances_without_breaks(one_rank):
     assert scenes["crush"]["energy_drift_relative"] < 0.05
 
 
+@pytest.mark.slow
 def test_figures_and_results_exist(one_rank):
     for name in summary(one_rank)["figures"] + ["literal_steps.csv", "crush_steps.csv"]:
         assert (one_rank / name).stat().st_size > 1000, name
 
 
+@pytest.mark.slow
 def test_snapshot_axes_hold_the_sample_and_not_a_flung_sphere(movie_run):
     """The snapshot figures' axes are fitted to the sample in its own coordinates: every sphere
     of the crushed frames lies inside them when none is far out, and one flung 0.2 m sideways
@@ -118,6 +126,7 @@ def test_snapshot_axes_hold_the_sample_and_not_a_flung_sphere(movie_run):
     assert wide[0][1] < 100 and z_lo <= 0 and z_hi >= 30
 
 
+@pytest.mark.slow
 def test_one_and_two_ranks_agree(one_rank, two_ranks):
     assert summary(two_ranks)["scenes"]["crush"]["ranks"] == 2
     assert summary(two_ranks)["bond"]["bonds"] == summary(one_rank)["bond"]["bonds"]
@@ -134,6 +143,7 @@ def test_one_and_two_ranks_agree(one_rank, two_ranks):
     np.testing.assert_allclose(c2["F_top"][before], c1["F_top"][before], rtol=1e-7, atol=1e-30)
 
 
+@pytest.mark.slow
 def test_pack_from_a_csv(one_rank, tmp_path):
     """A pack made elsewhere (CSV id,x,y,z,r) goes through bond and compression."""
     bondgran("run", "--config", CONFIG, "--pack", one_rank / "pack" / "spheres.csv",
@@ -158,6 +168,7 @@ def test_malformed_csv_rows_are_refused_with_their_line(tmp_path, row, message):
     assert "bad.csv:3:" in str(info.value)
 
 
+@pytest.mark.slow
 def test_a_run_into_an_earlier_runs_folder_does_not_mix_their_results(small_run, tmp_path):
     """A run of the crush alone into a copy of a run of both scenes would leave the old literal
     scene beside new results: refused, nothing changed."""
@@ -171,6 +182,7 @@ def test_a_run_into_an_earlier_runs_folder_does_not_mix_their_results(small_run,
     assert sorted(p.name for p in out.iterdir()) == before
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("args, message", [
     (["--pack", "pack.xyz"], "pack.xyz: not a pack format bondgran reads ('.xyz')"),
     (["--pack", "notdata.data"], "notdata.data: no 'N atoms' header line"),

@@ -1,5 +1,6 @@
-"""Analyses a DEM user expects: fragments, stress-strain and modulus, break map, scene
-parameters. (Checkpoints: test_reliability.py.)"""
+"""The analyses of a run's frames a DEM user expects (analyses.frames, analyses.tables): fragments
+of hand-made graphs and against the dumped bond lists, the analyses of a Universe against the
+run's own numbers, the modulus of a simple cubic lattice against the hand estimate."""
 
 import json
 import math
@@ -9,8 +10,7 @@ import pytest
 
 from bondgran.analyses import tables
 from bondgran.formats import breaklog, universe
-from bondgran import scene
-from bondgran.errors import AnalysisError, SceneError
+from bondgran.errors import AnalysisError
 from bondgran.analyses.frames import BreakMap, Fragments, StressStrain
 from bondgran.pipeline.runfolder import RunFolder
 from helpers import bondgran
@@ -24,6 +24,7 @@ def test_fragments_of_a_hand_made_graph():
     np.testing.assert_array_equal(tables.fragments(np.zeros((0, 2), int), 3), [1, 1, 1])
 
 
+@pytest.mark.slow
 def test_fragments_from_the_break_log_match_the_dumped_bond_lists(small_run):
     run = RunFolder(small_run / "crush")
     natoms = len(run.radii)
@@ -36,6 +37,7 @@ def test_fragments_from_the_break_log_match_the_dumped_bond_lists(small_run):
     assert (last > 1).sum() > 1                  # the crushed sample fell apart
 
 
+@pytest.mark.slow
 def test_the_analyses_of_a_universe_give_the_run_s_numbers(movie_run):
     """StressStrain, Fragments and BreakMap on universe.load(data, dump), with the steps table
     and break log given, equal those on the Run; per frame the fragments are those of the
@@ -77,22 +79,6 @@ def test_the_analyses_of_a_universe_give_the_run_s_numbers(movie_run):
         Fragments(u)
 
 
-def test_analysis_commands_write_csv_json_png(small_run, tmp_path):
-    for command, files in (("stress-strain", ("stress_strain.csv", "stress_strain.json",
-                                              "stress_strain.png")),
-                           ("fragments", ("fragments.csv", "fragments.json", "fragments.png")),
-                           ("breakmap", ("breaks.csv", "breakmap.json", "breakmap.png"))):
-        bondgran(command, small_run / "crush", "--out", tmp_path)
-        for name in files:
-            assert (tmp_path / name).stat().st_size > 200, name
-        data = json.loads((tmp_path / files[1]).read_text())
-        assert data["parameters"]["crush"]["steps"] == 850          # re-runnable
-    breaks = json.loads((tmp_path / "breakmap.json").read_text())
-    table = RunFolder(small_run / "crush").steps
-    assert breaks["tension"] == table["broken_tension"][-1]
-    assert breaks["compression"] == table["broken_compression"][-1]
-
-
 def lattice_csv(path, n=(5, 5, 8), r=1.5e-3, a=3.1e-3):
     """A simple cubic lattice of equal spheres: bonds only between axial neighbours."""
     grid = np.array([(i, j, k) for i in range(n[0]) for j in range(n[1]) for k in range(n[2])])
@@ -101,6 +87,7 @@ def lattice_csv(path, n=(5, 5, 8), r=1.5e-3, a=3.1e-3):
     path.write_text("id,x,y,z,r\n" + "\n".join(rows) + "\n")
 
 
+@pytest.mark.slow
 def test_modulus_of_a_simple_cubic_lattice_matches_the_hand_estimate(tmp_path):
     """Columns of N_z spheres joined by N_z - 1 bonds (k*A each) and touching the platens by
     two wall springs (k_w*A) in series; lateral bonds do not stretch (no Poisson effect in a
@@ -124,54 +111,3 @@ def test_modulus_of_a_simple_cubic_lattice_matches_the_hand_estimate(tmp_path):
     assert result["height_m"] == pytest.approx(h0, rel=1e-9)
     assert result["area_m2"] == pytest.approx(a0, rel=1e-9)
     assert result["youngs_modulus_pa"] == pytest.approx(expected, rel=0.002)
-
-
-@pytest.mark.parametrize("sets, message", [
-    (["pack.radius=1"], "unknown key pack.radius"),
-    (["packing.N=10"], "unknown section [packing]"),
-    (["pack.N=many"], "pack.N = 'many': expected a number"),
-    (["pack.dmin=2 kg"], "'kg' is not a unit of length"),
-    (["crush.dt=-1e-3"], "crush.dt = '-1e-3': must be > 0"),
-    (["crush.steps=2.5"], "expected an integer"),
-    (["pack.dmin=0.02"], "must be below pack.dmax"),
-    (["pack.dmax=0.024"], "times the cube of side 0.05 m: lower pack.N or pack.dmax"),
-    (["crush.accel=1e999"], "must be finite"),
-    (["crush.dt"], "expected section.key=value"),
-])
-def test_bad_scene_parameters_are_refused(tmp_path, sets, message):
-    with pytest.raises(SceneError, match=None) as info:
-        scene.load(None, sets)
-    assert message in str(info.value)
-    args = [a for s in sets for a in ("--set", s)]
-    proc = bondgran("run", *args, "--out", tmp_path, check=False)
-    assert proc.returncode != 0 and message in proc.stderr
-
-
-def test_platens_that_would_meet_are_refused_before_the_scene_runs(small_run, tmp_path):
-    """The crush's travel is checked against the sample it would squeeze (another command, e.g.
-    ucs, takes any sample whatever the crush's settings)."""
-    proc = bondgran("compress", small_run / "bond" / "bonded.data", "--scene", "crush",
-                    "--set", "crush.accel=1 m/s^2", "--set", "crush.steps=100000",
-                    "--out", tmp_path, check=False)
-    assert proc.returncode != 0
-    assert "crush: the platens would meet" in proc.stderr
-    assert not (tmp_path / "steps.dat").exists()
-
-
-def test_units_and_files(tmp_path):
-    (tmp_path / "scene.toml").write_text('[pack]\ndmin = "2 mm"\n[crush]\ndt = "5 ms"\n')
-    params = scene.load(tmp_path / "scene.toml", ["literal.accel=1 mm/s^2"])
-    assert params["pack"]["dmin"] == pytest.approx(0.002)
-    assert params["crush"]["dt"] == pytest.approx(0.005)
-    assert params["literal"]["accel"] == pytest.approx(0.001)
-    (tmp_path / "bad.toml").write_text("[pack\nN = 3\n")
-    with pytest.raises(SceneError, match="not valid TOML"):
-        scene.load(tmp_path / "bad.toml")
-
-
-def test_a_result_json_re_runs_with_its_parameters(small_run):
-    """summary.json holds the validated parameters; loading it gives them back."""
-    summary = json.loads((small_run / "summary.json").read_text())
-    again = scene.load(small_run / "summary.json")
-    assert again == summary["parameters"]
-    assert again["pack"]["N"] == 417 and again["bond"]["dp"] == 2e-4

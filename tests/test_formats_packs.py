@@ -16,6 +16,7 @@ from helpers import SMALL_SCENE, bondgran, small_pack, write_geo
 GENGEO_SAMPLE = ROOT.parent / "shared" / "data" / "gengeo_pack.geo"
 
 
+@pytest.mark.slow
 def test_a_geo_pack_runs_with_its_own_bonds_or_the_gap_rule(small_run, tmp_path):
     """The small pack as a GenGeo file in mm whose connections are the gap rule's bonds:
     'run --pack X.geo --bonds file' uses exactly them (no bond stage), and the ids from 0
@@ -115,6 +116,7 @@ def test_a_malformed_geo_file_is_refused_with_its_line(tmp_path, change, message
     assert message in str(info.value)
 
 
+@pytest.mark.slow
 def test_a_geo_file_needs_its_unit_and_an_empty_pack_is_one_error(tmp_path):
     fields = {"periodic": "0 0 0", "count": "2", "rows": "1 1 1 1 0 0\n3 1 1 1 1 0",
               "connection": "0 1 0"}

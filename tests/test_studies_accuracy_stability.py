@@ -6,6 +6,7 @@ import pytest
 from bondgran.studies import accuracy, dimer, stability
 
 
+@pytest.mark.slow
 def test_dimer_converges_with_order_two(tmp_path):
     rows = dimer.dimer_ladder(tmp_path, periods=3, per_period=(25, 50, 100))
     for order in accuracy.orders(rows, "error_position_max"):

@@ -43,12 +43,14 @@ def atoms_rows(path):
     return sorted(rows, key=lambda row: int(row.split()[0]))
 
 
+@pytest.mark.slow
 def test_the_same_pack_for_1_2_and_4_ranks(packs):
     rows = {n: atoms_rows(path) for n, path in packs.items()}
     assert len(rows[1]) == N
     assert rows[2] == rows[1] and rows[4] == rows[1]
 
 
+@pytest.mark.slow
 def test_statistics_of_the_pack(packs):
     data = datafile.read(packs[1])
     x, r = data.positions, data.diameters / 2
@@ -95,6 +97,7 @@ def discs(tmp_path_factory):
     return made
 
 
+@pytest.mark.slow
 def test_a_disc_is_packed_as_the_cube_is(discs):
     """pack.thickness > 0: every sphere inside the cylinder (axis y), the porosity the sizes
     set, overlaps below the tolerance, as many near-contacts per sphere as the cube's test asks,

@@ -151,6 +151,7 @@ def expected(x, r, key, nsearch, nlisted, margin, lists):
 CELLS = [(1.5, 1.4, 0.25), (1.5, 0.3, 0.05), (2.5, 3.0, 1.0)]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", [1, 2])
 @pytest.mark.parametrize("newton", [True, False])
 @pytest.mark.parametrize("cells", CELLS)
@@ -179,6 +180,7 @@ def test_the_search_finds_exactly_the_pairs_of_a_brute_force_test(driver, seed, 
         assert rsq == d[0] * d[0] + d[1] * d[1] + d[2] * d[2] and kj == key[j]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("newton", [True, False])
 @pytest.mark.parametrize("cells", CELLS[:2])
 def test_by_index_gives_the_same_pairs_sorted_by_the_reporting_index(driver, newton, cells):
@@ -219,6 +221,7 @@ def test_32_bit_lists_leave_out_only_their_own_keys(driver):
     assert (s, p) in {(i, j) for i, j, _, _ in found}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("order", ["binned", "by_index_listed"])
 def test_dense_points_fill_the_hit_buffer_and_still_give_every_pair(driver, order):
     """1200 spheres with a 1 cm margin: a searcher has far more pairs than the 64 hits the

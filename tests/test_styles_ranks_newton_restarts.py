@@ -37,6 +37,7 @@ def runs(tmp_path_factory):
     return tmp, {(n, nb): run(tmp, n, nb) for n in (1, 2) for nb in ("on", "off")}
 
 
+@pytest.mark.slow
 def test_bonds_break_both_ways_and_across_the_processor_boundary(runs):
     tmp, results = runs
     final, breaks = results[(2, "on")]
@@ -52,6 +53,7 @@ def test_bonds_break_both_ways_and_across_the_processor_boundary(runs):
     assert np.max(np.diff(x)) > GHOST_CUTOFF
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("config", [(2, "on"), (1, "off"), (2, "off")])
 def test_same_trajectory_for_ranks_and_newton_bond(runs, config):
     _, results = runs
@@ -64,6 +66,7 @@ def test_same_trajectory_for_ranks_and_newton_bond(runs, config):
     np.testing.assert_allclose(final[:, 4:], ref_final[:, 4:], rtol=0, atol=1e-13)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("start", ["restart", "data"])
 def test_checkpoint_continues_to_the_same_state(runs, start):
     """From the restart file, written at a step with breaks, the run continues bit for bit; from
@@ -115,6 +118,7 @@ run 40
 """
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_break_counts_are_current_wherever_the_bookkeeper_sits(tmp_path, nprocs):
     """The handshake of bond and fix (bondgran_breaks.h): breaks are applied once the force

@@ -89,9 +89,10 @@ def test_affine_stiffness_of_the_fcc_lattice_is_its_known_answer():
     assert e == pytest.approx(e0, rel=1e-12) and nu == pytest.approx(nu0, rel=1e-12)
 
 
-def static_moduli(cells):
+def static_moduli(cells, area=None):
+    """(E, nu) of the static block, E on `area` (default a^2 / 2 per top-layer sphere)."""
     positions, _ = affine.fcc_block(cells, RADIUS)
-    stress, strain = affine.static_block(positions, RADIUS, K_MODEL, K_MODEL)
+    stress, strain = affine.static_block(positions, RADIUS, K_MODEL, K_MODEL, area=area)
     return stress / -strain[2, 2], 0.5 * (strain[0, 0] + strain[1, 1]) / -strain[2, 2]
 
 
@@ -105,10 +106,11 @@ def test_a_finite_fcc_block_converges_to_the_lattice():
     assert nu8 == pytest.approx(nu0, rel=0.005) and nu4 == pytest.approx(nu0, rel=0.01)
 
 
+@pytest.mark.slow
 def test_the_ucs_command_measures_the_fcc_block(tmp_path):
     """The 4-cell block (365 spheres bonded to their 12 neighbours) in the ucs command, slowly
-    and damped, to a strain of 0.004 without a break: its E and nu are the static block's, read
-    the ucs command's way (stress over the layer's cross-section)."""
+    and damped, to a strain of 0.004 without a break: its E and nu, as the command reports them
+    (stress on its own area, the spheres' x-y extent), are the static block's on that area."""
     positions, _ = affine.fcc_block(4, RADIUS)
     n = len(positions)
     datafile.write(tmp_path / "fcc.data", "FCC block of 4 cells", (positions.min(axis=0) - 0.02,
@@ -124,14 +126,16 @@ def test_the_ucs_command_measures_the_fcc_block(tmp_path):
     assert json.loads((tmp_path / "out" / "bond" / "bond.json").read_text())["bonds"] == \
         neighbours
     info, table = uniaxial.read_test(tmp_path / "out" / "test")
-    v = ua.analyse(table, affine.fcc_top_area(4, RADIUS), 0.0, 0.004)
-    e, nu = static_moduli(4)
+    v = json.loads((tmp_path / "out" / "ucs.json").read_text())["members"][0]
+    e, nu = static_moduli(4, area=info["area_m2"])
+    assert info["area_m2"] == pytest.approx((4 * 2 * math.sqrt(2) * RADIUS + 2 * RADIUS) ** 2)
     assert v["quasi_static"]
     assert v["youngs_modulus_tangent_pa"] == pytest.approx(e, rel=0.015)
     assert v["poisson_ratio_tangent"] == pytest.approx(nu, rel=0.01)
     assert table["bonds"][-1] == table["bonds"][0]
 
 
+@pytest.mark.slow
 def test_ucs_on_the_committed_small_pack(tmp_path):
     """The ucs command on a pack of one's own: the test's folder, the report, and its numbers
     as the reading of its own table gives them; the run stopped where it says."""
@@ -163,6 +167,7 @@ def test_ucs_on_the_committed_small_pack(tmp_path):
     assert float(rows[0]["ucs_pa"]) == pytest.approx(member["ucs_pa"], rel=1e-9)
 
 
+@pytest.mark.slow
 def test_ucs_members_are_the_same_on_one_and_two_ranks(tmp_path):
     sets = ["--set", "pack.N=1000", "--set", "pack.side=0.0342", "--set", "ucs.rate=0.01"]
     reports = {}
@@ -179,6 +184,7 @@ def test_ucs_members_are_the_same_on_one_and_two_ranks(tmp_path):
     assert s["mean"] == pytest.approx(np.mean([m["ucs_pa"] for m in one]), rel=1e-14)
 
 
+@pytest.mark.slow
 def test_break_limits_given_as_strains_reach_the_bond_style(tmp_path):
     """material.tension_strain and compression_strain replace the lengths: the input script gets
     'bond_coeff * k strain et ec', and the ghost cut-off the reach of the longest bond."""
@@ -199,6 +205,7 @@ def test_break_limits_given_as_strains_reach_the_bond_style(tmp_path):
     assert "bond_coeff * 1000.0 strain 0.05 0.08" in (out / "test" / "ucs.log").read_text()
 
 
+@pytest.mark.slow
 def test_the_input_script_alone_runs_the_scene_defaults(tmp_path, small_run):
     """inputs/ucs.in without Python runs the scene's [ucs] defaults (a user of LAMMPS alone gets
     the quasi-static test), and -var ramp, dt and steps, unset by default, override them."""

@@ -4,11 +4,13 @@ import xml.etree.ElementTree as ET
 
 import meshio
 import numpy as np
+import pytest
 
 from bondgran.pipeline.runfolder import RunFolder
 from helpers import bondgran
 
 
+@pytest.mark.slow
 def test_vtk_files_hold_the_dumped_spheres_and_bonds(movie_run, tmp_path):
     run = RunFolder(movie_run)
     bondgran("vtk", movie_run, "--out", tmp_path)

@@ -1,0 +1,99 @@
+"""The material's one path (model.py): the input scripts' defaults are the scene's, every script
+of a bonded sample includes inputs/material.in and takes the -var values model.variables builds,
+the ghost cut-off holds the longest bond before it breaks, the model is a scene key, and run.json
+and test.json are read with typed values, old folders too."""
+
+import json
+import re
+
+import pytest
+
+from bondgran import engine, model, scene
+from bondgran.engine import INPUTS
+from bondgran.errors import SceneError
+from bondgran.formats import runinfo
+
+BONDED = ("compress.in", "ucs.in", "tension.in", "brazilian.in", "triaxial.in")
+# each script's scene sections, in the order its variables are looked up
+SECTIONS = {"material.in": ("material", "run"), "compress.in": ("literal", "run"),
+            "ucs.in": ("ucs",), "tension.in": ("tension", "ucs"),
+            "brazilian.in": ("brazilian", "ucs"), "triaxial.in": ("triaxial", "ucs"),
+            "pack.in": ("pack", "material"), "bond.in": ("bond",)}
+# the scene's d0 = auto is the driver's to resolve (pipeline.stages.run_bond): bond.in takes a gap
+DRIVER_RESOLVED = {("bond.in", "d0")}
+
+
+def index_defaults(name):
+    """{variable: its 'variable NAME index DEFAULT', a ${other} replaced by other's}."""
+    found = dict(re.findall(r"^variable\s+(\S+)\s+index\s+(\S+)", (INPUTS / name).read_text(),
+                            re.M))
+    return {var: found[value[2:-1]] if value.startswith("${") else value
+            for var, value in found.items()}
+
+
+def same(text, default):
+    try:
+        return float(text) == float(default)
+    except (TypeError, ValueError):
+        return text == default
+
+
+def test_the_scripts_defaults_are_the_scene_defaults():
+    checked = 0
+    for name, sections in SECTIONS.items():
+        for var, value in index_defaults(name).items():
+            section = next((s for s in sections if var in scene.PARAMETERS[s]), None)
+            if section is None or (name, var) in DRIVER_RESOLVED:
+                continue
+            default = scene.PARAMETERS[section][var][0]
+            assert same(value, default), f"inputs/{name}: {var} = {value}, " \
+                                         f"scene {section}.{var} = {default}"
+            checked += 1
+    assert checked > 50
+    # limits: lengths unless the scene gives strains
+    assert index_defaults("material.in")["limits"] == "length"
+    assert scene.PARAMETERS["material"]["tension_strain"][0] == "off"
+
+
+def test_every_bonded_script_includes_the_material_and_takes_model_variables():
+    """One file of the material: the five scripts include it and name no law of their own; each
+    declares every -var of the one builder."""
+    shared = model.variables(scene.defaults(), "x.data", "out", 1e-4,
+                             {"lo": [0, 0, 0], "hi": [1, 1, 1], "dmax": 0.01}, 2e-3)
+    for name in BONDED:
+        text = (INPUTS / name).read_text()
+        assert "include         ${inputs}/material.in" in text, name
+        assert "variable inputs      index ." in text, name
+        assert not re.search(r"^\s*(pair_style|bond_style|bond_coeff)", text, re.M), name
+        assert set(shared) <= engine._declared(INPUTS / name), name
+    assert (INPUTS / f"material_{model.MODELS[0]}.in").exists()
+
+
+def test_the_ghost_cutoff_holds_the_longest_bond_before_it_breaks():
+    material = scene.defaults()["material"]
+    assert model.ghost_cutoff(material, 0.01, 1e-4, 2e-3) == pytest.approx(
+        0.01 + 1e-4 + 1e-3 + 4e-3)
+    strains = dict(material, tension_strain=0.1, compression_strain=0.2)
+    assert model.break_limits(strains) == ("strain", 0.1, 0.2)
+    assert model.ghost_cutoff(strains, 0.01, 1e-4, 2e-3) == pytest.approx(
+        0.0101 * 1.1 + 4e-3)
+
+
+def test_the_model_is_a_scene_key():
+    assert scene.load(None, ["material.model=central"])["material"]["model"] == "central"
+    with pytest.raises(SceneError, match="material.model = 'bending': expected one of central"):
+        scene.load(None, ["material.model=bending"])
+
+
+def test_run_json_is_read_with_typed_values_and_old_folders_too(tmp_path):
+    variables = {"data": tmp_path / "x.data", "dt": 5e-3, "steps": 1200, "ghost": "0.0150946",
+                 "rate": repr(1.25e-3), "limits": "length", "procs": "1 2 1"}
+    runinfo.write(tmp_path / "run.json", {"scene": "crush", **runinfo.var_fields(variables)})
+    typed = runinfo.read(tmp_path / "run.json")["var_values"]
+    assert typed == {"data": str(tmp_path / "x.data"), "dt": 5e-3, "steps": 1200,
+                     "ghost": 0.0150946, "rate": 1.25e-3, "limits": "length",
+                     "procs": "1 2 1"}
+    old = json.loads((tmp_path / "run.json").read_text())
+    del old["var_values"]                  # a folder written before var_values
+    (tmp_path / "old.json").write_text(json.dumps(old))
+    assert runinfo.read(tmp_path / "old.json")["var_values"] == typed

@@ -1,0 +1,65 @@
+"""The scene's parameters (scene.py): bad values refused with the key named, platens that would
+meet refused before the scene runs, units and scene files, a result JSON re-run with its
+parameters."""
+
+import json
+
+import pytest
+
+from bondgran import scene
+from bondgran.errors import SceneError
+from helpers import bondgran
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sets, message", [
+    (["pack.radius=1"], "unknown key pack.radius"),
+    (["packing.N=10"], "unknown section [packing]"),
+    (["pack.N=many"], "pack.N = 'many': expected a number"),
+    (["pack.dmin=2 kg"], "'kg' is not a unit of length"),
+    (["crush.dt=-1e-3"], "crush.dt = '-1e-3': must be > 0"),
+    (["crush.steps=2.5"], "expected an integer"),
+    (["pack.dmin=0.02"], "must be below pack.dmax"),
+    (["pack.dmax=0.024"], "times the cube of side 0.05 m: lower pack.N or pack.dmax"),
+    (["crush.accel=1e999"], "must be finite"),
+    (["crush.dt"], "expected section.key=value"),
+])
+def test_bad_scene_parameters_are_refused(tmp_path, sets, message):
+    with pytest.raises(SceneError, match=None) as info:
+        scene.load(None, sets)
+    assert message in str(info.value)
+    args = [a for s in sets for a in ("--set", s)]
+    proc = bondgran("run", *args, "--out", tmp_path, check=False)
+    assert proc.returncode != 0 and message in proc.stderr
+
+
+@pytest.mark.slow
+def test_platens_that_would_meet_are_refused_before_the_scene_runs(small_run, tmp_path):
+    """The crush's travel is checked against the sample it would squeeze (another command, e.g.
+    ucs, takes any sample whatever the crush's settings)."""
+    proc = bondgran("compress", small_run / "bond" / "bonded.data", "--scene", "crush",
+                    "--set", "crush.accel=1 m/s^2", "--set", "crush.steps=100000",
+                    "--out", tmp_path, check=False)
+    assert proc.returncode != 0
+    assert "crush: the platens would meet" in proc.stderr
+    assert not (tmp_path / "steps.dat").exists()
+
+
+def test_units_and_files(tmp_path):
+    (tmp_path / "scene.toml").write_text('[pack]\ndmin = "2 mm"\n[crush]\ndt = "5 ms"\n')
+    params = scene.load(tmp_path / "scene.toml", ["literal.accel=1 mm/s^2"])
+    assert params["pack"]["dmin"] == pytest.approx(0.002)
+    assert params["crush"]["dt"] == pytest.approx(0.005)
+    assert params["literal"]["accel"] == pytest.approx(0.001)
+    (tmp_path / "bad.toml").write_text("[pack\nN = 3\n")
+    with pytest.raises(SceneError, match="not valid TOML"):
+        scene.load(tmp_path / "bad.toml")
+
+
+@pytest.mark.slow
+def test_a_result_json_re_runs_with_its_parameters(small_run):
+    """summary.json holds the validated parameters; loading it gives them back."""
+    summary = json.loads((small_run / "summary.json").read_text())
+    again = scene.load(small_run / "summary.json")
+    assert again == summary["parameters"]
+    assert again["pack"]["N"] == 417 and again["bond"]["dp"] == 2e-4
