@@ -29,13 +29,16 @@ endif()
 
 add_library(bondgran SHARED
   lammps_src/bond_bondgran.cpp
+  lammps_src/bond_bondgran_base.cpp
   lammps_src/bondgran_cells.cpp
+  lammps_src/bondgran_contacts.cpp
   lammps_src/bondgran_create.cpp
   lammps_src/bondgran_pack.cpp
   lammps_src/bondgran_packing.cpp
   lammps_src/bondgran_data_file.cpp
   lammps_src/bondgran_reference.cpp
   lammps_src/bondgran_util.cpp
+  lammps_src/bondgran_wall_motion.cpp
   lammps_src/compute_bondgran_balance.cpp
   lammps_src/compute_bondgran_bond_local.cpp
   lammps_src/compute_bondgran_bonds_atom.cpp

@@ -32,9 +32,9 @@ namespace BondgranBreaks {
 
 class BondgranBreakRecorder {
  public:
-  // bondlist entry n (spring constant ka, BondgranLaw::BreakKind kind) broke in this evaluation
-  // with l - l0 = stretch; marks the entry broken
-  virtual void record_break(int n, int kind, double stretch, double ka) = 0;
+  // bondlist entry n broke in this evaluation (BondgranLaw::BreakKind kind) with l - l0 =
+  // stretch and the bond's potential energy `energy`; marks the entry broken
+  virtual void record_break(int n, int kind, double stretch, double energy) = 0;
   // the bond t1-t2 broke at the step a restart file was written and is being re-derived
   virtual bool replaying(tagint t1, tagint t2) const = 0;
 

@@ -35,6 +35,15 @@ namespace BondgranLaw {
   // elastic energy stored in that spring
   inline double energy(double ka, double delta) { return 0.5 * ka * delta * delta; }
 
+  // the contact law in the form the central contact style takes (pair_bondgran_central.h)
+  struct LinearContact {
+    static constexpr const char *STYLE = "bondgran/contact";
+    static double stiffness(double k, double ri, double rj) { return BondgranLaw::stiffness(k, ri, rj); }
+    static double force(double ka, double overlap) { return BondgranLaw::force(ka, overlap); }
+    static double energy(double ka, double overlap) { return BondgranLaw::energy(ka, overlap); }
+    static double tangent(double ka, double /*overlap*/) { return ka; }
+  };
+
   enum BreakKind { INTACT = 0, TENSION = 1, COMPRESSION = 2 };
 
   // the break rule: does a bond stretched by l - l0 = stretch break, and how

@@ -1,4 +1,7 @@
-/* bondgran: checks shared by the styles (collective error reporting, sphere validity). */
+/* bondgran: what the styles share besides their laws: collective error reporting, the checks of
+   the spheres, gathers over the ranks, the special-bonds setting, masses, and the per-atom tag
+   lists' small edits. (The tallies: bondgran_tally.h; which rank counts an interaction:
+   bondgran_ownership.h.) */
 
 #ifndef LMP_BONDGRAN_UTIL_H
 #define LMP_BONDGRAN_UTIL_H
@@ -16,30 +19,6 @@ namespace BondgranUtil {
   struct Vec3 {
     double x, y, z;
   };
-
-  // What a force loop tallies: nothing, the global energy alone, which the loop sums itself in
-  // the order and halves Pair/Bond::ev_tally would (an energy ledger every step, compute pe,
-  // asks for no more), or all ev_tally does (per-atom energies, the virial). A call of
-  // ev_tally per pair is a function call LAMMPS's library cannot inline.
-  enum Tally { TALLY_NONE, TALLY_ENERGY, TALLY_ALL };
-  inline Tally tally_mode(int evflag, int eflag_global, int eflag_atom, int vflag_either)
-  {
-    if (!evflag) return TALLY_NONE;
-    return eflag_global && !eflag_atom && !vflag_either ? TALLY_ENERGY : TALLY_ALL;
-  }
-
-  // TALLY_ENERGY: the energy e of pair (i, j) added to sum as ev_tally adds it to the global
-  // energy: whole with newton on, else half for each of the two atoms this rank owns
-  template <int NEWTON> inline void tally_energy(double &sum, double e, int i, int j, int nlocal)
-  {
-    if (NEWTON)
-      sum += e;
-    else {
-      const double half = 0.5 * e;
-      if (i < nlocal) sum += half;
-      if (j < nlocal) sum += half;
-    }
-  }
 
   // Collective. If any rank found a problem, every rank stops with error->all and the message of
   // the lowest such rank, so the user reads the first offending atom or pair instead of a count.

@@ -6,7 +6,7 @@
 
 #include "compute_bondgran_bond_local.h"
 
-#include "bond_bondgran.h"
+#include "bond_bondgran_base.h"
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -37,7 +37,7 @@ ComputeBondgranBondLocal::~ComputeBondgranBondLocal()
 
 void ComputeBondgranBondLocal::init()
 {
-  bond = dynamic_cast<BondBondgran *>(force->bond_match("bondgran"));
+  bond = dynamic_cast<BondBondgranBase *>(force->bond_match("bondgran"));
   if (!bond) error->all(FLERR, "compute bondgran/bond/local needs bond_style bondgran");
 }
 

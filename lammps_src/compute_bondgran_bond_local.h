@@ -33,7 +33,7 @@ class ComputeBondgranBondLocal : public Compute {
  protected:
   int nmax;
   double **values;
-  class BondBondgran *bond;
+  class BondBondgranBase *bond;
   int next_atom, next_slot;    // where rows_next() continues
 
   int scan(int &i, int &m, int maxrows, bool fill);

@@ -15,7 +15,8 @@
 
 #include "fix_bondgran_breaks.h"
 
-#include "bondgran_law.h"
+#include "bondgran_contact_law.h"
+#include "bondgran_ownership.h"
 #include "bondgran_util.h"
 
 #include "atom.h"
@@ -24,7 +25,6 @@
 #include "force.h"
 #include "group.h"
 #include "neighbor.h"
-#include "pair.h"
 #include "special.h"
 #include "update.h"
 
@@ -90,7 +90,7 @@ void FixBondgranBreaks::check_log()
 
 void FixBondgranBreaks::init()
 {
-  contact = force->pair_match("^bondgran/contact", 0);
+  contact = BondgranContactLaw::of(lmp);
 }
 
 /* A run that starts at the step a restart file was written, which broke bonds: put those bonds
@@ -151,10 +151,10 @@ bool FixBondgranBreaks::replaying(tagint t1, tagint t2) const
   return false;
 }
 
-/* With newton_bond off a bond between two ranks is in both ranks' bondlists; the rank of its
-   first atom reports it. */
+/* With newton_bond off a bond between two ranks is in both ranks' bondlists; one reports it
+   (bondgran_ownership.h). */
 
-void FixBondgranBreaks::record_break(int n, int kind, double stretch, double ka)
+void FixBondgranBreaks::record_break(int n, int kind, double stretch, double energy)
 {
   int *entry = neighbor->bondlist[n];
   const int i1 = entry[0], i2 = entry[1];
@@ -162,17 +162,17 @@ void FixBondgranBreaks::record_break(int n, int kind, double stretch, double ka)
   double **x = atom->x;
   tagint *tag = atom->tag;
   if (replaying(tag[i1], tag[i2])) return;    // counted and logged before the restart file
-  if (!(force->newton_bond || i2 < atom->nlocal || tag[i1] < tag[i2])) return;
+  if (!BondgranOwnership::counts(force->newton_bond, i1, i2, atom->nlocal, tag)) return;
 
   // the potential energy the break removes: the bond's, less the contact's that the pair
   // keeps from the next evaluation on (a compression break leaves the spheres overlapping)
-  double released = BondgranLaw::energy(ka, stretch);
+  double released = energy;
   const double dx = x[i1][0] - x[i2][0], dy = x[i1][1] - x[i2][1], dz = x[i1][2] - x[i2][2];
   const double rsq = dx * dx + dy * dy + dz * dz;
   const double radsum = atom->radius[i1] + atom->radius[i2];
   if (contact && rsq < radsum * radsum) {
     double fpair;
-    released -= contact->single(i1, i2, atom->type[i1], atom->type[i2], rsq, 1.0, 1.0, fpair);
+    released -= contact->central_contact(i1, i2, rsq, fpair);
   }
   pending.push_back({(double) update->ntimestep, (double) MIN(tag[i1], tag[i2]),
                      (double) MAX(tag[i1], tag[i2]), (double) kind,

@@ -35,7 +35,7 @@ class FixBondgranBreaks : public Fix, public BondgranBreakRecorder {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
-  void record_break(int n, int kind, double stretch, double ka) override;
+  void record_break(int n, int kind, double stretch, double energy) override;
   bool replaying(tagint t1, tagint t2) const override;
 
  protected:
@@ -54,7 +54,7 @@ class FixBondgranBreaks : public Fix, public BondgranBreakRecorder {
   std::vector<Break> pending;
   FILE *logfp;             // break log, rank 0 only
   std::string logname;
-  class Pair *contact;      // pair bondgran/contact (the contact energy a break leaves), or null
+  class BondgranContactLaw *contact;    // the contact energy a break leaves, or null
 
   // The breaks of the last step with breaks, kept so that a restart file written at that step
   // can re-create the state before them and a resumed run re-derives them exactly as the

@@ -38,6 +38,15 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
+static const char *FACES[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+
+static int face_of(const char *name)
+{
+  int face = 0;
+  while (face < 6 && strcmp(name, FACES[face]) != 0) face++;
+  return face;
+}
+
 FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), nwall(0), nservo(0), in_setup(0), energy_local(0.0), nbehind_local(0),
     have_prev(0), energy_all(0.0), work_all(0.0), nbehind_all(0.0), peak_mean(0.0)
@@ -50,27 +59,23 @@ FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
   if (!(kw > 0.0) || !std::isfinite(kw))
     error->all(FLERR, "fix wall/bondgran: stiffness k_w = {} must be finite and > 0", kw);
 
-  const char *faces[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
   int iarg = 4;
   while (iarg < narg) {
-    int face = 0;
-    while (face < 6 && strcmp(arg[iarg], faces[face]) != 0) face++;
+    const int face = face_of(arg[iarg]);
     if (face == 6)
       error->all(FLERR, "fix wall/bondgran: expected a face (xlo xhi ylo yhi zlo zhi), got {}",
                  arg[iarg]);
-    for (int w = 0; w < nwall; w++)
-      if (dim[w] == face / 2 && side[w] == (face % 2 ? -1 : 1))
-        error->all(FLERR, "fix wall/bondgran: face {} given twice", arg[iarg]);
+    if (wall_of(arg[iarg]) < nwall)
+      error->all(FLERR, "fix wall/bondgran: face {} given twice", arg[iarg]);
     if (domain->periodicity[face / 2])
       error->all(FLERR, "fix wall/bondgran: face {} needs a non-periodic boundary in that "
                         "direction", arg[iarg]);
 
     const int w = nwall++;
     dim[w] = face / 2;
-    side[w] = face % 2 ? -1 : 1;
-    iarg = parse_motion(w, narg, arg, iarg);
-    pos_prev[w] = pos[w];
-    force_local[w] = force_prev[w] = force_all[w] = 0.0;
+    iarg = motion[w].parse(lmp, narg, arg, iarg, face % 2 ? -1 : 1, update->ntimestep);
+    pos[w] = pos_prev[w] = motion[w].c0;
+    force_local[w] = force_prev[w] = force_all[w] = stiffness_all[w] = 0.0;
   }
   check_servos();
 
@@ -87,75 +92,24 @@ FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
   time_depend = 1;    // elapsed() counts steps from each wall's origin: no reset_timestep
 }
 
-/* one face's motion from arg[iarg] on (the face name; the constructor and fix_modify share
-   it); the wall's time origin is now. Returns the index after its arguments. */
+/* the index of the wall of a face (nwall if the fix has none there) */
 
-int FixWallBondgran::parse_motion(int w, int narg, char **arg, int iarg)
+int FixWallBondgran::wall_of(const char *name) const
 {
-  if (iarg + 1 >= narg)
-    error->all(FLERR, "fix wall/bondgran: face {} needs 'c0 v0 a', 'c0 ramp V T', "
-                      "'c0 servo S R V' or v_name", arg[iarg]);
-  varname[w].clear();
-  varindex[w] = -1;
-  c0[w] = v0[w] = a0[w] = 0.0;
-  ramp[w] = -1.0;
-  servo[w] = 0;
-  target[w] = relax[w] = vmax[w] = stiffness_all[w] = 0.0;
-  origin[w] = update->ntimestep;
-  if (strncmp(arg[iarg + 1], "v_", 2) == 0) {
-    varname[w] = arg[iarg + 1] + 2;
-    iarg += 2;
-  } else if (iarg + 2 < narg && strcmp(arg[iarg + 2], "ramp") == 0) {
-    if (iarg + 4 >= narg)
-      error->all(FLERR, "fix wall/bondgran: face {} needs 'c0 ramp V T'", arg[iarg]);
-    c0[w] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    v0[w] = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
-    ramp[w] = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
-    if (!std::isfinite(c0[w]) || !std::isfinite(v0[w]) || !std::isfinite(ramp[w]) ||
-        ramp[w] < 0.0)
-      error->all(FLERR, "fix wall/bondgran: face {} has c0 ramp V T = {} ramp {} {}; c0 and V "
-                        "must be finite, the ramp time T finite and >= 0", arg[iarg], c0[w],
-                 v0[w], ramp[w]);
-    iarg += 5;
-  } else if (iarg + 2 < narg && strcmp(arg[iarg + 2], "servo") == 0) {
-    if (iarg + 5 >= narg)
-      error->all(FLERR, "fix wall/bondgran: face {} needs 'c0 servo S R V'", arg[iarg]);
-    servo[w] = 1;
-    c0[w] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    target[w] = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
-    relax[w] = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
-    vmax[w] = utils::numeric(FLERR, arg[iarg + 5], false, lmp);
-    if (!std::isfinite(c0[w]) || !std::isfinite(target[w]) || target[w] < 0.0 ||
-        !(relax[w] > 0.0 && relax[w] <= 1.0) || !(vmax[w] > 0.0) || !std::isfinite(vmax[w]))
-      error->all(FLERR, "fix wall/bondgran: face {} has c0 servo S R V = {} servo {} {} {}; c0 "
-                        "must be finite, the stress S >= 0, the relaxation R in (0, 1] and the "
-                        "speed limit V finite and > 0", arg[iarg], c0[w], target[w], relax[w],
-                 vmax[w]);
-    iarg += 6;
-  } else {
-    if (iarg + 3 >= narg)
-      error->all(FLERR, "fix wall/bondgran: face {} needs three numbers c0 v0 a (or v_name)",
-                 arg[iarg]);
-    c0[w] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    v0[w] = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-    a0[w] = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
-    if (!std::isfinite(c0[w]) || !std::isfinite(v0[w]) || !std::isfinite(a0[w]))
-      error->all(FLERR, "fix wall/bondgran: face {} has c0 v0 a = {} {} {}; all three must be "
-                        "finite", arg[iarg], c0[w], v0[w], a0[w]);
-    iarg += 4;
-  }
-  nservo = 0;
-  for (int u = 0; u < nwall; u++) nservo += servo[u];
-  pos[w] = servo_pos[w] = servo_next[w] = c0[w];
-  return iarg;
+  const int face = face_of(name);
+  int w = 0;
+  while (w < nwall && !(dim[w] == face / 2 && motion[w].side == (face % 2 ? -1 : 1))) w++;
+  return w;
 }
 
 /* a servo wall's area is spanned by the walls of the other two directions */
 
 void FixWallBondgran::check_servos()
 {
+  nservo = 0;
+  for (int w = 0; w < nwall; w++) nservo += is_servo(w);
   for (int w = 0; w < nwall; w++) {
-    if (!servo[w]) continue;
+    if (!is_servo(w)) continue;
     for (int d = 0; d < 3; d++) {
       if (d == dim[w]) continue;
       int found = 0;
@@ -163,7 +117,7 @@ void FixWallBondgran::check_servos()
       if (found != 2)
         error->all(FLERR, "fix wall/bondgran: servo face {}{} needs both walls normal to {} in "
                           "the same fix (its stress is its force over the area they span)",
-                   "xyz"[dim[w]], side[w] > 0 ? "lo" : "hi", "xyz"[d]);
+                   "xyz"[dim[w]], motion[w].side > 0 ? "lo" : "hi", "xyz"[d]);
     }
   }
 }
@@ -174,22 +128,16 @@ void FixWallBondgran::check_servos()
 
 int FixWallBondgran::modify_param(int narg, char **arg)
 {
-  const char *faces[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
-  auto face_of = [&](const char *name) {
-    int face = 0;
-    while (face < 6 && strcmp(name, faces[face]) != 0) face++;
-    return face;
-  };
   int iarg = 0;
   while (iarg < narg && face_of(arg[iarg]) < 6) {
-    const int face = face_of(arg[iarg]);
-    int w = 0;
-    while (w < nwall && !(dim[w] == face / 2 && side[w] == (face % 2 ? -1 : 1))) w++;
+    const int w = wall_of(arg[iarg]);
     if (w == nwall)
       error->all(FLERR, "fix_modify {}: {} is not a face of this fix wall/bondgran", id,
                  arg[iarg]);
-    iarg = parse_motion(w, narg, arg, iarg);
-    if (!varname[w].empty()) init();
+    iarg = motion[w].parse(lmp, narg, arg, iarg, motion[w].side, update->ntimestep);
+    pos[w] = motion[w].c0;
+    stiffness_all[w] = 0.0;
+    motion[w].find_variable(lmp);
   }
   if (iarg == 0) return 0;
   check_servos();
@@ -209,14 +157,7 @@ int FixWallBondgran::setmask()
 
 void FixWallBondgran::init()
 {
-  for (int w = 0; w < nwall; w++) {
-    if (varname[w].empty()) continue;
-    varindex[w] = input->variable->find(varname[w].c_str());
-    if (varindex[w] < 0)
-      error->all(FLERR, "fix wall/bondgran: variable {} does not exist", varname[w]);
-    if (!input->variable->equalstyle(varindex[w]))
-      error->all(FLERR, "fix wall/bondgran: variable {} is not equal-style", varname[w]);
-  }
+  for (int w = 0; w < nwall; w++) motion[w].find_variable(lmp);
   BondgranUtil::check_spheres(lmp, groupbit, "fix wall/bondgran");
 }
 
@@ -228,23 +169,11 @@ void FixWallBondgran::setup(int vflag)
   in_setup = 0;
 }
 
-/* time since wall w's motion was given, as fix move counts it (restart files of this LAMMPS
-   version keep the step, not the elapsed time) */
+/* time since wall w's motion was given (bondgran_wall_motion.h) */
 
 double FixWallBondgran::elapsed(int w) const
 {
-  return (update->ntimestep - origin[w]) * update->dt;
-}
-
-/* inward travel of a ramped wall after time t: the integral of V*(3u^2 - 2u^3), u = t/T, then
-   V*T/2 + V*(t - T) */
-
-double FixWallBondgran::ramped(int w, double t) const
-{
-  const double T = ramp[w], V = v0[w];
-  if (t >= T) return V * (t - 0.5 * T);
-  const double u = t / T;
-  return V * T * u * u * u * (1.0 - 0.5 * u);
+  return (update->ntimestep - motion[w].origin) * update->dt;
 }
 
 /* the area a servo wall's stress acts on: the gaps between the walls of the other two
@@ -257,46 +186,19 @@ double FixWallBondgran::area(int w) const
     if (d == dim[w]) continue;
     double lo = 0.0, hi = 0.0;
     for (int u = 0; u < nwall; u++)
-      if (dim[u] == d) (side[u] > 0 ? lo : hi) = pos[u];
+      if (dim[u] == d) (motion[u].side > 0 ? lo : hi) = pos[u];
     a *= hi - lo;
   }
   return a;
 }
 
-/* where each servo wall goes next: toward the position where its springs alone would carry the
-   target force, a fraction relax of the way, at most vmax*dt; inward at vmax while nothing
-   touches it */
-
-void FixWallBondgran::servo_step()
-{
-  for (int w = 0; w < nwall; w++) {
-    if (!servo[w]) continue;
-    const double limit = vmax[w] * update->dt;
-    const double miss = target[w] * area(w) - force_all[w];
-    double step = stiffness_all[w] > 0.0 ? relax[w] * miss / stiffness_all[w] : limit;
-    step = MAX(-limit, MIN(limit, step));
-    servo_next[w] = servo_pos[w] + side[w] * step;
-  }
-}
-
-double FixWallBondgran::position(int w, double t)
-{
-  if (servo[w]) return servo_pos[w];
-  if (varindex[w] < 0 && ramp[w] >= 0.0) return c0[w] + side[w] * ramped(w, t);
-  if (varindex[w] < 0) return c0[w] + side[w] * (v0[w] * t + 0.5 * a0[w] * t * t);
-  modify->clearstep_compute();
-  const double c = input->variable->compute_equal(varindex[w]);
-  modify->addstep_compute(update->ntimestep + 1);
-  return c;
-}
-
 void FixWallBondgran::post_force(int /*vflag*/)
 {
   if (!in_setup)
-    for (int w = 0; w < nwall; w++) servo_pos[w] = servo_next[w];
+    for (int w = 0; w < nwall; w++) motion[w].servo_pos = motion[w].servo_next;
   for (int w = 0; w < nwall; w++) {
     const double t = elapsed(w);
-    pos[w] = position(w, t);
+    pos[w] = motion[w].position(lmp, t);
     if (!std::isfinite(pos[w]))
       error->all(FLERR, "fix wall/bondgran: wall {} is at {} at step {} (time {}); its motion "
                         "must keep it finite", w + 1, pos[w], update->ntimestep, t);
@@ -314,14 +216,15 @@ void FixWallBondgran::post_force(int /*vflag*/)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     for (int w = 0; w < nwall; w++) {
-      const double d = side[w] * (x[i][dim[w]] - pos[w]);
+      const int side = motion[w].side;
+      const double d = side * (x[i][dim[w]] - pos[w]);
       if (d < 0.0) nbehind_local++;
       const double overlap = radius[i] - d;
       if (overlap <= 0.0) continue;
       // a wall is a sphere of infinite radius: A = pi*r_i^2
       const double ka = BondgranLaw::stiffness(kw, radius[i], radius[i]);
       const double F = BondgranLaw::force(ka, overlap);
-      f[i][dim[w]] += side[w] * F;
+      f[i][dim[w]] += side * F;
       force_local[w] += F;
       if (nservo) stiffness_local[w] += ka;
       energy_local += BondgranLaw::energy(ka, overlap);
@@ -346,15 +249,19 @@ void FixWallBondgran::post_force(int /*vflag*/)
   for (int w = 0; w < nwall; w++) {
     force_all[w] = all[w];
     if (nservo) stiffness_all[w] = all[nwall + 2 + w];
-    if (!servo[w] || nservo == nwall) mean += force_all[w] / nmean;
+    if (!is_servo(w) || nservo == nwall) mean += force_all[w] / nmean;
     if (have_prev)
-      work_all += 0.5 * (force_all[w] + force_prev[w]) * side[w] * (pos[w] - pos_prev[w]);
+      work_all += 0.5 * (force_all[w] + force_prev[w]) * motion[w].side * (pos[w] - pos_prev[w]);
     force_prev[w] = force_all[w];
     pos_prev[w] = pos[w];
   }
   peak_mean = MAX(peak_mean, mean);
   have_prev = 1;
-  if (nservo) servo_step();
+  // where each servo wall goes next
+  for (int w = 0; w < nwall; w++)
+    if (is_servo(w))
+      motion[w].servo_step(motion[w].target * area(w) - force_all[w], stiffness_all[w],
+                           update->dt);
 }
 
 /* elastic energy of the wall overlaps (added to pe with fix_modify energy yes) */
@@ -392,7 +299,7 @@ void FixWallBondgran::add_forces(BondgranForces &forces)
 {
   for_each_touching([&](int i, int w, double ka, double overlap) {
     double f[3] = {0.0, 0.0, 0.0};
-    f[dim[w]] = side[w] * BondgranLaw::force(ka, overlap);
+    f[dim[w]] = motion[w].side * BondgranLaw::force(ka, overlap);
     forces.add_fixed(i, f);
   });
 }
@@ -405,8 +312,8 @@ void FixWallBondgran::write_restart(FILE *fp)
   if (comm->me != 0) return;
   double list[3 + 2 * MAXWALL] = {(double) nwall, work_all, peak_mean};
   for (int w = 0; w < nwall; w++) {
-    list[3 + w] = (double) origin[w];
-    list[3 + nwall + w] = servo_pos[w];
+    list[3 + w] = (double) motion[w].origin;
+    list[3 + nwall + w] = motion[w].servo_pos;
   }
   const int n = 3 + 2 * nwall;
   const int size = n * sizeof(double);
@@ -424,7 +331,7 @@ void FixWallBondgran::restart(char *buf)
   work_all = list[1];
   peak_mean = list[2];
   for (int w = 0; w < nwall; w++) {
-    origin[w] = (bigint) list[3 + w];
-    if (servo[w]) servo_pos[w] = servo_next[w] = list[3 + nwall + w];
+    motion[w].origin = (bigint) list[3 + w];
+    if (is_servo(w)) motion[w].servo_pos = motion[w].servo_next = list[3 + nwall + w];
   }
 }
