@@ -60,6 +60,12 @@ target_include_directories(bondgran PUBLIC lammps_src "${LAMMPS_HEADERS}/src")
 target_compile_options(bondgran PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno)
 target_link_libraries(bondgran PUBLIC ${LAMMPS_LIBRARY} MPI::MPI_CXX)
 
+# A second contact law in the central contact style's template, registered beside the styles by
+# the tests (tests/cpp/): that a law is added without touching the first
+add_library(bondgran_testlaws SHARED tests/cpp/pair_bondgran_hertz.cpp)
+target_compile_options(bondgran_testlaws PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_link_libraries(bondgran_testlaws PRIVATE bondgran)
+
 add_executable(lmp_bondgran lammps_src/main.cpp)
 target_link_libraries(lmp_bondgran PRIVATE bondgran)
 set_target_properties(lmp_bondgran PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}")

@@ -205,6 +205,16 @@ std::string LAMMPS_NS::bondgran_check_data_file(const std::string &file, bool sp
     }
     if (!is_row(text)) {    // a section keyword
       close_section();
+      if (text.substr(0, text.find_first_of(" \t#")) == BondgranReference::FIX_ID) {
+        problem = fmt::format(
+            "{}:{}: section {} holds the reference positions as bondgran wrote them before its "
+            "section became '{}' (fix property/atom's 6 digits, which pre-stress every bond by "
+            "their rounding). Bond the pack again (./bondgran bond PACK, or bondgran/create), or "
+            "keep these bonds by renaming the section: sed -i 's/^{}$/{}/' {}", file, number,
+            text, BondgranReference::SECTION, BondgranReference::FIX_ID,
+            BondgranReference::SECTION, file);
+        break;
+      }
       in_header = false;
       current = text;
       rows = 0;
