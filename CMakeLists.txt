@@ -30,13 +30,14 @@ endif()
 add_library(bondgran SHARED
   lammps_src/bond_bondgran.cpp
   lammps_src/bond_bondgran_base.cpp
+  lammps_src/bond_bondgran_parallel.cpp
   lammps_src/bondgran_cells.cpp
   lammps_src/bondgran_contacts.cpp
   lammps_src/bondgran_create.cpp
   lammps_src/bondgran_pack.cpp
   lammps_src/bondgran_packing.cpp
   lammps_src/bondgran_data_file.cpp
-  lammps_src/bondgran_reference.cpp
+  lammps_src/bondgran_store.cpp
   lammps_src/bondgran_util.cpp
   lammps_src/bondgran_wall_motion.cpp
   lammps_src/compute_bondgran_balance.cpp
@@ -48,6 +49,7 @@ add_library(bondgran SHARED
   lammps_src/dump_bondgran_local.cpp
   lammps_src/fix_bondgran_breaks.cpp
   lammps_src/fix_bondgran_damping.cpp
+  lammps_src/fix_bondgran_orientation.cpp
   lammps_src/fix_bondgran_reference.cpp
   lammps_src/fix_bondgran_timestep.cpp
   lammps_src/fix_wall_bondgran.cpp

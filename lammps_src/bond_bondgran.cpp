@@ -88,7 +88,7 @@ void BondBondgran::add_springs(BondgranRows &rows)
     double ka = 0.0;
     if (!BondgranBreaks::broke_since_build(btype)) {
       ka = BondgranLaw::stiffness(k[btype], radius[i], radius[j]);
-    } else if (contact) {
+    } else if (contact && !contact->sees_broken_pairs()) {
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       ka = contact->contact_stiffness(i, j, dx * dx + dy * dy + dz * dz);
     }
@@ -203,7 +203,7 @@ template <int TALLY, int NEWTON_BOND, int STRAIN> void BondBondgran::eval()
         if (TALLY != BondgranTally::NONE && eflag_either) ebond = BondgranLaw::energy(ka, stretch);
       } else {
         breaks->record_break(n, kind, stretch, BondgranLaw::energy(ka, stretch));
-        ebond = contact_of_broken(i1, i2, rsq, fbond);
+        ebond = contact_of_broken(i1, i2, rsq, fbond, true);
         if (fbond == 0.0) continue;
       }
     }

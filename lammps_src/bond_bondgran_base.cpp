@@ -46,7 +46,7 @@ static constexpr double DEFAULT_DT_SAFETY = 0.5;
 BondBondgranBase::BondBondgranBase(LAMMPS *lmp, const char *who) :
     Bond(lmp), who(who), ref_index(-1), validate_pending(1), first_run(1), longest_reach(-1.0),
     breaks(nullptr), contact(nullptr), log_append(false), dt_safety(DEFAULT_DT_SAFETY),
-    own_companions(false)
+    own_companions(false), shear_breaks(false)
 {
   writedata = 1;
 }
@@ -74,10 +74,11 @@ double BondBondgranBase::rest_length(int i, int j) const
   return rest_length(atom->darray[ref_index], i, j);
 }
 
-double BondBondgranBase::contact_of_broken(int i1, int i2, double rsq, double &fpair)
+double BondBondgranBase::contact_of_broken(int i1, int i2, double rsq, double &fpair,
+                                           bool breaking)
 {
   fpair = 0.0;
-  if (!contact) return 0.0;
+  if (!contact || (!breaking && contact->sees_broken_pairs())) return 0.0;
   return contact->central_contact(i1, i2, rsq, fpair);
 }
 
@@ -174,10 +175,11 @@ void BondBondgranBase::create_companions()
   BondgranUtil::ensure_special_bonds(lmp, who);
   BondgranReference::require(lmp, who);
   if (modify->find_fix(FixBondgranBreaks::ID) < 0) {
-    modify->add_fix(fmt::format("{} all BONDGRAN/BREAKS{}", FixBondgranBreaks::ID,
+    modify->add_fix(fmt::format("{} all BONDGRAN/BREAKS{}{}", FixBondgranBreaks::ID,
                                 logname.empty() ? std::string()
                                 : fmt::format(" {} {}", log_append ? "log/append" : "log",
-                                              logname)));
+                                              logname),
+                                shear_breaks ? " shear" : ""));
     modify->add_fix(fmt::format("{} all BONDGRAN/TIMESTEP {:.17g}", FixBondgranTimestep::ID,
                                 dt_safety));
     own_companions = true;

@@ -44,6 +44,7 @@ class BondBondgranBase : public Bond, public BondgranDiagnostics {
   bool log_append;
   double dt_safety;
   bool own_companions;    // this instance created them (and deletes them)
+  bool shear_breaks;      // the law breaks bonds in shear too (the break log says so)
 
   // the law's part: the longest length a bond of `type` with rest length r0 reaches before it
   // breaks, and, for the check before the first run, why the bond n (rest length r0) starts
@@ -54,9 +55,10 @@ class BondBondgranBase : public Bond, public BondgranDiagnostics {
   double rest_length(double **ref, int i, int j) const;
   void validate(double **ref);
   // the contact force (over distance, as fbond) and energy of the two spheres of a bond that
-  // broke since the bondlist was built: the contact style's list has them only from its next
-  // build on. Zero unless they overlap.
-  double contact_of_broken(int i1, int i2, double rsq, double &fpair);
+  // broke in this evaluation (breaking) or since the bondlist was built, as long as the contact
+  // style does not take them in (BondgranContactLaw::sees_broken_pairs). Zero unless they
+  // overlap.
+  double contact_of_broken(int i1, int i2, double rsq, double &fpair, bool breaking = false);
 
  private:
   void create_companions();

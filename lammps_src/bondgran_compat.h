@@ -3,7 +3,8 @@
    itself, not from a version string: the overload that compiles is the one chosen.
 
    - the reverse communication of a compute: Comm::reverse_comm_compute(Compute *) (2021),
-     Comm::reverse_comm(Compute *, int size) (2022 on)
+     Comm::reverse_comm(Compute *, int size) (2022 on); the forward communication of a fix:
+     Comm::forward_comm_fix(Fix *) (2021), Comm::forward_comm(Fix *, int size) (2022 on)
    - the minimum image: Domain::minimum_image(double *) (to 2025), minimum_image(FLERR, double *)
      (2026)
    - a dump's file: FILE *fp (to 2025), a SafeFilePtr that closes the file itself when it is
@@ -21,6 +22,7 @@
 #include "comm.h"
 #include "compute.h"
 #include "domain.h"
+#include "fix.h"
 
 #include <cstdio>
 
@@ -42,6 +44,21 @@ namespace BondgranCompat {
   inline void reverse_comm(Comm *comm, Compute *compute)
   {
     reverse_comm_compute(comm, compute, 0);
+  }
+
+  template <typename C>
+  auto forward_comm_fix(C *comm, Fix *fix, int) -> decltype(comm->forward_comm(fix, 0), void())
+  {
+    comm->forward_comm(fix, 0);
+  }
+  template <typename C> void forward_comm_fix(C *comm, Fix *fix, long)
+  {
+    comm->forward_comm_fix(fix);
+  }
+  // the owned atoms' values of `fix` given to their ghosts
+  inline void forward_comm(Comm *comm, Fix *fix)
+  {
+    forward_comm_fix(comm, fix, 0);
   }
 
   template <typename D>

@@ -7,6 +7,7 @@
 #define LMP_BONDGRAN_STYLES_H
 
 #include "bond_bondgran.h"
+#include "bond_bondgran_parallel.h"
 #include "bondgran_create.h"
 #include "bondgran_data_file.h"
 #include "bondgran_pack.h"
@@ -19,6 +20,7 @@
 #include "dump_bondgran_local.h"
 #include "fix_bondgran_breaks.h"
 #include "fix_bondgran_damping.h"
+#include "fix_bondgran_orientation.h"
 #include "fix_bondgran_reference.h"
 #include "fix_bondgran_timestep.h"
 #include "fix_wall_bondgran.h"

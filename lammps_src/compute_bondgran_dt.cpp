@@ -34,7 +34,7 @@ ComputeBondgranDt::ComputeBondgranDt(LAMMPS *lmp, int narg, char **arg) : Comput
     error->all(FLERR, "compute bondgran/dt must be defined for group all");
   scalar_flag = 1;
   extscalar = 0;
-  comm_reverse = 1;
+  comm_reverse = 2;
 }
 
 void ComputeBondgranDt::init()
@@ -53,12 +53,13 @@ double ComputeBondgranDt::compute_scalar()
 {
   invoked_scalar = update->ntimestep;
   rows.assign(atom->nlocal + atom->nghost, 0.0);
-  BondgranRows accumulate(lmp, rows);
+  rot.assign(atom->nlocal + atom->nghost, 0.0);
+  BondgranRows accumulate(lmp, rows, rot);
   for (BondgranDiagnostics *s : styles) s->add_springs(accumulate);
   if (force->newton) BondgranCompat::reverse_comm(comm, this);
 
   double mine = 0.0, worst;
-  for (int i = 0; i < atom->nlocal; i++) mine = MAX(mine, rows[i]);
+  for (int i = 0; i < atom->nlocal; i++) mine = MAX(mine, MAX(rows[i], rot[i]));
   MPI_Allreduce(&mine, &worst, 1, MPI_DOUBLE, MPI_MAX, world);
   scalar = worst > 0.0 ? 2.0 / sqrt(worst) : INFINITY;
   return scalar;
@@ -66,11 +67,17 @@ double ComputeBondgranDt::compute_scalar()
 
 int ComputeBondgranDt::pack_reverse_comm(int n, int first, double *buf)
 {
-  for (int i = 0; i < n; i++) buf[i] = rows[first + i];
-  return n;
+  for (int i = 0; i < n; i++) {
+    buf[2 * i] = rows[first + i];
+    buf[2 * i + 1] = rot[first + i];
+  }
+  return 2 * n;
 }
 
 void ComputeBondgranDt::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  for (int i = 0; i < n; i++) rows[list[i]] += buf[i];
+  for (int i = 0; i < n; i++) {
+    rows[list[i]] += buf[2 * i];
+    rot[list[i]] += buf[2 * i + 1];
+  }
 }

@@ -24,7 +24,8 @@ class ComputeBondgranDt : public Compute {
   void unpack_reverse_comm(int, int *, double *) override;
 
  protected:
-  std::vector<double> rows;    // Gershgorin row sums of omega^2, owned and ghost atoms
+  // Gershgorin row sums of omega^2, owned and ghost atoms: translations and rotations
+  std::vector<double> rows, rot;
   std::vector<class BondgranDiagnostics *> styles;
 };
 

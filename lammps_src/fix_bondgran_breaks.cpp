@@ -36,35 +36,41 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixBondgranBreaks::FixBondgranBreaks(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), energy_broken(0.0), logfp(nullptr), contact(nullptr),
+    Fix(lmp, narg, arg), energy_broken(0.0), shear(false), logfp(nullptr), contact(nullptr),
     applied_step(-1), replay_step(-1), replay_active(false)
 {
   if (strcmp(id, ID) != 0)
     error->all(FLERR, "fix {} is created by bond_style bondgran itself (as fix {}), not by input "
                       "scripts; give its options to the bond style: 'bond_style bondgran log "
                       "FILE'", style, ID);
-  nbroken[0] = nbroken[1] = 0.0;
-  vector_flag = 1;
-  size_vector = 4;
+  nbroken[0] = nbroken[1] = nbroken[2] = 0.0;
   global_freq = 1;
   extvector = 0;
   restart_global = 1;
 
   bool append = false;
-  if (narg == 5 && (strcmp(arg[3], "log") == 0 || strcmp(arg[3], "log/append") == 0)) {
-    logname = arg[4];
-    append = strcmp(arg[3], "log/append") == 0;
-  } else if (narg != 3) {
-    error->all(FLERR, "fix {}: expected no arguments or 'log FILE' or 'log/append FILE'", style);
+  int iarg = 3;
+  if (iarg + 1 < narg && (strcmp(arg[iarg], "log") == 0 || strcmp(arg[iarg], "log/append") == 0)) {
+    logname = arg[iarg + 1];
+    append = strcmp(arg[iarg], "log/append") == 0;
+    iarg += 2;
   }
+  if (iarg < narg && strcmp(arg[iarg], "shear") == 0) {
+    shear = true;
+    iarg++;
+  }
+  if (iarg != narg)
+    error->all(FLERR, "fix {}: expected [log FILE | log/append FILE] [shear]", style);
+  vector_flag = 1;
+  size_vector = shear ? 5 : 4;
   if (!logname.empty() && comm->me == 0) {
     logfp = fopen(logname.c_str(), append ? "a" : "w");
     if (!logfp)
       error->one(FLERR, "bond_style bondgran: cannot open the break log {}: {}", logname,
                  utils::getsyserror());
     if (!append)
-      fprintf(logfp, "# bond breaks: step atom1 atom2 kind(1=tension,2=compression) x y z "
-                     "stretch(l-l0) energy\n");
+      fprintf(logfp, "# bond breaks: step atom1 atom2 kind(1=tension,2=compression%s) x y z "
+                     "stretch(l-l0) energy\n", shear ? ",3=shear" : "");
     check_log();
   }
 }
@@ -185,16 +191,15 @@ void FixBondgranBreaks::record_break(int n, int kind, double stretch, double ene
 
 void FixBondgranBreaks::flush_breaks()
 {
-  double mine[3] = {0.0, 0.0, 0.0}, all[3];
+  double mine[4] = {0.0, 0.0, 0.0, 0.0}, all[4];
   for (const Break &b : pending) {
     mine[(int) b.kind - 1] += 1.0;
-    mine[2] += b.energy;
+    mine[3] += b.energy;
   }
-  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
-  nbroken[0] += all[0];
-  nbroken[1] += all[1];
-  energy_broken += all[2];
-  const bigint nbreak = (bigint) (all[0] + all[1]);
+  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < 3; k++) nbroken[k] += all[k];
+  energy_broken += all[3];
+  const bigint nbreak = (bigint) (all[0] + all[1] + all[2]);
   atom->nbonds -= nbreak;
 
   if (nbreak > 0) {
@@ -267,7 +272,7 @@ void FixBondgranBreaks::apply_breaks(const std::vector<tagint> &pairs)
 
 /* 1 = intact bonds, 2 = broken in tension, 3 = broken in compression,
    4 = potential energy the breaks released (bond energy less the contact energy a compression
-   break leaves) */
+   break leaves), 5 = broken in shear (with a law that breaks bonds in shear) */
 
 double FixBondgranBreaks::compute_vector(int n)
 {
@@ -275,7 +280,8 @@ double FixBondgranBreaks::compute_vector(int n)
     case 0: return (double) atom->nbonds;
     case 1: return nbroken[0];
     case 2: return nbroken[1];
-    default: return energy_broken;
+    case 3: return energy_broken;
+    default: return nbroken[2];
   }
 }
 
@@ -293,7 +299,11 @@ void FixBondgranBreaks::write_restart(FILE *fp)
       false);
   if (comm->me != 0) return;
 
-  std::vector<double> list = {nbroken[0], nbroken[1], energy_broken, (double) applied_step};
+  // a law with shear breaks puts its count first, flagged by -1 (a count is never negative), so
+  // that the simplest model's restart files stay as they were
+  std::vector<double> list;
+  if (shear) list = {-1.0, nbroken[2]};
+  list.insert(list.end(), {nbroken[0], nbroken[1], energy_broken, (double) applied_step});
   const size_t npairs = broke_now ? applied_pairs.size() : 0;
   list.push_back((double) npairs);
   for (size_t p = 0; p < npairs; p++) list.push_back((double) applied_pairs[p]);
@@ -307,6 +317,11 @@ void FixBondgranBreaks::write_restart(FILE *fp)
 void FixBondgranBreaks::restart(char *buf)
 {
   const auto *list = (const double *) buf;
+  nbroken[2] = 0.0;
+  if (list[0] < 0.0) {
+    nbroken[2] = list[1];
+    list += 2;
+  }
   nbroken[0] = list[0];
   nbroken[1] = list[1];
   energy_broken = list[2];

@@ -49,8 +49,9 @@ class FixBondgranBreaks : public Fix, public BondgranBreakRecorder {
   };
   static constexpr int SLOT_VALUES = sizeof(Slot) / sizeof(double);
 
-  double nbroken[2];        // cumulative breaks in tension, compression
+  double nbroken[3];        // cumulative breaks in tension, compression, shear
   double energy_broken;     // cumulative potential energy released by breaks
+  bool shear;               // the bond style breaks bonds in shear too
   std::vector<Break> pending;
   FILE *logfp;             // break log, rank 0 only
   std::string logname;

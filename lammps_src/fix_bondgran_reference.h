@@ -1,5 +1,6 @@
-/* bondgran: fix BONDGRAN/REFERENCE, the reference positions in data files at full precision.
-   Created by the bondgran styles (bondgran_reference.h), not by input scripts. */
+/* bondgran: fix BONDGRAN/REFERENCE, a per-atom store (the reference positions, the orientations)
+   in data files at full precision. Created by the bondgran styles (bondgran_store.h), not by
+   input scripts. */
 
 #ifdef FIX_CLASS
 // clang-format off
@@ -26,7 +27,8 @@ class FixBondgranReference : public Fix {
   void write_data_section(int, FILE *, int, double **, int) override;
 
  protected:
-  int ref_index;    // atom->darray index of the reference positions
+  const struct BondgranStore *store;    // the store it writes
+  int store_index;                      // its atom->darray index
 };
 
 }    // namespace LAMMPS_NS

@@ -13,6 +13,7 @@
 #define BONDGRAN_STYLE_LIST(X)                                                                 \
   X("Pair styles", pair, "bondgran/contact", PairBondgranContact)                      \
   X("Bond styles", bond, "bondgran", BondBondgran)                                      \
+  X("Bond styles", bond, "bondgran/parallel", BondBondgranParallel)                     \
   X("Fix styles", fix, "wall/bondgran", FixWallBondgran)                                 \
   X("Fix styles", fix, "bondgran/damping", FixBondgranDamping)                           \
   X("Compute styles", compute, "bondgran/dt", ComputeBondgranDt)                         \
@@ -31,6 +32,7 @@
    the retired fix bondgran/bonds, which stops an old script with the new way */
 #define BONDGRAN_COMPANION_LIST(X)                                                             \
   X("", fix, "BONDGRAN/BREAKS", FixBondgranBreaks)                                       \
+  X("", fix, "BONDGRAN/ORIENTATION", FixBondgranOrientation)                             \
   X("", fix, "BONDGRAN/REFERENCE", FixBondgranReference)                                 \
   X("", fix, "BONDGRAN/TIMESTEP", FixBondgranTimestep)                                   \
   X("", fix, "bondgran/bonds", FixBondgranRetiredBonds)
