@@ -49,11 +49,13 @@ add_library(bondgran SHARED
   lammps_src/dump_bondgran_local.cpp
   lammps_src/fix_bondgran_breaks.cpp
   lammps_src/fix_bondgran_damping.cpp
+  lammps_src/fix_bondgran_history.cpp
   lammps_src/fix_bondgran_orientation.cpp
   lammps_src/fix_bondgran_reference.cpp
   lammps_src/fix_bondgran_timestep.cpp
   lammps_src/fix_wall_bondgran.cpp
   lammps_src/pair_bondgran_contact.cpp
+  lammps_src/pair_bondgran_friction.cpp
   lammps_src/register.cpp)
 # the same compile-time flags as Debian's build ("lmp -h"), so class layouts match
 target_compile_definitions(bondgran PUBLIC LAMMPS_SMALLBIG LAMMPS_GZIP LAMMPS_PNG LAMMPS_JPEG)

@@ -15,16 +15,19 @@ using namespace LAMMPS_NS;
 static constexpr double NEAR_SKIN = 0.25;
 
 /* With newton_pair on a pair is found once over all ranks, from its larger sphere, by the rank
-   that owns it; with it off every rank also keeps the pairs of its own atoms with larger
-   ghosts. */
+   that owns it (LARGER), or found by every rank that has one of its atoms and kept by the rank
+   that owns its atom of the smaller ID (SMALLER_ID); with it off every rank keeps the pairs of
+   its own atoms with ghosts. */
 
-void BondgranContacts::build(LAMMPS *lmp, bool exclude_bonded)
+void BondgranContacts::build(LAMMPS *lmp, bool exclude_bonded, Holder holder)
 {
   Atom *atom = lmp->atom;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   int **nspecial = atom->nspecial;
   tagint **special = atom->special;
-  const int nsearch = lmp->force->newton_pair ? nlocal : nall;
+  const tagint *tag = atom->tag;
+  const bool newton = lmp->force->newton_pair;
+  const int nsearch = newton && holder == LARGER ? nlocal : nall;
   search.build(nall, nsearch, atom->x[0], atom->radius, atom->tag, lmp->neighbor->skin);
   // The searchers are visited in atom order, so the pairs come sorted by their first atom, as
   // the force loop walks them: kept as they come, with no sort (which needed them twice), the
@@ -33,8 +36,10 @@ void BondgranContacts::build(LAMMPS *lmp, bool exclude_bonded)
   // few partners took 2.7x as long (10^5 spheres, bench.in, lists never rebuilt).
   contacts.clear();
   near_valid = false;
+  const bool by_id = newton && holder == SMALLER_ID;
   auto add = [&](int i, int j, double, long long) {
-    if (i < nlocal || j < nlocal) contacts.add(i, j);    // not two ghosts (newton off)
+    if (by_id ? (tag[i] < tag[j] ? i : j) < nlocal : i < nlocal || j < nlocal)
+      contacts.add(i, j);    // not two ghosts
   };
   // the owned atoms' special 1-2 lists (their intact bonds) leave the bonded pairs out
   if (exclude_bonded)
@@ -71,8 +76,9 @@ void BondgranContacts::pick_near(LAMMPS *lmp)
   near.advance.resize(room);
   int *j_of = near.partner.data();
   unsigned char *step_of = near.advance.data();
-  std::size_t n = 0;
+  std::size_t n = 0, m = 0;
   int last = -1;
+  if (with_origins) origin.resize(room);
   contacts.for_each([&](int i, int j) {
     if (n == room) {
       room += room / 2;
@@ -80,6 +86,7 @@ void BondgranContacts::pick_near(LAMMPS *lmp)
       near.advance.resize(room);
       j_of = near.partner.data();
       step_of = near.advance.data();
+      if (with_origins) origin.resize(room);
     }
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
     const double reach = radius[i] + radius[j] + margin;
@@ -92,11 +99,14 @@ void BondgranContacts::pick_near(LAMMPS *lmp)
     }
     j_of[n] = j;
     step_of[n] = (unsigned char) step;
+    if (with_origins) origin[n] = (int) m;
+    m++;
     n += keep;
     last = keep ? i : last;
   });
   near.partner.resize(n);
   near.advance.resize(n);
+  if (with_origins) origin.resize(n);
   near.last = last;
   const int nall = atom->nlocal + atom->nghost;
   x_near.assign(x[0], x[0] + 3 * (std::size_t) nall);
@@ -123,7 +133,7 @@ bool BondgranContacts::near_stale(LAMMPS *lmp) const
 double BondgranContacts::memory_usage() const
 {
   return search.memory_usage() + contacts.memory_usage() + near.memory_usage() +
-      (double) x_near.capacity() * sizeof(double);
+      (double) x_near.capacity() * sizeof(double) + (double) origin.capacity() * sizeof(int);
 }
 
 void BondgranContacts::List::clear()

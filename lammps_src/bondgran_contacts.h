@@ -59,8 +59,14 @@ class BondgranContacts {
     }
   };
 
+  // Who holds a pair: with newton_pair on, the rank of its larger sphere (the search's rule:
+  // LARGER) or of its atom of the smaller ID (SMALLER_ID: the one that keeps the pair's
+  // history with that atom); with it off, both ranks of a pair between them.
+  enum Holder { LARGER, SMALLER_ID };
   // the contact list of the current local atoms (bonded pairs left out if exclude_bonded)
-  void build(LAMMPS *lmp, bool exclude_bonded);
+  void build(LAMMPS *lmp, bool exclude_bonded, Holder holder = LARGER);
+  // keep, for each pair of the near list, its index in the contact list (origin)
+  void track_origins() { with_origins = true; }
   // the near list, picked again if an atom moved too far since it was picked
   void refresh_near(LAMMPS *lmp);
   // the lists no longer belong to the atoms (a new run, new ghosts): build before use
@@ -70,6 +76,14 @@ class BondgranContacts {
   // visit(i, j) for each pair of the contact list / of the near list, in list order
   template <typename Visit> void for_each(Visit visit) const { contacts.for_each(visit); }
   template <typename Visit> void for_each_near(Visit visit) const { near.for_each(visit); }
+  // visit(i, j, m) for each pair of the near list, m its index in the contact list
+  template <typename Visit> void for_each_near_with_origin(Visit visit) const
+  {
+    const int *from = origin.data();
+    int k = 0;
+    near.for_each([&](int i, int j) { visit(i, j, from[k++]); });
+  }
+  int size() const { return (int) contacts.partner.size(); }
 
   double memory_usage() const;
 
@@ -77,6 +91,8 @@ class BondgranContacts {
   BondgranCells::PairSearch search;
   List contacts, near;
   std::vector<double> x_near;    // the positions near was picked at, 3 per atom
+  std::vector<int> origin;       // with_origins: each near pair's index in the contact list
+  bool with_origins = false;
   double margin = 0.0;
   bool near_valid = false;
   bool is_built = false;

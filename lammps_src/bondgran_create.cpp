@@ -1,6 +1,8 @@
-/* bondgran: bondgran/create group-ID bond-type d0 dp
+/* bondgran: bondgran/create group-ID bond-type d0 dp [range F]
 
-   Bonds every pair of atoms in the group whose surface gap r - (r_i + r_j) lies in [-dp, d0] and
+   Bonds every pair of atoms in the group whose surface gap r - (r_i + r_j) lies in [-dp, d0]
+   (with range F > 1 also every pair whose centre distance is at most F (r_i + r_j): YADE's
+   JCFPM bonds out to such an interaction range, to give each sphere more bonds) and
    records every atom's current position as its reference position, so each bond's rest length
    is its current centre distance (a stress-free start). It creates the reference-position store
    if missing, and sets special_bonds lj/coul 0 1 1 where the weights are LAMMPS's defaults. A pair overlapping by more than dp stops
@@ -14,6 +16,7 @@
 
 #include "bondgran_cells.h"
 #include "bondgran_reference.h"
+#include "bondgran_store.h"
 #include "bondgran_util.h"
 
 #include "atom.h"
@@ -31,6 +34,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <vector>
 
@@ -87,8 +91,13 @@ void BondgranCreate::command(int narg, char **arg)
   if (atom->molecular != Atom::MOLECULAR || !atom->avec->bonds_allow)
     error->all(FLERR, "bondgran/create needs an atom style with bonds (atom_style hybrid "
                       "sphere bond)");
-  if (narg != 4)
-    error->all(FLERR, "bondgran/create needs: group-ID bond-type d0 dp (got {} arguments)", narg);
+  if (narg != 4 && !(narg == 6 && strcmp(arg[4], "range") == 0))
+    error->all(FLERR, "bondgran/create needs: group-ID bond-type d0 dp [range F] (got {} "
+                      "arguments)", narg);
+  const double range = narg == 6 ? utils::numeric(FLERR, arg[5], false, lmp) : 1.0;
+  if (!(range >= 1.0) || !std::isfinite(range))
+    error->all(FLERR, "bondgran/create: range {} must be finite and >= 1 (a multiple of r_i + "
+                      "r_j out to which pairs are bonded)", arg[5]);
 
   const int igroup = group->find(arg[0]);
   if (igroup < 0) error->all(FLERR, "bondgran/create: group {} does not exist", arg[0]);
@@ -111,6 +120,20 @@ void BondgranCreate::command(int narg, char **arg)
   const int ref_index = BondgranReference::index(lmp, "bondgran/create");
 
   BondgranUtil::check_spheres(lmp, groupbit, "bondgran/create");
+  // the bonds that resist rotation take every sphere's orientation now as their rest state
+  if (BondgranStore::ORIENTATION.exists(lmp)) {
+    double **q = atom->darray[BondgranStore::ORIENTATION.index(lmp, "bondgran/create")];
+    std::string rotated;
+    for (int i = 0; i < atom->nlocal && rotated.empty(); i++)
+      if ((atom->mask[i] & groupbit) && !((q[i][0] == 1.0 || q[i][0] == 0.0) && q[i][1] == 0.0 &&
+                                          q[i][2] == 0.0 && q[i][3] == 0.0))
+        rotated = fmt::format("bondgran/create: sphere {} has turned (orientation {} {} {} {}) "
+                              "since the spheres' orientations were set up; the bonds are made "
+                              "from unrotated spheres: create them before the spheres turn, or "
+                              "set its orientation to 1 0 0 0 (set atom ... d2_bgquat[1] 1 ...)",
+                              atom->tag[i], q[i][0], q[i][1], q[i][2], q[i][3]);
+    BondgranUtil::error_all_if(lmp, !rotated.empty(), rotated, FLERR);
+  }
   const bigint natoms = group->count(igroup);    // collective
   if (natoms == 0) {
     if (comm->me == 0)
@@ -124,12 +147,14 @@ void BondgranCreate::command(int narg, char **arg)
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit) rmax_local = MAX(rmax_local, atom->radius[i]);
   MPI_Allreduce(&rmax_local, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  // the partner of an owned atom lies within 2 r_max + d0 of it: a ghost, if not owned
+  // the widest gap bonded: d0, or out to the range
+  const double reach = MAX(d0, (range - 1.0) * 2.0 * rmax);
+  // the partner of an owned atom lies within 2 r_max + reach of it: a ghost, if not owned
   const double cutghost = MAX(comm->cutghostuser, neighbor->cutneighmax);
-  if (2.0 * rmax + d0 > cutghost)
-    error->all(FLERR, "bondgran/create: ghost cut-off {} is below 2*r_max + d0 = {}; raise the "
-                      "neighbor skin to at least d0 (with a pair style whose cut-off is 2*r_max) "
-                      "or the comm_modify cutoff", cutghost, 2.0 * rmax + d0);
+  if (2.0 * rmax + reach > cutghost)
+    error->all(FLERR, "bondgran/create: ghost cut-off {} is below 2*r_max + the widest bonded "
+                      "gap = {}; raise the comm_modify cutoff (or the neighbor skin, with a pair "
+                      "style whose cut-off is 2*r_max)", cutghost, 2.0 * rmax + reach);
 
   domain->pbc();
   domain->reset_box();
@@ -151,6 +176,11 @@ void BondgranCreate::command(int narg, char **arg)
     const double dx = x[a][0] - x[b][0], dy = x[a][1] - x[b][1], dz = x[a][2] - x[b][2];
     return sqrt(dx * dx + dy * dy + dz * dz) - (radius[a] + radius[b]);
   };
+  // the bond rule: a gap of at most d0, or a centre distance of at most range (r_i + r_j)
+  auto bonded = [&](int i, int j) {
+    const double gap = gap_of(i, j);
+    return gap <= d0 || (range > 1.0 && gap <= (range - 1.0) * (radius[i] + radius[j]));
+  };
 
   // Candidate pairs from the size-aware search, which tests centre distance < r_i + r_j +
   // margin: a margin a little above d0 (far more than the round-off of either test) finds
@@ -159,12 +189,12 @@ void BondgranCreate::command(int narg, char **arg)
   std::vector<int> found;
   {
     BondgranCells::PairSearch search;
-    search.build(nall, nall, x[0], radius, tag, d0 + 1e-9 * (2.0 * rmax + d0));
+    search.build(nall, nall, x[0], radius, tag, reach + 1e-9 * (2.0 * rmax + reach));
     search.for_each_pair([&](int i, int j, double, long long) {
       if ((i >= nlocal && j >= nlocal) || !(mask[i] & groupbit) || !(mask[j] & groupbit) ||
           tag[i] == tag[j])
         return;
-      if (gap_of(i, j) <= d0) {
+      if (bonded(i, j)) {
         found.push_back(i);
         found.push_back(j);
       }
@@ -200,7 +230,7 @@ void BondgranCreate::command(int narg, char **arg)
     return !newton_bond || radius[i] < radius[j] || (radius[i] == radius[j] && tag[i] < tag[j]);
   };
 
-  // every candidate pair (i owned, j any) in the group with gap <= d0, in the same order
+  // every candidate pair (i owned, j any) in the group the rule bonds, in the same order
   auto for_each_candidate = [&](const std::function<void(int, int, double)> &visit) {
     for (int i = 0; i < nlocal; i++)
       for (int m = first[i]; m < first[i + 1]; m++) visit(i, partner[m], gap_of(i, partner[m]));
@@ -277,8 +307,10 @@ void BondgranCreate::command(int narg, char **arg)
   special.build();
 
   if (comm->me == 0)
-    utils::logmesg(lmp, "bondgran/create: {} bonds among {} atoms (gap <= {}, overlap <= {}); "
+    utils::logmesg(lmp, "bondgran/create: {} bonds among {} atoms (gap <= {}{}, overlap <= {}); "
                         "bonded gaps from {:.6g} to {:.6g}, {} bonded pairs overlap; mean "
-                        "bonds per atom {:.4g}\n", atom->nbonds, natoms, d0, dp, gmin, gmax,
-                   noverlap_all, 2.0 * atom->nbonds / (double) natoms);
+                        "bonds per atom {:.4g}\n", atom->nbonds, natoms, d0,
+                   range > 1.0 ? fmt::format(" or centre distance <= {} (r_i + r_j)", range)
+                               : std::string(), dp, gmin, gmax, noverlap_all,
+                   2.0 * atom->nbonds / (double) natoms);
 }

@@ -1,14 +1,16 @@
 /* bondgran: data files, checked.
 
    bondgran/read_data FILE [read_data keywords ...]
-     read_data FILE ... with the reference positions routed to their store (fix bgref NULL "Bond
-     Reference Positions"), which it creates if missing (bondgran_reference.h), and with
-     special_bonds lj/coul 0 1 1 where the weights are LAMMPS's defaults, after checking the file: LAMMPS's own readers trust the row counts of
-     the header, so a truncated file is misread ("Incorrect atom format"), and fix
-     property/atom's reader hangs on a non-finite value on more than one rank and crashes on a
-     short section. Rank 0 reads the file once: every section must hold as many complete rows as
-     the header announces, and every reference row must be "ID x y z" with a new positive ID and
-     finite numbers. The first problem stops the command with its line.
+     read_data FILE ... with the stores' sections routed to their stores (bondgran_store.h: fix
+     bgref NULL "Bond Reference Positions", and fix bgquat NULL "Bond Orientations" if the file
+     has the spheres' orientations), which it creates if missing, and with special_bonds
+     lj/coul 0 1 1 where the weights are LAMMPS's defaults, after checking the file: LAMMPS's own
+     readers trust the row counts of the header, so a truncated file is misread ("Incorrect atom
+     format"), and fix property/atom's reader hangs on a non-finite value on more than one rank
+     and crashes on a short section. Rank 0 reads the file once: every section must hold as many
+     complete rows as the header announces, and every store's row must be "ID x y z" ("ID w x y
+     z", a unit quaternion) with a new positive ID and finite numbers. The first problem stops
+     the command with its line.
 
    bondgran/write_data FILE [write_data keywords ...]
      write_data into FILE.part, which is checked as above and renamed to FILE only when complete:
@@ -20,6 +22,7 @@
 #include "bondgran_data_file.h"
 
 #include "bondgran_reference.h"
+#include "bondgran_store.h"
 #include "bondgran_util.h"
 
 #include "atom.h"
@@ -46,19 +49,29 @@ bool sphere_bond_rows(LAMMPS *lmp);
 void BondgranReadData::command(int narg, char **arg)
 {
   if (narg < 1) error->all(FLERR, "bondgran/read_data needs: FILE [read_data keywords ...]");
-  const std::string problem =
-      comm->me == 0 ? bondgran_check_data_file(arg[0], sphere_bond_rows(lmp)) : std::string();
+  bool orientations = false;
+  const std::string problem = comm->me == 0
+      ? bondgran_check_data_file(arg[0], sphere_bond_rows(lmp), &orientations)
+      : std::string();
   BondgranUtil::error_all_if(lmp, !problem.empty(), "bondgran/read_data: " + problem, FLERR);
+  int with_orientations = orientations;
+  MPI_Bcast(&with_orientations, 1, MPI_INT, 0, world);
 
-  // before read_data builds the special lists, and the store its section goes to
+  // before read_data builds the special lists, and the stores its sections go to
   BondgranUtil::ensure_special_bonds(lmp, "bondgran/read_data");
-  BondgranReference::require(lmp, "bondgran/read_data");
+  std::vector<const BondgranStore *> stores = {&BondgranStore::REFERENCE};
+  if (with_orientations) stores.push_back(&BondgranStore::ORIENTATION);
   std::vector<char *> args(arg, arg + narg);
-  std::string fix_id = BondgranReference::FIX_ID, none = "NULL",
-              section = BondgranReference::SECTION, keyword = "fix";
-  for (std::string *s : {&keyword, &fix_id, &none, &section}) args.push_back(&(*s)[0]);
+  std::vector<std::string> words;
+  words.reserve(4 * stores.size());
+  for (const BondgranStore *store : stores) {
+    store->require(lmp, "bondgran/read_data");
+    for (const char *word : {"fix", store->name, "NULL", store->section}) words.emplace_back(word);
+  }
+  for (std::string &w : words) args.push_back(&w[0]);
   ReadData(lmp).command((int) args.size(), args.data());
-  BondgranReference::require(lmp, "bondgran/read_data");    // the box exists: now its writer
+  for (const BondgranStore *store : stores)    // the box exists: now their writers
+    store->require(lmp, "bondgran/read_data");
 }
 
 namespace {
@@ -120,29 +133,39 @@ std::string bonds_row(const std::string &text, long long &a, long long &b)
   return "";
 }
 
-// "ID x y z" with a positive integer ID and three finite numbers, else why not
-std::string reference_row(const std::string &text, long long &id)
+// a store's row (bondgran_store.h): "ID v1 .. vN" with a positive integer ID and N finite
+// numbers (an orientation a unit quaternion), else why not
+std::string store_row(const std::string &text, const BondgranStore &store, long long &id)
 {
+  const bool orientation = &store == &BondgranStore::ORIENTATION;
+  const std::string layout = orientation ? "'ID w x y z' (5 numbers)" : "'ID x y z' (4 numbers)";
   char *end;
   const char *p = text.c_str();
   id = strtoll(p, &end, 10);
   if (end == p || (*end && !isspace((unsigned char) *end)) || id <= 0)
     return "the first value must be a positive atom ID";
-  for (int d = 0; d < 3; d++) {
+  double norm = 0.0;
+  for (int d = 0; d < store.columns; d++) {
     p = end;
     const double v = strtod(p, &end);
-    if (end == p) return "expected 'ID x y z' (4 numbers)";
-    if (!std::isfinite(v)) return "the reference position is not finite";
+    if (end == p) return "expected " + layout;
+    if (!std::isfinite(v))
+      return orientation ? "the orientation is not finite" : "the reference position is not finite";
+    norm += v * v;
   }
   while (*end && isspace((unsigned char) *end)) end++;
-  if (*end) return "expected 'ID x y z' (4 numbers), got more";
+  if (*end) return "expected " + layout + ", got more";
+  if (orientation && fabs(sqrt(norm) - 1.0) > 1e-6)
+    return fmt::format("the orientation's length is {}, not 1 (a unit quaternion)", sqrt(norm));
   return "";
 }
 
 }    // namespace
 
-std::string LAMMPS_NS::bondgran_check_data_file(const std::string &file, bool sphere_bond)
+std::string LAMMPS_NS::bondgran_check_data_file(const std::string &file, bool sphere_bond,
+                                                bool *orientations)
 {
+  if (orientations) *orientations = false;
   const bool gz = file.size() > 3 && file.compare(file.size() - 3, 3, ".gz") == 0;
   FILE *fp = gz ? popen(("gzip -dc '" + file + "'").c_str(), "r") : fopen(file.c_str(), "r");
   if (!fp) return fmt::format("cannot open {}: {}", file, utils::getsyserror());
@@ -153,7 +176,8 @@ std::string LAMMPS_NS::bondgran_check_data_file(const std::string &file, bool sp
   std::string current, problem;
   long long rows = 0, number = 0, section_line = 0, last_row = 0;
   bool in_header = true, atoms_read = false;
-  std::unordered_set<long long> ids, atom_ids;
+  std::map<std::string, std::unordered_set<long long>> ids;    // of each store's section
+  std::unordered_set<long long> atom_ids;
   std::vector<long long> later_bonds;    // atom1 atom2 line of bonds read before the atoms
   std::vector<char> line(1 << 16);
 
@@ -196,7 +220,8 @@ std::string LAMMPS_NS::bondgran_check_data_file(const std::string &file, bool sp
         const std::string rest = text.substr(text.find_first_of(" \t") + 1);
         if (rest == "atoms") {
           natoms = n;
-          expected["Atoms"] = expected["Velocities"] = expected[BondgranReference::SECTION] = n;
+          expected["Atoms"] = expected["Velocities"] = expected[BondgranReference::SECTION] =
+              expected[BondgranStore::ORIENTATION.section] = n;
         } else if (rest == "bonds") {
           expected["Bonds"] = n;
         }
@@ -217,6 +242,7 @@ std::string LAMMPS_NS::bondgran_check_data_file(const std::string &file, bool sp
       }
       in_header = false;
       current = text;
+      if (orientations && current == BondgranStore::ORIENTATION.section) *orientations = true;
       rows = 0;
       section_line = last_row = number;
       continue;
@@ -224,10 +250,14 @@ std::string LAMMPS_NS::bondgran_check_data_file(const std::string &file, bool sp
     rows++;
     last_row = number;
     std::string why;
-    if (current == BondgranReference::SECTION) {
+    const BondgranStore *store = current == BondgranReference::SECTION ? &BondgranStore::REFERENCE
+        : current == BondgranStore::ORIENTATION.section                  ? &BondgranStore::ORIENTATION
+                                                                          : nullptr;
+    if (store) {
       long long id;
-      why = reference_row(text, id);
-      if (why.empty() && !ids.insert(id).second) why = fmt::format("atom {} has a second row", id);
+      why = store_row(text, *store, id);
+      if (why.empty() && !ids[store->name].insert(id).second)
+        why = fmt::format("atom {} has a second row", id);
     } else if (sphere_bond && current == "Atoms") {
       long long id;
       why = atoms_row(text, id);

@@ -21,8 +21,10 @@ namespace LAMMPS_NS {
 // rank: sections with fewer or more rows than the header announces, a cut-off last line,
 // malformed or non-finite reference rows; with sphere_bond (atom_style hybrid sphere bond) also
 // Atoms rows with a non-finite value or a diameter or density <= 0, and bonds to an atom the
-// Atoms section lacks or of an atom to itself
-std::string bondgran_check_data_file(const std::string &file, bool sphere_bond);
+// Atoms section lacks or of an atom to itself; orientations (if given): whether the file has
+// the spheres' orientations (bondgran_store.h)
+std::string bondgran_check_data_file(const std::string &file, bool sphere_bond,
+                                     bool *orientations = nullptr);
 
 class BondgranReadData : public Command {
  public:

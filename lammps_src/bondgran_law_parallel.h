@@ -227,6 +227,107 @@ namespace BondgranParallelLaw {
     return kind;
   }
 
+  // --- the frictional contact
+
+  // A linear spring along the centre line, F_n = K_c overlap, repulsion only, and a tangential
+  // spring K_t of displacement xi at the contact point (the middle of the overlap), limited by
+  // Coulomb's mu F_n (it slips beyond): xi follows the relative tangential velocity of the two
+  // surfaces there, turned into the contact's current plane as it goes (keeping its length).
+  struct ContactLoads {
+    double fb[3], ta[3], tb[3];    // force on b (-fb on a), torques on a and b
+    double energy;                 // the two springs' energy
+    double slip;                   // the energy the slip dissipated in this increment
+  };
+
+  // The contact of a at xa (velocity va, angular velocity wa, radius ra) and b, overlapping:
+  // with `increment`, xi (the tangential spring's displacement, 3 values) first moves by the
+  // surfaces' relative tangential motion over dt (not in a run's set-up, which recomputes the
+  // forces of a step already taken).
+  inline void contact(const double *xa, const double *xb, const double *va, const double *vb,
+                      const double *wa, const double *wb, double ra, double rb, double Kc,
+                      double Kt, double mu, double dt, bool increment, double *xi,
+                      ContactLoads &out)
+  {
+    const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
+    const double r = sqrt(dot(d, d));
+    const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
+    const double overlap = ra + rb - r;
+    const double la = ra - 0.5 * overlap, lb = rb - 0.5 * overlap;
+    const double ca[3] = {la * n[0], la * n[1], la * n[2]};
+    const double cb[3] = {-lb * n[0], -lb * n[1], -lb * n[2]};
+    if (increment) {
+      double spin_a[3], spin_b[3];
+      cross(wa, ca, spin_a);
+      cross(wb, cb, spin_b);
+      double v[3];
+      for (int k = 0; k < 3; k++) v[k] = vb[k] + spin_b[k] - va[k] - spin_a[k];
+      const double vn = dot(v, n);
+      const double before = sqrt(dot(xi, xi)), xn = dot(xi, n);
+      for (int k = 0; k < 3; k++) xi[k] -= xn * n[k];
+      const double after = sqrt(dot(xi, xi));
+      const double keep = after > 0.0 ? before / after : 0.0;
+      for (int k = 0; k < 3; k++) xi[k] = keep * xi[k] + (v[k] - vn * n[k]) * dt;
+    }
+    const double fn = Kc * overlap;
+    double ft[3] = {-Kt * xi[0], -Kt * xi[1], -Kt * xi[2]};
+    const double ft_len = sqrt(dot(ft, ft)), limit = mu * fn;
+    out.slip = 0.0;
+    if (ft_len > limit) {
+      const double scale = limit / ft_len;
+      const double xi2 = dot(xi, xi);
+      for (int k = 0; k < 3; k++) {
+        ft[k] *= scale;
+        xi[k] *= scale;
+      }
+      out.slip = 0.5 * Kt * (xi2 - dot(xi, xi));
+    }
+    double fa[3];
+    for (int k = 0; k < 3; k++) {
+      out.fb[k] = fn * n[k] + ft[k];
+      fa[k] = -out.fb[k];
+    }
+    cross(ca, fa, out.ta);
+    cross(cb, out.fb, out.tb);
+    out.energy = 0.5 * (Kc * overlap * overlap + Kt * dot(xi, xi));
+  }
+
+  // --- the frictional platen
+
+  // A sphere of radius r touching a fixed plane (inward normal e, the sphere overlapping it by
+  // `overlap`): the normal spring K_w overlap along e and a tangential spring K_t of displacement
+  // xi (in the plane) at the contact point, limited by mu times the normal force; xi follows
+  // the sphere's surface velocity there (the plane moves only along e), except in a run's
+  // set-up. Returns the force on the sphere (f) and its torque (t).
+  inline void platen(const double *v, const double *w, double r, const double *e, double overlap,
+                     double Kw, double Kt, double mu, double dt, bool increment, double *xi,
+                     double *f, double *t, double &energy, double &slip)
+  {
+    const double lever = r - 0.5 * overlap;
+    const double c[3] = {-lever * e[0], -lever * e[1], -lever * e[2]};
+    if (increment) {
+      double spin[3];
+      cross(w, c, spin);
+      const double vc[3] = {v[0] + spin[0], v[1] + spin[1], v[2] + spin[2]};
+      const double ve = dot(vc, e);
+      for (int k = 0; k < 3; k++) xi[k] += (vc[k] - ve * e[k]) * dt;
+    }
+    const double fn = Kw * overlap;
+    double ft[3] = {-Kt * xi[0], -Kt * xi[1], -Kt * xi[2]};
+    const double ft_len = sqrt(dot(ft, ft)), limit = mu * fn;
+    slip = 0.0;
+    if (ft_len > limit) {
+      const double scale = limit / ft_len, xi2 = dot(xi, xi);
+      for (int k = 0; k < 3; k++) {
+        ft[k] *= scale;
+        xi[k] *= scale;
+      }
+      slip = 0.5 * Kt * (xi2 - dot(xi, xi));
+    }
+    for (int k = 0; k < 3; k++) f[k] = fn * e[k] + ft[k];
+    cross(c, ft, t);
+    energy = 0.5 * (Kw * overlap * overlap + Kt * dot(xi, xi));
+  }
+
 }    // namespace BondgranParallelLaw
 }    // namespace LAMMPS_NS
 

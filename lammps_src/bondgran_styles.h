@@ -20,11 +20,13 @@
 #include "dump_bondgran_local.h"
 #include "fix_bondgran_breaks.h"
 #include "fix_bondgran_damping.h"
+#include "fix_bondgran_history.h"
 #include "fix_bondgran_orientation.h"
 #include "fix_bondgran_reference.h"
 #include "fix_bondgran_timestep.h"
 #include "fix_wall_bondgran.h"
 #include "pair_bondgran_contact.h"
+#include "pair_bondgran_friction.h"
 
 #include "error.h"
 

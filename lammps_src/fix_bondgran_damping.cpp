@@ -18,7 +18,10 @@
    Global scalar: the energy the damping has removed since the fix was defined (>= 0), for the
    energy ledger (kinetic + potential + released by breaks - platen work + this = const). The
    work of F_damp over its step is counted as velocity Verlet's kinetic energy sees it:
-   F_damp . (v(t + dt/2) + v(t + 3dt/2)) / 2 dt, with v(t + 3dt/2) = v(t + dt/2) + dt F/m. */
+   F_damp . (v(t + dt/2) + v(t + 3dt/2)) / 2 dt, with v(t + 3dt/2) = v(t + dt/2) + dt F/m.
+   Where the spheres turn (a fix nve/sphere integrates their angular velocities: the second
+   model), each torque component is damped the same way, T_damp = -alpha |T| sign(omega), as
+   PFC's and YADE's local damping damp moments. */
 
 #include "fix_bondgran_damping.h"
 
@@ -69,6 +72,11 @@ void FixBondgranDamping::init()
   if (!atom->rmass_flag)
     error->all(FLERR, "fix bondgran/damping requires per-atom masses (atom_style sphere or "
                       "hybrid sphere bond)");
+  // the rotations too where the spheres turn: where some fix integrates the angular velocities
+  rotation = false;
+  if (atom->omega_flag && atom->torque_flag)
+    for (int i = 0; i < modify->nfix; i++)
+      rotation |= strncmp(modify->fix[i]->style, "nve/sphere", 10) == 0;
 }
 
 /* a run's set-up evaluates the forces of its first step again: they are damped again, but their
@@ -105,7 +113,32 @@ void FixBondgranDamping::damp(bool count)
     const double kick = 0.5 * dt / rmass[i];
     for (int d = 0; d < 3; d++) work += damp[d] * (v[i][d] + kick * f[i][d]) * dt;
   }
+  if (rotation) work += damp_rotation();
   if (count) removed_local -= work;
+}
+
+/* the same for each sphere's torque and angular velocity (solid spheres: fix nve/sphere's
+   I = 0.4 m r^2); its work as damp() counts the forces' */
+
+double FixBondgranDamping::damp_rotation()
+{
+  double **t = atom->torque, **w = atom->omega;
+  const double *rmass = atom->rmass, *radius = atom->radius;
+  const int *mask = atom->mask;
+  const double dt = update->dt;
+  double work = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double damp[3];
+    for (int d = 0; d < 3; d++) {
+      const double sign = (w[i][d] > 0.0) - (w[i][d] < 0.0);
+      damp[d] = -alpha * std::fabs(t[i][d]) * sign;
+      t[i][d] += damp[d];
+    }
+    const double kick = 0.5 * dt / (0.4 * rmass[i] * radius[i] * radius[i]);
+    for (int d = 0; d < 3; d++) work += damp[d] * (w[i][d] + kick * t[i][d]) * dt;
+  }
+  return work;
 }
 
 /* collective: the energy removed so far (summed over the ranks when asked) */

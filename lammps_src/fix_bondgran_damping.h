@@ -29,7 +29,10 @@ class FixBondgranDamping : public Fix {
   double removed;           // energy the damping has taken out since the fix was defined
   double removed_local;     // this rank's part, not yet summed
 
+  bool rotation;            // damp the torques too (the spheres turn)
+
   void damp(bool count);
+  double damp_rotation();
 };
 
 }    // namespace LAMMPS_NS

@@ -1,6 +1,6 @@
 /* bondgran: moving planar platens. See doc/fix_wall_bondgran.md.
 
-   fix ID group wall/bondgran k_w face args [face args ...]
+   fix ID group wall/bondgran k_w [friction mu k_t] face args [face args ...]
      face = xlo | xhi | ylo | yhi | zlo | zhi
      args = c0 v0 a   coordinate at the fix's time origin, inward velocity and inward
                       acceleration: c(t) = c0 + s*(v0*t + a*t^2/2), s = +1 for lo, -1 for hi
@@ -16,11 +16,16 @@
 
    A sphere of radius r whose centre is at distance d on the inner side of a wall (d < 0 once the
    centre has passed the plane) overlaps it by r - d and is pushed inward by k_w*pi*r^2*(r - d):
-   the same law as a contact with a sphere of infinite radius. */
+   the same law as a contact with a sphere of infinite radius. With friction (the second model's
+   platens, bondgran_law_parallel.h) a tangential spring k_t*pi*r^2 at the contact point, limited
+   by mu times the normal force, resists the sphere's sliding and rolling on the wall and gives
+   it a torque; its displacement is kept per sphere and wall, moves with the sphere across
+   ranks and is carried by restart files. */
 
 #include "fix_wall_bondgran.h"
 
 #include "bondgran_law.h"
+#include "bondgran_law_parallel.h"
 #include "bondgran_util.h"
 
 #include "atom.h"
@@ -28,6 +33,7 @@
 #include "domain.h"
 #include "error.h"
 #include "input.h"
+#include "memory.h"
 #include "modify.h"
 #include "update.h"
 #include "variable.h"
@@ -48,8 +54,9 @@ static int face_of(const char *name)
 }
 
 FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), nwall(0), nservo(0), in_setup(0), energy_local(0.0), nbehind_local(0),
-    have_prev(0), energy_all(0.0), work_all(0.0), nbehind_all(0.0), peak_mean(0.0)
+    Fix(lmp, narg, arg), nwall(0), nservo(0), in_setup(0), friction(false), mu(0.0), kt(0.0),
+    xi(nullptr), energy_local(0.0), nbehind_local(0), have_prev(0), energy_all(0.0),
+    work_all(0.0), nbehind_all(0.0), peak_mean(0.0), slip_local(0.0), slip_all(0.0)
 {
   if (narg < 6)
     error->all(FLERR, "fix wall/bondgran needs: k_w face args [face args ...], e.g. "
@@ -60,6 +67,18 @@ FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "fix wall/bondgran: stiffness k_w = {} must be finite and > 0", kw);
 
   int iarg = 4;
+  if (iarg < narg && strcmp(arg[iarg], "friction") == 0) {
+    if (iarg + 2 >= narg)
+      error->all(FLERR, "fix wall/bondgran: friction needs mu k_t (the friction coefficient and "
+                        "the tangential stiffness per area)");
+    mu = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    kt = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+    if (!(mu >= 0.0) || !std::isfinite(mu) || !(kt >= 0.0) || !std::isfinite(kt))
+      error->all(FLERR, "fix wall/bondgran: friction mu = {}, k_t = {} must be finite and >= 0",
+                 mu, kt);
+    friction = true;
+    iarg += 3;
+  }
   while (iarg < narg) {
     const int face = face_of(arg[iarg]);
     if (face == 6)
@@ -79,15 +98,28 @@ FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
   }
   check_servos();
 
+  if (friction) {
+    if (!atom->omega_flag || !atom->torque_flag)
+      error->all(FLERR, "fix wall/bondgran: friction needs spheres that turn: atom_style sphere "
+                        "or hybrid sphere bond, integrated by fix nve/sphere");
+    restart_peratom = 1;
+    grow_arrays(atom->nmax);
+    atom->add_callback(Atom::GROW);
+    atom->add_callback(Atom::RESTART);
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int k = 0; k < 3 * nwall; k++) xi[i][k] = 0.0;
+  }
+
   scalar_flag = 1;
   extscalar = 1;
   energy_global_flag = 1;
   vector_flag = 1;
-  size_vector = 2 * nwall + 3;
+  size_vector = 2 * nwall + 3 + friction;
   global_freq = 1;
   extvector = -1;
   extlist = new int[size_vector];
   for (int n = 0; n < size_vector; n++) extlist[n] = (n >= nwall && n < 2 * nwall) ? 0 : 1;
+  maxexchange = friction ? 3 * nwall : 0;
   restart_global = 1;
   time_depend = 1;    // elapsed() counts steps from each wall's origin: no reset_timestep
 }
@@ -148,6 +180,11 @@ int FixWallBondgran::modify_param(int narg, char **arg)
 FixWallBondgran::~FixWallBondgran()
 {
   delete[] extlist;
+  if (friction) {
+    atom->delete_callback(id, Atom::GROW);
+    atom->delete_callback(id, Atom::RESTART);
+    memory->destroy(xi);
+  }
 }
 
 int FixWallBondgran::setmask()
@@ -220,27 +257,41 @@ void FixWallBondgran::post_force(int /*vflag*/)
       const double d = side * (x[i][dim[w]] - pos[w]);
       if (d < 0.0) nbehind_local++;
       const double overlap = radius[i] - d;
-      if (overlap <= 0.0) continue;
+      if (overlap <= 0.0) {
+        if (friction) xi[i][3 * w] = xi[i][3 * w + 1] = xi[i][3 * w + 2] = 0.0;
+        continue;
+      }
       // a wall is a sphere of infinite radius: A = pi*r_i^2
       const double ka = BondgranLaw::stiffness(kw, radius[i], radius[i]);
-      const double F = BondgranLaw::force(ka, overlap);
-      f[i][dim[w]] += side * F;
-      force_local[w] += F;
+      if (friction) {
+        add_friction(i, w, ka, overlap);
+      } else {
+        const double F = BondgranLaw::force(ka, overlap);
+        f[i][dim[w]] += side * F;
+        force_local[w] += F;
+        energy_local += BondgranLaw::energy(ka, overlap);
+      }
       if (nservo) stiffness_local[w] += ka;
-      energy_local += BondgranLaw::energy(ka, overlap);
     }
   }
 
   // global totals every step: the work integrates the global forces, so that it is the same
   // for any number of ranks and a resumed run continues it exactly
-  double mine[2 * MAXWALL + 2], all[2 * MAXWALL + 2];
+  double mine[2 * MAXWALL + 3], all[2 * MAXWALL + 3];
   for (int w = 0; w < nwall; w++) mine[w] = force_local[w];
   mine[nwall] = energy_local;
   mine[nwall + 1] = nbehind_local;
   for (int w = 0; w < nwall; w++) mine[nwall + 2 + w] = stiffness_local[w];
-  MPI_Allreduce(mine, all, nservo ? 2 * nwall + 2 : nwall + 2, MPI_DOUBLE, MPI_SUM, world);
+  int nsum = nservo ? 2 * nwall + 2 : nwall + 2;
+  if (friction) {
+    mine[2 * nwall + 2] = slip_local;    // after the stiffnesses, which it then sums too
+    slip_local = 0.0;
+    nsum = 2 * nwall + 3;
+  }
+  MPI_Allreduce(mine, all, nsum, MPI_DOUBLE, MPI_SUM, world);
   energy_all = all[nwall];
   nbehind_all = all[nwall + 1];
+  if (friction) slip_all += all[2 * nwall + 2];
 
   // work done on the spheres, trapezoidal in time; the peak of the mean force over the walls
   // with a prescribed motion (all of them when every wall is a servo)
@@ -264,6 +315,78 @@ void FixWallBondgran::post_force(int /*vflag*/)
                            update->dt);
 }
 
+/* The frictional platen on touching sphere i (spring constant ka of its normal spring): the
+   normal and tangential forces, the torque, the energy and the slip (bondgran_law_parallel.h) */
+
+void FixWallBondgran::add_friction(int i, int w, double ka, double overlap)
+{
+  double e[3] = {0.0, 0.0, 0.0}, f[3], t[3], energy, slip;
+  e[dim[w]] = motion[w].side;
+  const double Kt = BondgranLaw::stiffness(kt, atom->radius[i], atom->radius[i]);
+  BondgranParallelLaw::platen(atom->v[i], atom->omega[i], atom->radius[i], e, overlap, ka, Kt, mu,
+                              update->dt, !update->setupflag && !in_setup, &xi[i][3 * w], f, t,
+                              energy, slip);
+  for (int k = 0; k < 3; k++) {
+    atom->f[i][k] += f[k];
+    atom->torque[i][k] += t[k];
+  }
+  force_local[w] += ka * overlap;
+  energy_local += energy;
+  slip_local += slip;
+}
+
+void FixWallBondgran::grow_arrays(int nmax)
+{
+  memory->grow(xi, nmax, 3 * nwall, "wall/bondgran:xi");
+}
+
+void FixWallBondgran::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < 3 * nwall; k++) xi[j][k] = xi[i][k];
+}
+
+void FixWallBondgran::set_arrays(int i)
+{
+  for (int k = 0; k < 3 * nwall; k++) xi[i][k] = 0.0;
+}
+
+int FixWallBondgran::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < 3 * nwall; k++) buf[k] = xi[i][k];
+  return 3 * nwall;
+}
+
+int FixWallBondgran::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < 3 * nwall; k++) xi[nlocal][k] = buf[k];
+  return 3 * nwall;
+}
+
+int FixWallBondgran::pack_restart(int i, double *buf)
+{
+  buf[0] = 1 + 3 * nwall;
+  for (int k = 0; k < 3 * nwall; k++) buf[1 + k] = xi[i][k];
+  return 1 + 3 * nwall;
+}
+
+void FixWallBondgran::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  for (int k = 0; k < 3 * nwall; k++) xi[nlocal][k] = extra[nlocal][m + 1 + k];
+}
+
+int FixWallBondgran::size_restart(int /*nlocal*/)
+{
+  return 1 + 3 * nwall;
+}
+
+int FixWallBondgran::maxsize_restart()
+{
+  return 1 + 3 * nwall;
+}
+
 /* elastic energy of the wall overlaps (added to pe with fix_modify energy yes) */
 
 double FixWallBondgran::compute_scalar()
@@ -283,14 +406,23 @@ double FixWallBondgran::compute_vector(int n)
   if (n < 2 * nwall) return pos[n - nwall];
   if (n == 2 * nwall) return work_all;
   if (n == 2 * nwall + 1) return nbehind_all;
-  return peak_mean;
+  if (n == 2 * nwall + 2) return peak_mean;
+  return slip_all;
 }
 
 /* the touching spheres, for compute bondgran/dt: a spring to an immovable body each */
 
 void FixWallBondgran::add_springs(BondgranRows &rows)
 {
-  for_each_touching([&](int i, int, double ka, double) { rows.add_fixed(i, ka); });
+  for_each_touching([&](int i, int, double ka, double overlap) {
+    if (!friction) {
+      rows.add_fixed(i, ka);
+      return;
+    }
+    const double r = atom->radius[i], Kt = BondgranLaw::stiffness(kt, r, r);
+    const double lever = r - 0.5 * overlap;
+    rows.add_fixed(i, MAX(ka, Kt), Kt * lever, Kt * lever * lever);
+  });
 }
 
 /* the forces on the touching spheres, for compute bondgran/balance */
@@ -299,7 +431,17 @@ void FixWallBondgran::add_forces(BondgranForces &forces)
 {
   for_each_touching([&](int i, int w, double ka, double overlap) {
     double f[3] = {0.0, 0.0, 0.0};
-    f[dim[w]] = motion[w].side * BondgranLaw::force(ka, overlap);
+    if (friction) {    // the tangential spring as it is
+      const double r = atom->radius[i];
+      double e[3] = {0.0, 0.0, 0.0}, t[3], spring[3], energy, slip;
+      e[dim[w]] = motion[w].side;
+      for (int k = 0; k < 3; k++) spring[k] = xi[i][3 * w + k];
+      BondgranParallelLaw::platen(atom->v[i], atom->omega[i], r, e, overlap, ka,
+                                  BondgranLaw::stiffness(kt, r, r), mu, 0.0, false, spring, f, t,
+                                  energy, slip);
+    } else {
+      f[dim[w]] = motion[w].side * BondgranLaw::force(ka, overlap);
+    }
     forces.add_fixed(i, f);
   });
 }
@@ -310,12 +452,14 @@ void FixWallBondgran::add_forces(BondgranForces &forces)
 void FixWallBondgran::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double list[3 + 2 * MAXWALL] = {(double) nwall, work_all, peak_mean};
+  // a frictional fix writes its face count negative and its slip energy last
+  double list[4 + 2 * MAXWALL] = {(double) (friction ? -nwall : nwall), work_all, peak_mean};
   for (int w = 0; w < nwall; w++) {
     list[3 + w] = (double) motion[w].origin;
     list[3 + nwall + w] = motion[w].servo_pos;
   }
-  const int n = 3 + 2 * nwall;
+  int n = 3 + 2 * nwall;
+  if (friction) list[n++] = slip_all;
   const int size = n * sizeof(double);
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list, sizeof(double), n, fp);
@@ -324,14 +468,16 @@ void FixWallBondgran::write_restart(FILE *fp)
 void FixWallBondgran::restart(char *buf)
 {
   const auto *list = (const double *) buf;
-  if ((int) list[0] != nwall)
-    error->all(FLERR, "fix wall/bondgran {}: the restart file's fix has {} faces, this one {}; "
-                      "re-specify the fix with the faces and motions it was written with",
-               id, (int) list[0], nwall);
+  if ((int) list[0] != (friction ? -nwall : nwall))
+    error->all(FLERR, "fix wall/bondgran {}: the restart file's fix has {} faces{}, this one {}{}; "
+                      "re-specify the fix with the faces, motions and friction it was written "
+                      "with", id, abs((int) list[0]), list[0] < 0 ? " with friction" : "", nwall,
+               friction ? " with friction" : "");
   work_all = list[1];
   peak_mean = list[2];
   for (int w = 0; w < nwall; w++) {
     motion[w].origin = (bigint) list[3 + w];
     if (is_servo(w)) motion[w].servo_pos = motion[w].servo_next = list[3 + nwall + w];
   }
+  if (friction) slip_all = list[3 + 2 * nwall];
 }

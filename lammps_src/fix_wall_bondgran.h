@@ -32,6 +32,15 @@ class FixWallBondgran : public Fix, public BondgranDiagnostics {
   void write_restart(FILE *) override;
   void restart(char *) override;
   int modify_param(int, char **) override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
 
   void add_springs(BondgranRows &) override;
   void add_forces(BondgranForces &) override;
@@ -45,6 +54,9 @@ class FixWallBondgran : public Fix, public BondgranDiagnostics {
   double stiffness_all[MAXWALL];  // sum of the touching spheres' springs k_w*pi*r^2
   int in_setup;                   // setup's force call: the servo walls do not move
   double kw;                  // wall stiffness (force / length^3)
+  bool friction;              // frictional platens (the second model): mu and k_t
+  double mu, kt;              // friction coefficient, tangential stiffness (force / length^3)
+  double **xi;                // friction: each owned sphere's tangential springs, 3 per wall
 
   double pos[MAXWALL], pos_prev[MAXWALL];
   double force_local[MAXWALL];    // force on the spheres, this rank
@@ -54,8 +66,10 @@ class FixWallBondgran : public Fix, public BondgranDiagnostics {
   int have_prev;              // pos_prev/force_prev belong to the previous step
   double force_all[MAXWALL], force_prev[MAXWALL], energy_all, work_all, nbehind_all;
   double peak_mean;           // largest mean wall force since the fix was defined
+  double slip_local, slip_all;    // friction: energy the slips dissipated (this step, total)
 
   double elapsed(int w) const;
+  void add_friction(int i, int w, double ka, double overlap);
   int wall_of(const char *face) const;
   void check_servos();
   double area(int w) const;

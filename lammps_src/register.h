@@ -12,6 +12,7 @@
    LAMMPS's -h list, style the plugin style (pair, bond, fix, compute, dump or command) */
 #define BONDGRAN_STYLE_LIST(X)                                                                 \
   X("Pair styles", pair, "bondgran/contact", PairBondgranContact)                      \
+  X("Pair styles", pair, "bondgran/friction", PairBondgranFriction)                    \
   X("Bond styles", bond, "bondgran", BondBondgran)                                      \
   X("Bond styles", bond, "bondgran/parallel", BondBondgranParallel)                     \
   X("Fix styles", fix, "wall/bondgran", FixWallBondgran)                                 \
@@ -32,6 +33,7 @@
    the retired fix bondgran/bonds, which stops an old script with the new way */
 #define BONDGRAN_COMPANION_LIST(X)                                                             \
   X("", fix, "BONDGRAN/BREAKS", FixBondgranBreaks)                                       \
+  X("", fix, "BONDGRAN/HISTORY", FixBondgranHistory)                                     \
   X("", fix, "BONDGRAN/ORIENTATION", FixBondgranOrientation)                             \
   X("", fix, "BONDGRAN/REFERENCE", FixBondgranReference)                                 \
   X("", fix, "BONDGRAN/TIMESTEP", FixBondgranTimestep)                                   \

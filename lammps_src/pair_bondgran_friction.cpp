@@ -1,0 +1,418 @@
+/* bondgran: pair_style bondgran/friction, the second model's contact. The law is
+   bondgran_law_parallel.h (contact); see doc/pair_bondgran_friction.md.
+
+   pair_style bondgran/friction
+   pair_coeff I J k_c k_t mu      (normal and tangential stiffness per area, friction coefficient)
+
+   Every overlapping pair without an intact bond gets F_n = k_c A overlap (A = pi r_min^2, as the
+   simplest model's contact) and a tangential spring k_t A limited by mu F_n, which gives both
+   spheres a torque. The contact list (bondgran_contacts.h) holds every pair within r_i + r_j +
+   skin, bonded ones too: a pair's special 1-2 list tells whether it is bonded as the force loop
+   meets it, so a pair whose bond broke is a contact from the next evaluation on (the bond style
+   gives it the normal force in the evaluation that breaks it). Each pair is held by the rank of
+   its atom of the smaller ID (newton on; with newton off by both ranks, which compute the same
+   numbers, the pair taken from that atom to the other), which keeps its tangential spring with
+   that atom between list builds (fix BONDGRAN/HISTORY): the springs follow the atoms across
+   ranks, list builds and restart files. A run's set-up recomputes the forces of its first step
+   without moving the springs. */
+
+#include "pair_bondgran_friction.h"
+
+#include "bondgran_law.h"
+#include "bondgran_law_parallel.h"
+#include "bondgran_ownership.h"
+#include "bondgran_tally.h"
+#include "bondgran_util.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using BondgranParallelLaw::ContactLoads;
+
+PairBondgranFriction::PairBondgranFriction(LAMMPS *lmp) :
+    Pair(lmp), kc(nullptr), kt(nullptr), mu(nullptr), maxrad(nullptr), history(nullptr),
+    slip_local(0.0)
+{
+  single_enable = 1;
+  restartinfo = 1;
+  writedata = 1;
+  finitecutflag = 1;
+  contacts.track_origins();
+}
+
+PairBondgranFriction::~PairBondgranFriction()
+{
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(kc);
+    memory->destroy(kt);
+    memory->destroy(mu);
+    delete[] maxrad;
+  }
+}
+
+void PairBondgranFriction::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(kc, n + 1, n + 1, "pair:kc");
+  memory->create(kt, n + 1, n + 1, "pair:kt");
+  memory->create(mu, n + 1, n + 1, "pair:mu");
+  maxrad = new double[n + 1];
+}
+
+/* The contact list of the current atoms, and each contact's spring from the atoms' store: held
+   by its atom of the smaller ID if this rank owns it, else by the other. */
+
+void PairBondgranFriction::build()
+{
+  contacts.build(lmp, false, BondgranContacts::SMALLER_ID);
+  xi.assign(3 * (size_t) contacts.size(), 0.0);
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  int m = 0;
+  contacts.for_each([&](int i, int j) {
+    const int a = tag[i] < tag[j] ? i : j, b = a == i ? j : i;
+    if (a < nlocal)
+      history->find(a, tag[b], &xi[3 * m]);
+    else
+      history->find(b, tag[a], &xi[3 * m]);
+    m++;
+  });
+  history->live = true;
+}
+
+/* FixBondgranHistory::Holder: every spring with a displacement into the store, on each owned
+   atom of its pair */
+
+void PairBondgranFriction::save_history()
+{
+  if (!contacts.built()) return;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  int m = 0;
+  contacts.for_each([&](int i, int j) {
+    const double *value = &xi[3 * m++];
+    if (value[0] == 0.0 && value[1] == 0.0 && value[2] == 0.0) return;
+    if (i < nlocal) history->store(i, tag[j], value);
+    if (j < nlocal) history->store(j, tag[i], value);
+  });
+}
+
+bool PairBondgranFriction::touching(int i, int j, int &a, int &b) const
+{
+  double **x = atom->x;
+  const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+  const double radsum = atom->radius[i] + atom->radius[j];
+  if (dx * dx + dy * dy + dz * dz >= radsum * radsum) return false;
+  const tagint *tag = atom->tag;
+  a = tag[i] < tag[j] ? i : j;
+  b = a == i ? j : i;
+  // an intact bond: the owned atom's special 1-2 list names the other
+  const int o = a < atom->nlocal ? a : b;
+  return BondgranUtil::find_tag(atom->special[o], atom->nspecial[o][0], tag[o == a ? b : a]) < 0;
+}
+
+void PairBondgranFriction::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  if (!contacts.built() || neighbor->ago == 0) build();
+  contacts.refresh_near(lmp);
+  using namespace BondgranTally;
+  switch (2 * mode(evflag, eflag_global, eflag_atom, vflag_either) + force->newton_pair) {
+    case 0: eval<NONE, 0>(); break;
+    case 1: eval<NONE, 1>(); break;
+    case 2: eval<ENERGY, 0>(); break;
+    case 3: eval<ENERGY, 1>(); break;
+    case 4: eval<ALL, 0>(); break;
+    default: eval<ALL, 1>(); break;
+  }
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+template <int TALLY, int NEWTON_PAIR> void PairBondgranFriction::eval()
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double **f = atom->f, **torque = atom->torque;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  const bool increment = !update->setupflag;
+  const double dt = update->dt;
+  double energy_sum = 0.0, slip = 0.0;
+
+  contacts.for_each_near_with_origin([&](int i, int j, int m) {
+    double *spring = &xi[3 * m];
+    int a, b;
+    if (!touching(i, j, a, b)) {
+      spring[0] = spring[1] = spring[2] = 0.0;    // a contact that opens forgets its spring
+      return;
+    }
+    const double area = BondgranLaw::area(radius[a], radius[b]);
+    const int ta = type[a], tb = type[b];
+    ContactLoads load;
+    BondgranParallelLaw::contact(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a],
+                                 radius[b], kc[ta][tb] * area, kt[ta][tb] * area, mu[ta][tb], dt,
+                                 increment, spring, load);
+    // each slip once over the ranks (both ranks of a pair compute it with newton off)
+    if (BondgranOwnership::counts(NEWTON_PAIR, a, b, nlocal, tag)) slip += load.slip;
+    if (NEWTON_PAIR || a < nlocal)
+      for (int d = 0; d < 3; d++) {
+        f[a][d] -= load.fb[d];
+        torque[a][d] += load.ta[d];
+      }
+    if (NEWTON_PAIR || b < nlocal)
+      for (int d = 0; d < 3; d++) {
+        f[b][d] += load.fb[d];
+        torque[b][d] += load.tb[d];
+      }
+    if (TALLY == BondgranTally::ENERGY)
+      BondgranTally::energy<NEWTON_PAIR>(energy_sum, load.energy, a, b, nlocal);
+    if (TALLY == BondgranTally::ALL)
+      ev_tally_xyz(a, b, nlocal, NEWTON_PAIR, load.energy, 0.0, -load.fb[0], -load.fb[1],
+                   -load.fb[2], x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]);
+  });
+  if (TALLY == BondgranTally::ENERGY) eng_vdwl += energy_sum;
+  history->add_slip(slip);
+}
+
+/* pair_style bondgran/friction takes no settings */
+
+void PairBondgranFriction::settings(int narg, char **arg)
+{
+  if (narg != 0)
+    error->all(FLERR, "pair_style bondgran/friction takes no arguments (got '{}'); set the "
+                      "contact with pair_coeff I J k_c k_t mu", arg[0]);
+}
+
+/* pair_coeff I J k_c k_t mu */
+
+void PairBondgranFriction::coeff(int narg, char **arg)
+{
+  if (narg != 5)
+    error->all(FLERR, "pair_coeff for bondgran/friction needs: I J k_c k_t mu (normal and "
+                      "tangential stiffness per area, friction coefficient; got {} arguments)",
+               narg);
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  const double kc_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double kt_one = utils::numeric(FLERR, arg[3], false, lmp);
+  const double mu_one = utils::numeric(FLERR, arg[4], false, lmp);
+  if (!(kc_one > 0.0) || !std::isfinite(kc_one) || !(kt_one >= 0.0) || !std::isfinite(kt_one))
+    error->all(FLERR, "pair_coeff bondgran/friction: stiffnesses k_c = {} (> 0) and k_t = {} "
+                      "(>= 0) must be finite", kc_one, kt_one);
+  if (!(mu_one >= 0.0) || !std::isfinite(mu_one))
+    error->all(FLERR, "pair_coeff bondgran/friction: friction coefficient mu = {} must be "
+                      "finite and >= 0", mu_one);
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      kc[i][j] = kc_one;
+      kt[i][j] = kt_one;
+      mu[i][j] = mu_one;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0)
+    error->all(FLERR, "pair_coeff bondgran/friction: no type pairs in {} {}", arg[0], arg[1]);
+}
+
+void PairBondgranFriction::init_style()
+{
+  BondgranUtil::check_spheres(lmp, 1, "pair_style bondgran/friction");
+  if (!atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "pair_style bondgran/friction needs spheres that turn: atom_style sphere "
+                      "or hybrid sphere bond, integrated by fix nve/sphere");
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "pair_style bondgran/friction needs the ghosts' velocities: comm_modify "
+                      "vel yes");
+  if (atom->molecular == Atom::MOLECULAR && force->special_lj[1] != 0.0)
+    error->all(FLERR, "pair bondgran/friction: a bonded pair is no contact: special_bonds "
+                      "lj/coul 0 1 1 (the bondgran styles set it where the weights are "
+                      "LAMMPS's defaults), not {}", force->special_lj[1]);
+  if ((neighbor->every > 1 || neighbor->delay > 0 || !neighbor->dist_check) && comm->me == 0)
+    error->warning(FLERR, "pair bondgran/friction: neigh_modify every {} delay {} check {} can "
+                          "miss contacts; use 'neigh_modify every 1 delay 0 check yes'",
+                   neighbor->every, neighbor->delay, neighbor->dist_check ? "yes" : "no");
+  // the springs' store, made once (after read_restart it takes its values back)
+  int ifix = modify->find_fix(FixBondgranHistory::ID);
+  if (ifix < 0) {
+    modify->add_fix(fmt::format("{} all BONDGRAN/HISTORY", FixBondgranHistory::ID));
+    ifix = modify->find_fix(FixBondgranHistory::ID);
+  }
+  history = dynamic_cast<FixBondgranHistory *>(modify->fix[ifix]);
+  if (!history)
+    error->all(FLERR, "pair bondgran/friction: fix {} is not its BONDGRAN/HISTORY fix; give "
+                      "your own fix another ID", FixBondgranHistory::ID);
+  history->set_holder(this);
+  contacts.invalidate();
+  const int n = atom->ntypes;
+  std::vector<double> mine(n + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++)
+    mine[atom->type[i]] = MAX(mine[atom->type[i]], atom->radius[i]);
+  MPI_Allreduce(mine.data() + 1, maxrad + 1, n, MPI_DOUBLE, MPI_MAX, world);
+}
+
+/* unset I,J coefficients: geometric means of the stiffnesses, of mu too */
+
+double PairBondgranFriction::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) {
+    kc[i][j] = sqrt(kc[i][i] * kc[j][j]);
+    kt[i][j] = sqrt(kt[i][i] * kt[j][j]);
+    mu[i][j] = sqrt(mu[i][i] * mu[j][j]);
+  }
+  kc[j][i] = kc[i][j];
+  kt[j][i] = kt[i][j];
+  mu[j][i] = mu[i][j];
+  return maxrad[i] + maxrad[j];
+}
+
+void PairBondgranFriction::write_restart(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (!setflag[i][j]) continue;
+      fwrite(&kc[i][j], sizeof(double), 1, fp);
+      fwrite(&kt[i][j], sizeof(double), 1, fp);
+      fwrite(&mu[i][j], sizeof(double), 1, fp);
+    }
+}
+
+void PairBondgranFriction::read_restart(FILE *fp)
+{
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (!setflag[i][j]) continue;
+      for (double **c : {kc, kt, mu}) {
+        if (me == 0) utils::sfread(FLERR, &c[i][j], sizeof(double), 1, fp, nullptr, error);
+        MPI_Bcast(&c[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+}
+
+void PairBondgranFriction::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    fprintf(fp, "%d %.17g %.17g %.17g\n", i, kc[i][i], kt[i][i], mu[i][i]);
+}
+
+void PairBondgranFriction::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      fprintf(fp, "%d %d %.17g %.17g %.17g\n", i, j, kc[i][j], kt[i][j], mu[i][j]);
+}
+
+/* the normal force (over distance) and the normal spring's energy of i and j at rsq: the
+   contact's central part, for compute pair/local and the contact-law interface */
+
+double PairBondgranFriction::single(int i, int j, int itype, int jtype, double rsq,
+                                    double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  fforce = 0.0;
+  const double radsum = atom->radius[i] + atom->radius[j];
+  if (rsq >= radsum * radsum || rsq == 0.0) return 0.0;
+  const double r = sqrt(rsq), overlap = radsum - r;
+  const double K = kc[itype][jtype] * BondgranLaw::area(atom->radius[i], atom->radius[j]);
+  fforce = K * overlap / r;
+  return 0.5 * K * overlap * overlap;
+}
+
+double PairBondgranFriction::central_contact(int i, int j, double rsq, double &fpair)
+{
+  return single(i, j, atom->type[i], atom->type[j], rsq, 1.0, 1.0, fpair);
+}
+
+double PairBondgranFriction::contact_stiffness(int i, int j, double rsq)
+{
+  const double radsum = atom->radius[i] + atom->radius[j];
+  if (rsq >= radsum * radsum) return 0.0;
+  return kc[atom->type[i]][atom->type[j]] * BondgranLaw::area(atom->radius[i], atom->radius[j]);
+}
+
+/* the touching contacts, for compute bondgran/dt: the normal and tangential springs and the
+   tangential spring's levers (BondgranRows::Blocks) */
+
+void PairBondgranFriction::add_springs(BondgranRows &rows)
+{
+  if (!contacts.built()) build();
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  contacts.for_each([&](int i, int j) {
+    int a, b;
+    if (!touching(i, j, a, b)) return;
+    const double dx = x[a][0] - x[b][0], dy = x[a][1] - x[b][1], dz = x[a][2] - x[b][2];
+    const double overlap = radius[a] + radius[b] - sqrt(dx * dx + dy * dy + dz * dz);
+    const double area = BondgranLaw::area(radius[a], radius[b]);
+    const double Kc = kc[type[a]][type[b]] * area, Kt = kt[type[a]][type[b]] * area;
+    const double La = radius[a] - 0.5 * overlap, Lb = radius[b] - 0.5 * overlap;
+    const BondgranRows::Blocks blocks = {MAX(Kc, Kt), Kt * La, Kt * Lb, Kt * La * La,
+                                         Kt * Lb * Lb, Kt * La * Lb};
+    if (newton_pair || a < nlocal)
+      rows.add_pair(a, b, blocks, newton_pair || b < nlocal);
+    else {
+      const BondgranRows::Blocks swapped = {blocks.xx, blocks.xr_j, blocks.xr_i, blocks.rr_j,
+                                            blocks.rr_i, blocks.rr_ij};
+      rows.add_pair(b, a, swapped, false);
+    }
+  });
+}
+
+/* the forces of the touching contacts with their springs as they are, for compute
+   bondgran/balance (each counted once: bondgran_ownership.h) */
+
+void PairBondgranFriction::add_forces(BondgranForces &forces)
+{
+  if (!contacts.built()) build();
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  int m = 0;
+  contacts.for_each([&](int i, int j) {
+    double spring[3] = {xi[3 * m], xi[3 * m + 1], xi[3 * m + 2]};
+    m++;
+    int a, b;
+    if (!touching(i, j, a, b)) return;
+    const double area = BondgranLaw::area(radius[a], radius[b]);
+    ContactLoads load;
+    BondgranParallelLaw::contact(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a],
+                                 radius[b], kc[type[a]][type[b]] * area,
+                                 kt[type[a]][type[b]] * area, mu[type[a]][type[b]], 0.0, false,
+                                 spring, load);
+    const double fa[3] = {-load.fb[0], -load.fb[1], -load.fb[2]};
+    forces.add_pair(a, b, fa, newton_pair || a < nlocal, newton_pair || b < nlocal,
+                    BondgranOwnership::counts(newton_pair, a, b, nlocal, atom->tag));
+  });
+}
+
+double PairBondgranFriction::memory_usage()
+{
+  return Pair::memory_usage() + contacts.memory_usage() + (double) xi.capacity() * sizeof(double);
+}

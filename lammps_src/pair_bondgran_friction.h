@@ -1,0 +1,71 @@
+/* bondgran: the second model's frictional contact between rotating spheres
+   (bondgran_law_parallel.h: a linear normal spring and a tangential spring limited by Coulomb
+   friction, its displacement kept per contact). See doc/pair_bondgran_friction.md. */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(bondgran/friction,PairBondgranFriction);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_BONDGRAN_FRICTION_H
+#define LMP_PAIR_BONDGRAN_FRICTION_H
+
+#include "bondgran_contact_law.h"
+#include "bondgran_contacts.h"
+#include "bondgran_diagnostics.h"
+#include "fix_bondgran_history.h"
+#include "pair.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairBondgranFriction : public Pair,
+                             public BondgranDiagnostics,
+                             public BondgranContactLaw,
+                             public FixBondgranHistory::Holder {
+ public:
+  PairBondgranFriction(class LAMMPS *);
+  ~PairBondgranFriction() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  double memory_usage() override;
+
+  void add_springs(BondgranRows &) override;
+  void add_forces(BondgranForces &) override;
+
+  double central_contact(int i, int j, double rsq, double &fpair) override;
+  double contact_stiffness(int i, int j, double rsq) override;
+  bool sees_broken_pairs() const override { return true; }
+
+  void save_history() override;
+
+ protected:
+  double **kc, **kt, **mu;    // per type pair: normal and tangential stiffness per area, mu
+  double *maxrad;             // largest radius of each atom type, sets the neighbour cut-off
+  BondgranContacts contacts;  // every pair within r_i + r_j + skin, bonded ones too
+  std::vector<double> xi;     // the tangential spring of each contact of the list, 3 values
+  FixBondgranHistory *history;
+  double slip_local;          // energy the slips of this rank's contacts dissipated
+
+  void allocate();
+  void build();
+  // the contact of list entry (i, j) now, a = its atom of the smaller ID; false if the two do
+  // not overlap or are bonded
+  bool touching(int i, int j, int &a, int &b) const;
+  template <int TALLY, int NEWTON_PAIR> void eval();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
