@@ -104,6 +104,7 @@ void BondBondgranParallel::refresh_refs(double **ref)
     Reference &r = refs[n];
     for (int d = 0; d < 3; d++) r.d0[d] = ref[b][d] - ref[a][d];
     if (periodic) BondgranCompat::minimum_image(domain, r.d0);
+    r.l0 = sqrt(r.d0[0] * r.d0[0] + r.d0[1] * r.d0[1] + r.d0[2] * r.d0[2]);
     r.tension_factor = r.cohesion_factor = 1.0;
     if (scatter[type] > 0.0)
       scattered(scatter[type], seed[type], tag[a], tag[b], r.tension_factor, r.cohesion_factor);
@@ -124,7 +125,7 @@ void BondBondgranParallel::loads(int n, int &a, int &b, Loads &out) const
   b = a == i1 ? i2 : i1;
   double **q = atom->darray[quat_index];
   bond(atom->x[a], atom->x[b], q[a], q[b], atom->radius[a], atom->radius[b], refs[n].d0,
-       kn[type], ks[type], lambda[type], out);
+       refs[n].l0, kn[type], ks[type], lambda[type], out);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -483,8 +484,9 @@ double BondBondgranParallel::single(int btype, double rsq, int i, int j, double 
   if (domain->xperiodic || domain->yperiodic || domain->zperiodic)
     BondgranCompat::minimum_image(domain, d0);
   Loads load;
-  bond(atom->x[a], atom->x[b], q[a], q[b], atom->radius[a], atom->radius[b], d0, kn[btype],
-       ks[btype], lambda[btype], load);
+  bond(atom->x[a], atom->x[b], q[a], q[b], atom->radius[a], atom->radius[b], d0,
+       sqrt(d0[0] * d0[0] + d0[1] * d0[1] + d0[2] * d0[2]), kn[btype], ks[btype], lambda[btype],
+       load);
   fforce = -load.normal / sqrt(rsq);
   return load.energy;
 }

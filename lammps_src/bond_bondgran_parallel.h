@@ -36,7 +36,7 @@ class BondBondgranParallel : public BondBondgranBase {
   void add_forces(BondgranForces &) override;
 
   // the loads of bondlist entry n now, on a = the atom of the smaller ID (sets a and b)
-  void loads(int n, int &a, int &b, BondgranParallelLaw::Loads &out) const;
+  inline void loads(int n, int &a, int &b, BondgranParallelLaw::Loads &out) const;
 
  protected:
   // per bond type: stiffnesses per area, the bond-radius multiplier, and the break law
@@ -47,9 +47,10 @@ class BondBondgranParallel : public BondBondgranBase {
   int quat_index;     // atom->darray index of the orientations
 
   // per bondlist entry, refreshed whenever the bondlist is rebuilt: the reference separation
-  // from its smaller-ID atom to the other, and the strengths' factors (1 without scatter)
+  // from its smaller-ID atom to the other and its length, and the strengths' factors (1
+  // without scatter)
   struct Reference {
-    double d0[3], tension_factor, cohesion_factor;
+    double d0[3], l0, tension_factor, cohesion_factor;
   };
   std::vector<Reference> refs;
 

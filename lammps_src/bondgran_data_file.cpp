@@ -38,6 +38,7 @@
 #include <cstring>
 #include <map>
 #include <unordered_set>
+#include <unistd.h>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -46,32 +47,103 @@ namespace {
 bool sphere_bond_rows(LAMMPS *lmp);
 }
 
+/* The orientations' section, read apart: the file without it into a temporary file for
+   read_data (whose 2021 version skips the keyword that follows a fix's section, so that a file
+   cannot hold two such sections), and its rows, "ID w x y z", kept. Rank 0 only. */
+
+static std::string split_orientations(const std::string &file, std::string &stripped,
+                                      std::vector<double> &rows)
+{
+  const bool gz = file.size() > 3 && file.compare(file.size() - 3, 3, ".gz") == 0;
+  FILE *in = gz ? popen(("gzip -dc '" + file + "'").c_str(), "r") : fopen(file.c_str(), "r");
+  if (!in) return fmt::format("cannot open {}: {}", file, utils::getsyserror());
+  char name[] = "/tmp/bondgran-read-data-XXXXXX";
+  const int fd = mkstemp(name);
+  FILE *out = fd >= 0 ? fdopen(fd, "w") : nullptr;
+  if (!out) {
+    gz ? pclose(in) : fclose(in);
+    return fmt::format("cannot write a temporary copy of {} into /tmp: {}", file,
+                       utils::getsyserror());
+  }
+  stripped = name;
+  const std::string section = BondgranStore::ORIENTATION.section;
+  std::vector<char> line(1 << 16);
+  bool inside = false;
+  while (fgets(line.data(), (int) line.size(), in)) {
+    std::string text(line.data(), strcspn(line.data(), "#"));
+    const size_t a = text.find_first_not_of(" \t\r\n"), b = text.find_last_not_of(" \t\r\n");
+    text = a == std::string::npos ? std::string() : text.substr(a, b - a + 1);
+    const bool keyword = !text.empty() && !(isdigit((unsigned char) text[0]) ||
+                                            strchr("+-.", text[0]));
+    if (keyword) inside = text == section;
+    if (!inside) {
+      fputs(line.data(), out);
+    } else if (!keyword && !text.empty()) {
+      double id, q[4];
+      sscanf(text.c_str(), "%lf %lf %lf %lf %lf", &id, &q[0], &q[1], &q[2], &q[3]);
+      rows.insert(rows.end(), {id, q[0], q[1], q[2], q[3]});
+    }
+  }
+  gz ? pclose(in) : fclose(in);
+  if (fclose(out) != 0) return fmt::format("writing the temporary copy of {} failed", file);
+  return "";
+}
+
 void BondgranReadData::command(int narg, char **arg)
 {
   if (narg < 1) error->all(FLERR, "bondgran/read_data needs: FILE [read_data keywords ...]");
   bool orientations = false;
-  const std::string problem = comm->me == 0
+  std::string problem = comm->me == 0
       ? bondgran_check_data_file(arg[0], sphere_bond_rows(lmp), &orientations)
       : std::string();
   BondgranUtil::error_all_if(lmp, !problem.empty(), "bondgran/read_data: " + problem, FLERR);
   int with_orientations = orientations;
   MPI_Bcast(&with_orientations, 1, MPI_INT, 0, world);
+  std::string stripped;
+  std::vector<double> rows;
+  if (with_orientations && comm->me == 0) problem = split_orientations(arg[0], stripped, rows);
+  BondgranUtil::error_all_if(lmp, !problem.empty(), "bondgran/read_data: " + problem, FLERR);
 
-  // before read_data builds the special lists, and the stores its sections go to
+  // before read_data builds the special lists, and the store its section goes to
   BondgranUtil::ensure_special_bonds(lmp, "bondgran/read_data");
-  std::vector<const BondgranStore *> stores = {&BondgranStore::REFERENCE};
-  if (with_orientations) stores.push_back(&BondgranStore::ORIENTATION);
+  BondgranReference::require(lmp, "bondgran/read_data");
   std::vector<char *> args(arg, arg + narg);
-  std::vector<std::string> words;
-  words.reserve(4 * stores.size());
-  for (const BondgranStore *store : stores) {
-    store->require(lmp, "bondgran/read_data");
-    for (const char *word : {"fix", store->name, "NULL", store->section}) words.emplace_back(word);
+  std::string fix_id = BondgranReference::FIX_ID, none = "NULL",
+              section = BondgranReference::SECTION, keyword = "fix";
+  for (std::string *s : {&keyword, &fix_id, &none, &section}) args.push_back(&(*s)[0]);
+  // every rank names the stripped copy, which rank 0 alone reads
+  std::string path = with_orientations ? "/tmp/bondgran-stripped" : std::string(arg[0]);
+  if (with_orientations) {
+    int n = (int) stripped.size();
+    MPI_Bcast(&n, 1, MPI_INT, 0, world);
+    path.resize(n);
+    if (comm->me == 0) path = stripped;
+    MPI_Bcast(&path[0], n, MPI_CHAR, 0, world);
+    args[0] = &path[0];
   }
-  for (std::string &w : words) args.push_back(&w[0]);
   ReadData(lmp).command((int) args.size(), args.data());
-  for (const BondgranStore *store : stores)    // the box exists: now their writers
-    store->require(lmp, "bondgran/read_data");
+  if (with_orientations && comm->me == 0) unlink(stripped.c_str());
+  BondgranReference::require(lmp, "bondgran/read_data");    // the box exists: now its writer
+  if (!with_orientations) return;
+
+  // the orientations, to the ranks that own their atoms
+  BondgranStore::ORIENTATION.require(lmp, "bondgran/read_data");
+  double **q = atom->darray[BondgranStore::ORIENTATION.index(lmp, "bondgran/read_data")];
+  long long count = (long long) rows.size();
+  MPI_Bcast(&count, 1, MPI_LONG_LONG, 0, world);
+  constexpr long long CHUNK = 5 * 65536;
+  std::vector<double> chunk;
+  for (long long first = 0; first < count; first += CHUNK) {
+    const int n = (int) MIN(CHUNK, count - first);
+    chunk.assign(n, 0.0);
+    if (comm->me == 0) std::copy(rows.begin() + first, rows.begin() + first + n, chunk.begin());
+    MPI_Bcast(chunk.data(), n, MPI_DOUBLE, 0, world);
+    for (int k = 0; k < n; k += 5) {
+      const int i = atom->map((tagint) chunk[k]);
+      if (i < 0 || i >= atom->nlocal) continue;
+      for (int c = 0; c < 4; c++) q[i][c] = chunk[k + 1 + c];
+    }
+  }
 }
 
 namespace {

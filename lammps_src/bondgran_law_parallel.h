@@ -80,9 +80,16 @@ namespace BondgranParallelLaw {
                    -qb[0] * qa[2] + qa[0] * qb[2] - (qb[3] * qa[1] - qb[1] * qa[3]),
                    -qb[0] * qa[3] + qa[0] * qb[3] - (qb[1] * qa[2] - qb[2] * qa[1])};
     const double sign = w < 0.0 ? -1.0 : 1.0;    // q and -q are one rotation
-    const double s = sqrt(dot(v, v));
-    // |Theta| = 2 atan2(s, |w|); Theta = |Theta| v / s, with its limit 2 / |w| as s -> 0
-    const double scale = s > 1e-12 ? 2.0 * atan2(s, sign * w) / s : 2.0 / (sign * w);
+    const double aw = sign * w, s2 = dot(v, v);
+    // |Theta| = 2 atan2(s, |w|), s = |v|; Theta = |Theta| v / s. For the small rotations of
+    // intact bonds (t = s / |w| < 0.03, 3.4 degrees) atan(t) / t by its series, to round-off
+    const double t2 = s2 / (aw * aw);
+    double scale;
+    if (t2 < 9e-4)
+      scale = 2.0 / aw *
+          (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 * (1.0 / 9.0 - t2 / 11.0)))));
+    else
+      scale = 2.0 * atan2(sqrt(s2), aw) / sqrt(s2);
     for (int d = 0; d < 3; d++) theta[d] = sign * scale * v[d];
   }
   // beta(theta) of J^-1; its series below 1e-3 rad (error < 1e-17)
@@ -119,15 +126,14 @@ namespace BondgranParallelLaw {
   };
 
   // Loads of the bond between a at xa (orientation qa, radius ra) and b, made with the
-  // reference separation d0 = x_b - x_a (length l0) when both were unrotated; kn, ks per area,
+  // reference separation d0 = x_b - x_a of length l0 when both were unrotated; kn, ks per area,
   // lambda the bond-radius multiplier.
   inline void bond(const double *xa, const double *xb, const double *qa, const double *qb,
-                   double ra, double rb, const double *d0, double kn, double ks, double lambda,
-                   Loads &out)
+                   double ra, double rb, const double *d0, double l0, double kn, double ks,
+                   double lambda, Loads &out)
   {
     const Section s(lambda, ra, rb);
     const double Kn = kn * s.A, Ks = ks * s.A, Kb = kn * s.I, Kt = ks * s.J;
-    const double l0 = sqrt(dot(d0, d0));
     const double n0[3] = {d0[0] / l0, d0[1] / l0, d0[2] / l0};
     const double half_gap = 0.5 * (l0 - ra - rb);
     const double La = ra + half_gap, Lb = rb + half_gap;

@@ -41,7 +41,7 @@ using BondgranParallelLaw::ContactLoads;
 
 PairBondgranFriction::PairBondgranFriction(LAMMPS *lmp) :
     Pair(lmp), kc(nullptr), kt(nullptr), mu(nullptr), maxrad(nullptr), history(nullptr),
-    slip_local(0.0)
+    bonds_then(-1)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -95,6 +95,7 @@ void PairBondgranFriction::build()
     m++;
   });
   history->live = true;
+  find_bonded();
 }
 
 /* FixBondgranHistory::Holder: every spring with a displacement into the store, on each owned
@@ -114,8 +115,26 @@ void PairBondgranFriction::save_history()
   });
 }
 
-bool PairBondgranFriction::touching(int i, int j, int &a, int &b) const
+/* which contacts of the list have an intact bond (the owned atom's special 1-2 list names the
+   other), found again whenever the number of bonds changed: a bond broke */
+
+void PairBondgranFriction::find_bonded()
 {
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  bonded.resize(contacts.size());
+  int m = 0;
+  contacts.for_each([&](int i, int j) {
+    const int o = i < nlocal ? i : j;
+    bonded[m++] =
+        BondgranUtil::find_tag(atom->special[o], atom->nspecial[o][0], tag[o == i ? j : i]) >= 0;
+  });
+  bonds_then = atom->nbonds;
+}
+
+bool PairBondgranFriction::touching(int i, int j, int m, int &a, int &b) const
+{
+  if (bonded[m]) return false;
   double **x = atom->x;
   const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
   const double radsum = atom->radius[i] + atom->radius[j];
@@ -123,15 +142,14 @@ bool PairBondgranFriction::touching(int i, int j, int &a, int &b) const
   const tagint *tag = atom->tag;
   a = tag[i] < tag[j] ? i : j;
   b = a == i ? j : i;
-  // an intact bond: the owned atom's special 1-2 list names the other
-  const int o = a < atom->nlocal ? a : b;
-  return BondgranUtil::find_tag(atom->special[o], atom->nspecial[o][0], tag[o == a ? b : a]) < 0;
+  return true;
 }
 
 void PairBondgranFriction::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (!contacts.built() || neighbor->ago == 0) build();
+  if (atom->nbonds != bonds_then) find_bonded();
   contacts.refresh_near(lmp);
   using namespace BondgranTally;
   switch (2 * mode(evflag, eflag_global, eflag_atom, vflag_either) + force->newton_pair) {
@@ -160,7 +178,7 @@ template <int TALLY, int NEWTON_PAIR> void PairBondgranFriction::eval()
   contacts.for_each_near_with_origin([&](int i, int j, int m) {
     double *spring = &xi[3 * m];
     int a, b;
-    if (!touching(i, j, a, b)) {
+    if (!touching(i, j, m, a, b)) {
       spring[0] = spring[1] = spring[2] = 0.0;    // a contact that opens forgets its spring
       return;
     }
@@ -364,9 +382,11 @@ void PairBondgranFriction::add_springs(BondgranRows &rows)
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  if (atom->nbonds != bonds_then) find_bonded();
+  int m = 0;
   contacts.for_each([&](int i, int j) {
     int a, b;
-    if (!touching(i, j, a, b)) return;
+    if (!touching(i, j, m++, a, b)) return;
     const double dx = x[a][0] - x[b][0], dy = x[a][1] - x[b][1], dz = x[a][2] - x[b][2];
     const double overlap = radius[a] + radius[b] - sqrt(dx * dx + dy * dy + dz * dz);
     const double area = BondgranLaw::area(radius[a], radius[b]);
@@ -394,12 +414,12 @@ void PairBondgranFriction::add_forces(BondgranForces &forces)
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  if (atom->nbonds != bonds_then) find_bonded();
   int m = 0;
   contacts.for_each([&](int i, int j) {
     double spring[3] = {xi[3 * m], xi[3 * m + 1], xi[3 * m + 2]};
-    m++;
     int a, b;
-    if (!touching(i, j, a, b)) return;
+    if (!touching(i, j, m++, a, b)) return;
     const double area = BondgranLaw::area(radius[a], radius[b]);
     ContactLoads load;
     BondgranParallelLaw::contact(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a],

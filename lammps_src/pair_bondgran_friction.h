@@ -55,13 +55,15 @@ class PairBondgranFriction : public Pair,
   BondgranContacts contacts;  // every pair within r_i + r_j + skin, bonded ones too
   std::vector<double> xi;     // the tangential spring of each contact of the list, 3 values
   FixBondgranHistory *history;
-  double slip_local;          // energy the slips of this rank's contacts dissipated
+  std::vector<unsigned char> bonded;    // each contact of the list has an intact bond
+  bigint bonds_then;          // the number of bonds when bonded was found
 
   void allocate();
   void build();
-  // the contact of list entry (i, j) now, a = its atom of the smaller ID; false if the two do
+  void find_bonded();
+  // the contact of list entry m (i, j) now, a = its atom of the smaller ID; false if the two do
   // not overlap or are bonded
-  bool touching(int i, int j, int &a, int &b) const;
+  bool touching(int i, int j, int m, int &a, int &b) const;
   template <int TALLY, int NEWTON_PAIR> void eval();
 };
 

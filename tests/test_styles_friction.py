@@ -1,0 +1,155 @@
+"""The second model's frictional contacts and platens (pair_style bondgran/friction, fix
+wall/bondgran friction): the tangential spring sticks, then slips at mu F_n, gives the spheres
+the torque of its force at the contact point, and keeps its displacement across list builds,
+ranks and a restart in the middle of a slip; a broken bond leaves such a contact."""
+
+import math
+
+import numpy as np
+import pytest
+
+from bondgran.engine import PREAMBLE
+from lmpscripts import runs_ok
+from rotating import by_id, evaluate, system
+
+R = 1.0e-3
+OVERLAP = 1e-5
+KC, KT, MU = 1e12, 5e11, 0.5
+AREA = math.pi * R ** 2
+FN = KC * AREA * OVERLAP
+V, DT = 0.01, 1e-7                   # the sliding speed and the time step
+STICK = MU * FN / (KT * AREA * V * DT)    # steps until the spring reaches mu F_n
+
+
+def sliding(newton="on", steps=0):
+    """Two overlapping spheres, a held, b slid along y at V by fix move."""
+    lmp = system([(0.0, 0.0, 0.0, R), (2 * R - OVERLAP, 0.0, 0.0, R)], bond=False, kc=KC, kt=KT,
+                 mu=MU, newton=newton, integrate=False)
+    lmp.commands_string(f"""
+        group b id 2
+        fix slide b move linear 0 {V} 0
+        timestep {DT!r}
+        """)
+    if steps:
+        lmp.command(f"run {steps}")
+    return lmp
+
+
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_the_tangential_spring_sticks_then_slips_at_mu_times_the_normal_force(newton):
+    """Before STICK steps the tangential force is k_t A V t; after it, mu F_n (the normal force
+    grows by b's sideways drift: F_n along the centre line, F_t across it)."""
+    lmp = sliding(newton)
+    for steps in (int(STICK * 0.4), int(STICK * 0.9), int(STICK * 1.5)):
+        lmp.command(f"run {steps} post no")
+        n = lmp.extract_global("ntimestep")
+        x = by_id(lmp, "x")
+        d = x[1] - x[0]
+        normal = d / np.linalg.norm(d)
+        _, f, t = evaluate(lmp)
+        tangential = f[1] - np.dot(f[1], normal) * normal
+        fn = np.dot(f[1], normal)
+        expected = min(KT * AREA * V * DT * n, MU * fn)
+        assert np.linalg.norm(tangential) == pytest.approx(expected, rel=1e-4)
+        assert tangential[1] < 0                      # against the sliding
+        # torque of the tangential force at the contact point (r - overlap/2 from each centre)
+        lever = R - 0.5 * (2 * R - np.linalg.norm(d))
+        np.testing.assert_allclose(t[1], np.cross(-lever * normal, tangential), rtol=1e-8,
+                                   atol=1e-12 * lever * np.abs(f).max())
+        np.testing.assert_allclose(t[0], t[1], rtol=1e-12, atol=1e-20)
+    lmp.close()
+
+
+def test_a_slip_dissipates_the_spring_energy_it_lets_go():
+    """Past the slip the spring stays at mu F_n / (k_t A): every further increment is
+    dissipated, k_t A |xi| V dt a step (fix BONDGRAN/HISTORY's scalar)."""
+    lmp = sliding(steps=int(STICK * 2))
+    lmp.command("run 0 post no")
+    slip = lmp.extract_fix("bondgran_history", 0, 0)
+    spring = MU * FN / (KT * AREA)
+    slipping_steps = int(STICK * 2) - math.ceil(STICK)
+    assert slip == pytest.approx(KT * AREA * spring * V * DT * slipping_steps, rel=2e-2)
+    lmp.close()
+
+
+SLIDE_SCRIPT = PREAMBLE.replace("atom_style", "comm_modify vel yes\natom_style") + """
+region box block -0.01 0.01 -0.01 0.01 -0.01 0.01
+create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4
+create_atoms 1 single 0 0 0
+create_atoms 1 single {x2!r} 0 0
+set group all diameter 0.002 density 2650
+mass * 1.0
+pair_style bondgran/friction
+pair_coeff * * {kc} {kt} {mu}
+neighbor 1e-4 bin
+neigh_modify every 1 delay 0 check yes
+group a id 1
+group b id 2
+fix hold a setforce 0 0 0
+fix slide b move linear 0 {v} 0
+timestep {dt!r}
+"""
+
+
+def test_a_restart_in_the_middle_of_a_slip_continues_bit_for_bit(tmp_path):
+    """Slipping at the restart step: the run resumed from the file gives the same forces and
+    torques, to the last bit, as the one that went on (the file holds the spring of its step;
+    the resumed set-up recomputes that step's forces without moving the spring)."""
+    base = SLIDE_SCRIPT.format(x2=2 * R - OVERLAP, kc=KC, kt=KT, mu=MU, v=V, dt=DT)
+    dump = ("compute t all property/atom tqx tqy tqz\n"
+            "dump out all custom 1 {name} id fx fy fz c_t[1] c_t[2] c_t[3]\n"
+            "dump_modify out format float %.17g\n")
+    first = int(STICK * 1.3)
+    runs_ok(tmp_path, "boundary f f f\n" + base + f"run {first}\nwrite_restart slip.restart\n" +
+            dump.format(name="through.dump") + "run 200\n")
+    runs_ok(tmp_path, "boundary f f f\ncomm_modify vel yes\nread_restart slip.restart\n"
+            f"pair_style bondgran/friction\npair_coeff * * {KC} {KT} {MU}\n"
+            "neighbor 1e-4 bin\nneigh_modify every 1 delay 0 check yes\n"
+            f"fix hold a setforce 0 0 0\nfix slide b move linear 0 {V} 0\n"
+            f"timestep {DT!r}\n" + dump.format(name="resumed.dump") + "run 200\n")
+    through = (tmp_path / "through.dump").read_text().split("ITEM: TIMESTEP")
+    resumed = (tmp_path / "resumed.dump").read_text().split("ITEM: TIMESTEP")
+    assert len(through) == len(resumed) == 202
+    # the frames after the first (the first is each run's set-up, the resumed run's from the
+    # file's state, the other's the step it is at)
+    assert through[2:] == resumed[2:]
+
+
+def test_a_broken_bond_leaves_a_frictional_contact():
+    """A bonded pair squeezed past its compression strength and then slid: the contact takes the
+    pair from the break on, and its tangential spring grows from zero."""
+    lmp = system([(0.0, 0.0, 0.0, R), (2 * R, 0.0, 0.0, R)], bond_extra="compression 1e6",
+                 kc=KC, kt=KT, mu=MU, integrate=False, d0=1e-5)
+    assert int(lmp.get_thermo("bonds")) == 1
+    lmp.commands_string(f"""
+        set atom 2 x {2 * R - OVERLAP!r}
+        group b id 2
+        fix slide b move linear 0 {V} 0
+        timestep {DT!r}
+        run 100
+        """)
+    assert int(lmp.get_thermo("bonds")) == 0
+    _, f, _ = evaluate(lmp)
+    assert f[1, 1] == pytest.approx(-KT * AREA * V * DT * 100, rel=2e-2)
+    lmp.close()
+
+
+def test_a_frictional_platen_sticks_then_slips_and_turns_the_sphere():
+    """A sphere pressed into a platen (overlap 1e-5 m) and slid along it: the platen's
+    tangential force grows as k_t A V t, then stays at mu F_n, with its torque about the
+    sphere's centre."""
+    lmp = system([(0.0, 0.0, R - OVERLAP, R)], bond=False, pair=False, integrate=False)
+    lmp.commands_string(f"""
+        fix platen all wall/bondgran {KC} friction {MU} {KT} zlo 0.0 0 0
+        fix slide all move linear {V} 0 0
+        timestep {DT!r}
+        """)
+    for steps in (int(STICK * 0.5), int(STICK * 1.5)):
+        lmp.command(f"run {steps} post no")
+        n = lmp.extract_global("ntimestep")
+        _, f, t = evaluate(lmp)
+        assert f[0, 2] == pytest.approx(FN, rel=1e-12)
+        assert -f[0, 0] == pytest.approx(min(KT * AREA * V * DT * n, MU * FN), rel=1e-6)
+        # the friction at the bottom spins the sphere up toward rolling (+y for motion along +x)
+        assert t[0, 1] == pytest.approx(-f[0, 0] * (R - OVERLAP / 2), rel=1e-9)
+    lmp.close()
