@@ -37,8 +37,10 @@ ComputeBondgranBondLocal::~ComputeBondgranBondLocal()
 
 void ComputeBondgranBondLocal::init()
 {
-  bond = dynamic_cast<BondBondgranBase *>(force->bond_match("bondgran"));
-  if (!bond) error->all(FLERR, "compute bondgran/bond/local needs bond_style bondgran");
+  bond = dynamic_cast<BondBondgranBase *>(force->bond);
+  if (!bond)
+    error->all(FLERR, "compute bondgran/bond/local needs a bondgran bond style (bondgran or "
+                      "bondgran/parallel)");
 }
 
 void ComputeBondgranBondLocal::compute_local()
