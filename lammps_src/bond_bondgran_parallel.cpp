@@ -93,22 +93,32 @@ static void scattered(double cv, int seed, tagint lo, tagint hi, double &f_tensi
 void BondBondgranParallel::refresh_refs(double **ref)
 {
   const int nbondlist = neighbor->nbondlist;
-  refs.resize(nbondlist);
+  refs.clear();
+  refs.reserve(nbondlist);
   tagint *tag = atom->tag;
+  const double *radius = atom->radius;
   const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   for (int n = 0; n < nbondlist; n++) {
     const int i1 = neighbor->bondlist[n][0], i2 = neighbor->bondlist[n][1];
-    const int type = neighbor->bondlist[n][2];
-    if (type <= 0) continue;
+    const int type = abs(neighbor->bondlist[n][2]);
     const int a = tag[i1] < tag[i2] ? i1 : i2, b = a == i1 ? i2 : i1;
-    Reference &r = refs[n];
-    for (int d = 0; d < 3; d++) r.d0[d] = ref[b][d] - ref[a][d];
-    if (periodic) BondgranCompat::minimum_image(domain, r.d0);
-    r.l0 = sqrt(r.d0[0] * r.d0[0] + r.d0[1] * r.d0[1] + r.d0[2] * r.d0[2]);
-    r.tension_factor = r.cohesion_factor = 1.0;
-    if (scatter[type] > 0.0)
+    double d0[3] = {ref[b][0] - ref[a][0], ref[b][1] - ref[a][1], ref[b][2] - ref[a][2]};
+    if (periodic) BondgranCompat::minimum_image(domain, d0);
+    Reference r = {Rest(d0, radius[a], radius[b]), 1.0, 1.0};
+    if (type > 0 && scatter[type] > 0.0)
       scattered(scatter[type], seed[type], tag[a], tag[b], r.tension_factor, r.cohesion_factor);
+    refs.push_back(r);
   }
+}
+
+/* each local atom's rotation matrix, from its orientation, once a step (an atom has ~6 bonds) */
+
+void BondBondgranParallel::refresh_rotations()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  rotations.resize(9 * (size_t) nall);
+  double **q = atom->darray[quat_index];
+  for (int i = 0; i < nall; i++) matrix(q[i], &rotations[9 * (size_t) i]);
 }
 
 Strength BondBondgranParallel::strength(int type, const Reference &r) const
@@ -124,8 +134,9 @@ void BondBondgranParallel::loads(int n, int &a, int &b, Loads &out) const
   a = atom->tag[i1] < atom->tag[i2] ? i1 : i2;
   b = a == i1 ? i2 : i1;
   double **q = atom->darray[quat_index];
-  bond(atom->x[a], atom->x[b], q[a], q[b], atom->radius[a], atom->radius[b], refs[n].d0,
-       refs[n].l0, kn[type], ks[type], lambda[type], out);
+  const Section s(lambda[type], atom->radius[a], atom->radius[b]);
+  bond(atom->x[a], atom->x[b], q[a], q[b], &rotations[9 * (size_t) a], &rotations[9 * (size_t) b],
+       refs[n].rest, Springs(s, kn[type], ks[type]), out);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -135,6 +146,7 @@ void BondBondgranParallel::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   double **ref = atom->darray[ref_index];
   if (neighbor->ago == 0 || (int) refs.size() != neighbor->nbondlist) refresh_refs(ref);
+  refresh_rotations();
   if (validate_pending) {
     validate(ref);
     validate_pending = 0;
@@ -152,7 +164,9 @@ void BondBondgranParallel::compute(int eflag, int vflag)
 
 template <int TALLY, int NEWTON_BOND> void BondBondgranParallel::eval()
 {
-  double **x = atom->x, **f = atom->f, **torque = atom->torque;
+  double **x = atom->x, **f = atom->f, **torque = atom->torque, **q = atom->darray[quat_index];
+  const double *radius = atom->radius, *rotation = rotations.data();
+  const tagint *tag = atom->tag;
   int **bondlist = neighbor->bondlist;
   const int nlocal = atom->nlocal;
   double ebond_sum = 0.0;    // TALLY ENERGY: energy, which ev_init set to 0
@@ -168,9 +182,13 @@ template <int TALLY, int NEWTON_BOND> void BondBondgranParallel::eval()
       a = bondlist[n][0];
       b = bondlist[n][1];
     } else {
-      loads(n, a, b, load);
-      const int kind = break_kind(load, Section(lambda[btype], atom->radius[a], atom->radius[b]),
-                                  strength(btype, refs[n]));
+      const int i1 = bondlist[n][0], i2 = bondlist[n][1];
+      a = tag[i1] < tag[i2] ? i1 : i2;
+      b = a == i1 ? i2 : i1;
+      const Section section(lambda[btype], radius[a], radius[b]);
+      bond(x[a], x[b], q[a], q[b], &rotation[9 * (size_t) a], &rotation[9 * (size_t) b],
+           refs[n].rest, Springs(section, kn[btype], ks[btype]), load);
+      const int kind = break_kind(load, section, strength(btype, refs[n]));
       intact = kind == INTACT;
       breaking = !intact;
       if (breaking) breaks->record_break(n, kind, load.stretch, load.energy);
@@ -287,6 +305,8 @@ void BondBondgranParallel::add_springs(BondgranRows &rows)
 
 void BondBondgranParallel::add_forces(BondgranForces &forces)
 {
+  if ((int) refs.size() != neighbor->nbondlist) refresh_refs(atom->darray[ref_index]);
+  refresh_rotations();
   int **bondlist = neighbor->bondlist;
   double **x = atom->x;
   const int nlocal = atom->nlocal, newton_bond = force->newton_bond;
@@ -430,7 +450,8 @@ void BondBondgranParallel::init_style()
 
 double BondBondgranParallel::memory_usage()
 {
-  return Bond::memory_usage() + (double) refs.capacity() * sizeof(Reference);
+  return Bond::memory_usage() + (double) refs.capacity() * sizeof(Reference) +
+      (double) rotations.capacity() * sizeof(double);
 }
 
 void BondBondgranParallel::write_restart(FILE *fp)
@@ -484,9 +505,8 @@ double BondBondgranParallel::single(int btype, double rsq, int i, int j, double 
   if (domain->xperiodic || domain->yperiodic || domain->zperiodic)
     BondgranCompat::minimum_image(domain, d0);
   Loads load;
-  bond(atom->x[a], atom->x[b], q[a], q[b], atom->radius[a], atom->radius[b], d0,
-       sqrt(d0[0] * d0[0] + d0[1] * d0[1] + d0[2] * d0[2]), kn[btype], ks[btype], lambda[btype],
-       load);
+  bond(atom->x[a], atom->x[b], q[a], q[b], atom->radius[a], atom->radius[b], d0, kn[btype],
+       ks[btype], lambda[btype], load);
   fforce = -load.normal / sqrt(rsq);
   return load.energy;
 }

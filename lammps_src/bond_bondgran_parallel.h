@@ -46,19 +46,22 @@ class BondBondgranParallel : public BondBondgranBase {
   int *seed;
   int quat_index;     // atom->darray index of the orientations
 
-  // per bondlist entry, refreshed whenever the bondlist is rebuilt: the reference separation
-  // from its smaller-ID atom to the other and its length, and the strengths' factors (1
-  // without scatter)
+  // per bondlist entry, refreshed whenever the bondlist is rebuilt: its rest state (the
+  // direction and length of the separation from its smaller-ID atom to the other, the levers)
+  // and the strengths' factors (1 without scatter)
   struct Reference {
-    double d0[3], l0, tension_factor, cohesion_factor;
+    BondgranParallelLaw::Rest rest;
+    double tension_factor, cohesion_factor;
   };
   std::vector<Reference> refs;
+  std::vector<double> rotations;    // each local atom's rotation matrix this step, 9 values
 
   double reach(int type, double r0) const override;
   std::string starts_broken(int n, double r0) const override;
 
   void allocate();
   void refresh_refs(double **ref);
+  void refresh_rotations();
   BondgranParallelLaw::Strength strength(int type, const Reference &r) const;
   template <int TALLY, int NEWTON_BOND> void eval();
 };

@@ -61,16 +61,6 @@ namespace BondgranParallelLaw {
     c[1] = a[2] * b[0] - a[0] * b[2];
     c[2] = a[0] * b[1] - a[1] * b[0];
   }
-  // v rotated by the unit quaternion q: v + 2 w (u x v) + 2 u x (u x v), u = q's vector part
-  inline void rotate(const double *q, const double *v, double *out)
-  {
-    const double u[3] = {q[1], q[2], q[3]};
-    double t[3], s[3];
-    cross(u, v, t);
-    for (int d = 0; d < 3; d++) t[d] *= 2.0;
-    cross(u, t, s);
-    for (int d = 0; d < 3; d++) out[d] = v[d] + q[0] * t[d] + s[d];
-  }
   // the rotation vector of the rotation q_b q_a^-1 (shortest: angle in [0, pi])
   inline void relative_rotation(const double *qa, const double *qb, double *theta)
   {
@@ -83,36 +73,80 @@ namespace BondgranParallelLaw {
     const double aw = sign * w, s2 = dot(v, v);
     // |Theta| = 2 atan2(s, |w|), s = |v|; Theta = |Theta| v / s. For the small rotations of
     // intact bonds (t = s / |w| < 0.03, 3.4 degrees) atan(t) / t by its series, to round-off
-    const double t2 = s2 / (aw * aw);
+    const double inv_w = 1.0 / aw, t2 = s2 * inv_w * inv_w;
     double scale;
     if (t2 < 9e-4)
-      scale = 2.0 / aw *
+      scale = 2.0 * inv_w *
           (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 * (1.0 / 9.0 - t2 / 11.0)))));
     else
       scale = 2.0 * atan2(sqrt(s2), aw) / sqrt(s2);
-    for (int d = 0; d < 3; d++) theta[d] = sign * scale * v[d];
+    scale *= sign;
+    for (int d = 0; d < 3; d++) theta[d] = scale * v[d];
   }
-  // beta(theta) of J^-1; its series below 1e-3 rad (error < 1e-17)
-  inline double beta(double theta)
+  // beta of J^-1 at theta^2 = t2; its series below 1e-3 rad (error < 1e-17)
+  inline double beta(double t2)
   {
-    if (theta < 1e-3) {
-      const double t2 = theta * theta;
-      return 1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0;
-    }
-    return 1.0 / (theta * theta) - (1.0 + cos(theta)) / (2.0 * theta * sin(theta));
+    if (t2 < 1e-6) return 1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0;
+    const double theta = sqrt(t2);
+    return 1.0 / t2 - (1.0 + cos(theta)) / (2.0 * theta * sin(theta));
   }
 
   // --- the bond
 
-  // the constants of a bond between spheres of radii ra, rb (section radius lambda min(ra, rb))
+  // the rows of the rotation matrix of the unit quaternion q (w, x, y, z)
+  inline void matrix(const double *q, double *m)
+  {
+    const double w = q[0], x = q[1], y = q[2], z = q[3];
+    m[0] = 1.0 - 2.0 * (y * y + z * z);
+    m[1] = 2.0 * (x * y - w * z);
+    m[2] = 2.0 * (x * z + w * y);
+    m[3] = 2.0 * (x * y + w * z);
+    m[4] = 1.0 - 2.0 * (x * x + z * z);
+    m[5] = 2.0 * (y * z - w * x);
+    m[6] = 2.0 * (x * z - w * y);
+    m[7] = 2.0 * (y * z + w * x);
+    m[8] = 1.0 - 2.0 * (x * x + y * y);
+  }
+
+  // the constants of a bond's section between spheres of radii ra, rb (radius lambda min(ra,
+  // rb)), and the factors of its peripheral stresses
   struct Section {
     double R, A, I, J;
+    double per_area, per_bend, per_twist;    // 1 / A, R / I, R / J
     Section(double lambda, double ra, double rb)
     {
       R = lambda * (ra < rb ? ra : rb);
       A = MathConst::MY_PI * R * R;
       I = 0.25 * A * R * R;
       J = 2.0 * I;
+      const double inv_R = 1.0 / R;    // one division for the three factors
+      per_area = inv_R * inv_R * (1.0 / MathConst::MY_PI);
+      per_bend = 4.0 * per_area * inv_R;
+      per_twist = 2.0 * per_area * inv_R;
+    }
+  };
+
+  // what a bond keeps of its making: the direction n0 and the length l0 of the separation from
+  // a to b, d0, when both were unrotated, and the levers from the centres to its material points
+  struct Rest {
+    double n0[3], l0, La, Lb;
+    Rest(const double *d0, double ra, double rb)
+    {
+      l0 = sqrt(dot(d0, d0));
+      const double inv = 1.0 / l0;
+      for (int k = 0; k < 3; k++) n0[k] = d0[k] * inv;
+      const double half_gap = 0.5 * (l0 - ra - rb);
+      La = ra + half_gap;
+      Lb = rb + half_gap;
+    }
+  };
+
+  // its springs, K_n = k_n A, K_s = k_s A, K_b = k_n I, K_t = k_s J
+  struct Springs {
+    double Kn, Ks, Kb, Kt;
+    Springs(const Section &s, double kn, double ks) :
+        Kn(kn * s.A), Ks(ks * s.A), Kb(kn * s.I), Kt(ks * s.J)
+    {
     }
   };
 
@@ -125,33 +159,28 @@ namespace BondgranParallelLaw {
     double shear, bending, twist;  // |F_s|, |M_b|, |M_t|
   };
 
-  // Loads of the bond between a at xa (orientation qa, radius ra) and b, made with the
-  // reference separation d0 = x_b - x_a of length l0 when both were unrotated; kn, ks per area,
-  // lambda the bond-radius multiplier.
-  inline void bond(const double *xa, const double *xb, const double *qa, const double *qb,
-                   double ra, double rb, const double *d0, double l0, double kn, double ks,
-                   double lambda, Loads &out)
+  // Loads of the bond between a at xa (orientation qa, its rotation matrix Ma) and b (inlined
+  // into the force loop: the loads stay in registers)
+  inline __attribute__((always_inline)) void bond(const double *xa, const double *xb, const double *qa, const double *qb,
+                   const double *Ma, const double *Mb, const Rest &rest, const Springs &k,
+                   Loads &out)
   {
-    const Section s(lambda, ra, rb);
-    const double Kn = kn * s.A, Ks = ks * s.A, Kb = kn * s.I, Kt = ks * s.J;
-    const double n0[3] = {d0[0] / l0, d0[1] / l0, d0[2] / l0};
-    const double half_gap = 0.5 * (l0 - ra - rb);
-    const double La = ra + half_gap, Lb = rb + half_gap;
-
     const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
-    const double l = sqrt(dot(d, d));
-    const double n[3] = {d[0] / l, d[1] / l, d[2] / l};
+    const double l = sqrt(dot(d, d)), inv_l = 1.0 / l;
+    const double n[3] = {d[0] * inv_l, d[1] * inv_l, d[2] * inv_l};
 
     // normal
-    const double stretch = l - l0;
-    const double fn = Kn * stretch;
+    const double stretch = l - rest.l0;
+    const double fn = k.Kn * stretch;
 
-    // shear: u_s = -(w - (n.w) n)
-    double aa[3], ab[3];
-    rotate(qa, n0, aa);
-    rotate(qb, n0, ab);
-    const double w[3] = {La * aa[0] + Lb * ab[0], La * aa[1] + Lb * ab[1],
-                         La * aa[2] + Lb * ab[2]};
+    // shear: u_s = -(w - (n.w) n), w = La Ra n0 + Lb Rb n0
+    const double *n0 = rest.n0;
+    double aa[3], ab[3], w[3];
+    for (int r = 0; r < 3; r++) {
+      aa[r] = Ma[3 * r] * n0[0] + Ma[3 * r + 1] * n0[1] + Ma[3 * r + 2] * n0[2];
+      ab[r] = Mb[3 * r] * n0[0] + Mb[3 * r + 1] * n0[1] + Mb[3 * r + 2] * n0[2];
+      w[r] = rest.La * aa[r] + rest.Lb * ab[r];
+    }
     const double nw = dot(n, w);
     const double us[3] = {nw * n[0] - w[0], nw * n[1] - w[1], nw * n[2] - w[2]};
 
@@ -160,11 +189,11 @@ namespace BondgranParallelLaw {
     relative_rotation(qa, qb, theta);
     const double tt = dot(theta, n);
     const double tb[3] = {theta[0] - tt * n[0], theta[1] - tt * n[1], theta[2] - tt * n[2]};
-    const double m[3] = {Kb * tb[0] + Kt * tt * n[0], Kb * tb[1] + Kt * tt * n[1],
-                         Kb * tb[2] + Kt * tt * n[2]};
+    const double m[3] = {k.Kb * tb[0] + k.Kt * tt * n[0], k.Kb * tb[1] + k.Kt * tt * n[1],
+                         k.Kb * tb[2] + k.Kt * tt * n[2]};
 
-    const double shear_scale = Ks * nw / l, coupling = (Kt - Kb) * tt / l;
-    for (int k = 0; k < 3; k++) out.fb[k] = -fn * n[k] - shear_scale * us[k] - coupling * tb[k];
+    const double shear_scale = k.Ks * nw * inv_l, coupling = (k.Kt - k.Kb) * tt * inv_l;
+    for (int c = 0; c < 3; c++) out.fb[c] = -fn * n[c] - shear_scale * us[c] - coupling * tb[c];
 
     // torques: the shear force's at the material points, then the moment's through J^-1
     double sa[3], sb[3], tm[3], ttm[3];
@@ -172,19 +201,32 @@ namespace BondgranParallelLaw {
     cross(ab, us, sb);
     cross(theta, m, tm);
     cross(theta, tm, ttm);
-    const double b = beta(sqrt(dot(theta, theta)));
-    for (int k = 0; k < 3; k++) {
-      out.ta[k] = Ks * La * sa[k] + m[k] - 0.5 * tm[k] + b * ttm[k];
-      out.tb[k] = Ks * Lb * sb[k] - m[k] - 0.5 * tm[k] - b * ttm[k];
+    const double b = beta(dot(theta, theta));
+    const double ka = k.Ks * rest.La, kb = k.Ks * rest.Lb;
+    for (int c = 0; c < 3; c++) {
+      out.ta[c] = ka * sa[c] + m[c] - 0.5 * tm[c] + b * ttm[c];
+      out.tb[c] = kb * sb[c] - m[c] - 0.5 * tm[c] - b * ttm[c];
     }
 
     const double us2 = dot(us, us), tb2 = dot(tb, tb);
-    out.energy = 0.5 * (Kn * stretch * stretch + Ks * us2 + Kb * tb2 + Kt * tt * tt);
+    out.energy = 0.5 * (k.Kn * stretch * stretch + k.Ks * us2 + k.Kb * tb2 + k.Kt * tt * tt);
     out.normal = fn;
     out.stretch = stretch;
-    out.shear = Ks * sqrt(us2);
-    out.bending = Kb * sqrt(tb2);
-    out.twist = Kt * fabs(tt);
+    out.shear = k.Ks * sqrt(us2);
+    out.bending = k.Kb * sqrt(tb2);
+    out.twist = k.Kt * fabs(tt);
+  }
+
+  // the same from the reference separation d0 and the spheres' radii (kn, ks per area, lambda
+  // the bond-radius multiplier)
+  inline void bond(const double *xa, const double *xb, const double *qa, const double *qb,
+                   double ra, double rb, const double *d0, double kn, double ks, double lambda,
+                   Loads &out)
+  {
+    double Ma[9], Mb[9];
+    matrix(qa, Ma);
+    matrix(qb, Mb);
+    bond(xa, xb, qa, qb, Ma, Mb, Rest(d0, ra, rb), Springs(Section(lambda, ra, rb), kn, ks), out);
   }
 
   // --- the break test
@@ -204,10 +246,10 @@ namespace BondgranParallelLaw {
   inline void peripheral(const Loads &f, const Section &s, double moment, double &sigma,
                          double &sigma_min, double &tau)
   {
-    const double bend = moment * f.bending * s.R / s.I;
-    sigma = f.normal / s.A + bend;
-    sigma_min = f.normal / s.A - bend;
-    tau = f.shear / s.A + moment * f.twist * s.R / s.J;
+    const double normal = f.normal * s.per_area, bend = moment * f.bending * s.per_bend;
+    sigma = normal + bend;
+    sigma_min = normal - bend;
+    tau = f.shear * s.per_area + moment * f.twist * s.per_twist;
   }
 
   // how the bond breaks under its loads, if it does: of the limits it reaches, the one it
@@ -217,7 +259,9 @@ namespace BondgranParallelLaw {
     double sigma, sigma_min, tau;
     peripheral(f, s, c.moment, sigma, sigma_min, tau);
     const double shear_limit =
-        c.tan_friction < 0.0 ? c.cohesion : c.cohesion - f.normal / s.A * c.tan_friction;
+        c.tan_friction < 0.0 ? c.cohesion : c.cohesion - f.normal * s.per_area * c.tan_friction;
+    const bool in_compression = c.compression > 0.0 && -sigma_min >= c.compression;
+    if (sigma < c.tension && tau < shear_limit && !in_compression) return INTACT;
     int kind = INTACT;
     double worst = 1.0;
     if (sigma >= c.tension && sigma / c.tension >= worst) {
@@ -228,8 +272,7 @@ namespace BondgranParallelLaw {
       kind = SHEAR;
       worst = shear_limit > 0.0 ? tau / shear_limit : INFINITY;
     }
-    if (c.compression > 0.0 && -sigma_min >= c.compression && -sigma_min / c.compression > worst)
-      kind = COMPRESSION;
+    if (in_compression && -sigma_min / c.compression > worst) kind = COMPRESSION;
     return kind;
   }
 
