@@ -29,13 +29,17 @@ endif()
 
 add_library(bondgran SHARED
   lammps_src/bond_bondgran.cpp
+  lammps_src/bond_bondgran_base.cpp
+  lammps_src/bond_bondgran_parallel.cpp
   lammps_src/bondgran_cells.cpp
+  lammps_src/bondgran_contacts.cpp
   lammps_src/bondgran_create.cpp
   lammps_src/bondgran_pack.cpp
   lammps_src/bondgran_packing.cpp
   lammps_src/bondgran_data_file.cpp
-  lammps_src/bondgran_reference.cpp
+  lammps_src/bondgran_store.cpp
   lammps_src/bondgran_util.cpp
+  lammps_src/bondgran_wall_motion.cpp
   lammps_src/compute_bondgran_balance.cpp
   lammps_src/compute_bondgran_bond_local.cpp
   lammps_src/compute_bondgran_bonds_atom.cpp
@@ -45,10 +49,13 @@ add_library(bondgran SHARED
   lammps_src/dump_bondgran_local.cpp
   lammps_src/fix_bondgran_breaks.cpp
   lammps_src/fix_bondgran_damping.cpp
+  lammps_src/fix_bondgran_history.cpp
+  lammps_src/fix_bondgran_orientation.cpp
   lammps_src/fix_bondgran_reference.cpp
   lammps_src/fix_bondgran_timestep.cpp
   lammps_src/fix_wall_bondgran.cpp
   lammps_src/pair_bondgran_contact.cpp
+  lammps_src/pair_bondgran_friction.cpp
   lammps_src/register.cpp)
 # the same compile-time flags as Debian's build ("lmp -h"), so class layouts match
 target_compile_definitions(bondgran PUBLIC LAMMPS_SMALLBIG LAMMPS_GZIP LAMMPS_PNG LAMMPS_JPEG)
@@ -56,6 +63,12 @@ target_include_directories(bondgran PUBLIC lammps_src "${LAMMPS_HEADERS}/src")
 # -fno-math-errno: sqrt() compiles to one instruction (nothing here reads errno)
 target_compile_options(bondgran PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno)
 target_link_libraries(bondgran PUBLIC ${LAMMPS_LIBRARY} MPI::MPI_CXX)
+
+# A second contact law in the central contact style's template, registered beside the styles by
+# the tests (tests/cpp/): that a law is added without touching the first
+add_library(bondgran_testlaws SHARED tests/cpp/pair_bondgran_hertz.cpp)
+target_compile_options(bondgran_testlaws PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_link_libraries(bondgran_testlaws PRIVATE bondgran)
 
 add_executable(lmp_bondgran lammps_src/main.cpp)
 target_link_libraries(lmp_bondgran PRIVATE bondgran)
