@@ -1,7 +1,7 @@
 """Files an older bondgran wrote stop with the way forward, not with LAMMPS's bare "Unknown
 identifier"."""
 
-from bondgran.datafile import REFERENCE_SECTION
+from bondgran.formats.datafile import REFERENCE_SECTION
 from lmpscripts import create, fails_with, preamble, runs_ok, styles, two_spheres
 
 

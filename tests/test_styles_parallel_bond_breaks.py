@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from bondgran import breaklog
+from bondgran.formats import breaklog
 from rotating import evaluate, place, system
 
 R = 1.0e-3

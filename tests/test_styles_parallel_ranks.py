@@ -9,8 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bondgran import breaklog
+from bondgran.formats import breaklog
 from bondgran.engine import run_subprocess
+
+pytestmark = pytest.mark.slow    # seven runs of the cluster, on 1 and 2 ranks
 
 SCRIPT = Path(__file__).parent / "inputs" / "cluster_parallel.in"
 CHECKPOINT = 98          # steps1 in cluster_parallel.in: the checkpoint step, one with breaks
