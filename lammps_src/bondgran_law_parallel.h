@@ -278,23 +278,38 @@ namespace BondgranParallelLaw {
 
   // --- the frictional contact
 
-  // A linear spring along the centre line, F_n = K_c overlap, repulsion only, and a tangential
-  // spring K_t of displacement xi at the contact point (the middle of the overlap), limited by
-  // Coulomb's mu F_n (it slips beyond): xi follows the relative tangential velocity of the two
-  // surfaces there, turned into the contact's current plane as it goes (keeping its length).
+  // The energy a tangential spring K_t dissipates in one increment: the work the surfaces did on
+  // it, by the trapezoid rule of the forces before and after (what the energy ledger's platen
+  // work and velocity Verlet count), less the change of its energy. xi0: the spring before the
+  // increment (turned into the current plane), trial: xi0 plus the surfaces' motion, now: the
+  // spring after Coulomb's limit. 0 while it sticks (now = trial), and 0 at mu = 0 (no force).
+  inline double slip_loss(const double *xi0, const double *trial, const double *now, double Kt)
+  {
+    double work = 0.0;
+    for (int k = 0; k < 3; k++) work += (xi0[k] + now[k]) * (trial[k] - xi0[k]);
+    return 0.5 * Kt * (work + dot(xi0, xi0) - dot(now, now));
+  }
+
+  // A linear spring along the centre line, F_n = K_c (overlap - rest), repulsion only, and a
+  // tangential spring K_t of displacement xi at the contact point (the middle of the overlap),
+  // limited by Coulomb's mu F_n (it slips beyond): xi follows the relative tangential velocity
+  // of the two surfaces there, turned into the contact's current plane as it goes (keeping its
+  // length).
   struct ContactLoads {
     double fb[3], ta[3], tb[3];    // force on b (-fb on a), torques on a and b
     double energy;                 // the two springs' energy
     double slip;                   // the energy the slip dissipated in this increment
   };
 
-  // The contact of a at xa (velocity va, angular velocity wa, radius ra) and b, overlapping:
-  // with `increment`, xi (the tangential spring's displacement, 3 values) first moves by the
-  // surfaces' relative tangential motion over dt (not in a run's set-up, which recomputes the
-  // forces of a step already taken).
+  // The contact of a at xa (velocity va, angular velocity wa, radius ra) and b, overlapping by
+  // more than `rest` (for a pair a bond joined, the overlap it had when the bond was made, so
+  // that its contact is free of stress where the bond was and a break leaves no sudden push; 0
+  // for others): with `increment`, xi (the tangential spring's displacement, 3 values) first
+  // moves by the surfaces' relative tangential motion over dt (not in a run's set-up, which
+  // recomputes the forces of a step already taken).
   inline void contact(const double *xa, const double *xb, const double *va, const double *vb,
-                      const double *wa, const double *wb, double ra, double rb, double Kc,
-                      double Kt, double mu, double dt, bool increment, double *xi,
+                      const double *wa, const double *wb, double ra, double rb, double rest,
+                      double Kc, double Kt, double mu, double dt, bool increment, double *xi,
                       ContactLoads &out)
   {
     const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
@@ -304,6 +319,7 @@ namespace BondgranParallelLaw {
     const double la = ra - 0.5 * overlap, lb = rb - 0.5 * overlap;
     const double ca[3] = {la * n[0], la * n[1], la * n[2]};
     const double cb[3] = {-lb * n[0], -lb * n[1], -lb * n[2]};
+    double xi0[3] = {xi[0], xi[1], xi[2]};
     if (increment) {
       double spin_a[3], spin_b[3];
       cross(wa, ca, spin_a);
@@ -312,23 +328,27 @@ namespace BondgranParallelLaw {
       for (int k = 0; k < 3; k++) v[k] = vb[k] + spin_b[k] - va[k] - spin_a[k];
       const double vn = dot(v, n);
       const double before = sqrt(dot(xi, xi)), xn = dot(xi, n);
-      for (int k = 0; k < 3; k++) xi[k] -= xn * n[k];
-      const double after = sqrt(dot(xi, xi));
+      for (int k = 0; k < 3; k++) xi0[k] = xi[k] - xn * n[k];
+      const double after = sqrt(dot(xi0, xi0));
       const double keep = after > 0.0 ? before / after : 0.0;
-      for (int k = 0; k < 3; k++) xi[k] = keep * xi[k] + (v[k] - vn * n[k]) * dt;
+      for (int k = 0; k < 3; k++) {
+        xi0[k] *= keep;
+        xi[k] = xi0[k] + (v[k] - vn * n[k]) * dt;
+      }
     }
-    const double fn = Kc * overlap;
+    const double squeeze = overlap - rest;
+    const double fn = Kc * squeeze;
     double ft[3] = {-Kt * xi[0], -Kt * xi[1], -Kt * xi[2]};
     const double ft_len = sqrt(dot(ft, ft)), limit = mu * fn;
     out.slip = 0.0;
     if (ft_len > limit) {
       const double scale = limit / ft_len;
-      const double xi2 = dot(xi, xi);
+      const double trial[3] = {xi[0], xi[1], xi[2]};
       for (int k = 0; k < 3; k++) {
         ft[k] *= scale;
         xi[k] *= scale;
       }
-      out.slip = 0.5 * Kt * (xi2 - dot(xi, xi));
+      out.slip = slip_loss(xi0, trial, xi, Kt);
     }
     double fa[3];
     for (int k = 0; k < 3; k++) {
@@ -337,7 +357,15 @@ namespace BondgranParallelLaw {
     }
     cross(ca, fa, out.ta);
     cross(cb, out.fb, out.tb);
-    out.energy = 0.5 * (Kc * overlap * overlap + Kt * dot(xi, xi));
+    out.energy = 0.5 * (Kc * squeeze * squeeze + Kt * dot(xi, xi));
+  }
+
+  // the overlap of two spheres of radii ra, rb at their reference positions (0 if apart)
+  inline double rest_overlap(const double *ref_a, const double *ref_b, double ra, double rb)
+  {
+    const double d[3] = {ref_b[0] - ref_a[0], ref_b[1] - ref_a[1], ref_b[2] - ref_a[2]};
+    const double overlap = ra + rb - sqrt(dot(d, d));
+    return overlap > 0.0 ? overlap : 0.0;
   }
 
   // --- the frictional platen
@@ -353,6 +381,7 @@ namespace BondgranParallelLaw {
   {
     const double lever = r - 0.5 * overlap;
     const double c[3] = {-lever * e[0], -lever * e[1], -lever * e[2]};
+    const double xi0[3] = {xi[0], xi[1], xi[2]};
     if (increment) {
       double spin[3];
       cross(w, c, spin);
@@ -365,12 +394,13 @@ namespace BondgranParallelLaw {
     const double ft_len = sqrt(dot(ft, ft)), limit = mu * fn;
     slip = 0.0;
     if (ft_len > limit) {
-      const double scale = limit / ft_len, xi2 = dot(xi, xi);
+      const double scale = limit / ft_len;
+      const double trial[3] = {xi[0], xi[1], xi[2]};
       for (int k = 0; k < 3; k++) {
         ft[k] *= scale;
         xi[k] *= scale;
       }
-      slip = 0.5 * Kt * (xi2 - dot(xi, xi));
+      slip = slip_loss(xi0, trial, xi, Kt);
     }
     for (int k = 0; k < 3; k++) f[k] = fn * e[k] + ft[k];
     cross(c, ft, t);

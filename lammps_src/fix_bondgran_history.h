@@ -24,7 +24,7 @@ namespace LAMMPS_NS {
 class FixBondgranHistory : public Fix {
  public:
   static constexpr const char *ID = "bondgran_history";
-  static constexpr int VALUES = 3;    // a spring's displacement
+  static constexpr int VALUES = 4;    // a spring's displacement and the rest overlap
 
   // the style that holds the springs between list builds
   class Holder {

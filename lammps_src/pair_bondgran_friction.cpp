@@ -21,6 +21,7 @@
 #include "bondgran_law.h"
 #include "bondgran_law_parallel.h"
 #include "bondgran_ownership.h"
+#include "bondgran_store.h"
 #include "bondgran_tally.h"
 #include "bondgran_util.h"
 
@@ -76,60 +77,83 @@ void PairBondgranFriction::allocate()
   maxrad = new double[n + 1];
 }
 
-/* The contact list of the current atoms, and each contact's spring from the atoms' store: held
-   by its atom of the smaller ID if this rank owns it, else by the other. */
+/* The contact list of the current atoms, and each contact's spring and rest overlap from the
+   atoms' store: held by its atom of the smaller ID if this rank owns it, else by the other. */
 
 void PairBondgranFriction::build()
 {
   contacts.build(lmp, false, BondgranContacts::SMALLER_ID);
   xi.assign(3 * (size_t) contacts.size(), 0.0);
+  rest.assign(contacts.size(), 0.0);
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   int m = 0;
   contacts.for_each([&](int i, int j) {
     const int a = tag[i] < tag[j] ? i : j, b = a == i ? j : i;
+    double value[FixBondgranHistory::VALUES];
     if (a < nlocal)
-      history->find(a, tag[b], &xi[3 * m]);
+      history->find(a, tag[b], value);
     else
-      history->find(b, tag[a], &xi[3 * m]);
-    m++;
+      history->find(b, tag[a], value);
+    for (int k = 0; k < 3; k++) xi[3 * m + k] = value[k];
+    rest[m++] = value[3];
   });
   history->live = true;
-  find_bonded();
+  find_bonded(false);
 }
 
-/* FixBondgranHistory::Holder: every spring with a displacement into the store, on each owned
-   atom of its pair */
+/* FixBondgranHistory::Holder: every contact with a spring or a rest overlap into the store, on
+   each owned atom of its pair (the bonds that broke since the last look first) */
 
 void PairBondgranFriction::save_history()
 {
   if (!contacts.built()) return;
+  if (atom->nbonds != bonds_then) find_bonded(true);
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   int m = 0;
   contacts.for_each([&](int i, int j) {
-    const double *value = &xi[3 * m++];
-    if (value[0] == 0.0 && value[1] == 0.0 && value[2] == 0.0) return;
+    const double *spring = &xi[3 * m];
+    const double value[FixBondgranHistory::VALUES] = {spring[0], spring[1], spring[2], rest[m]};
+    m++;
+    if (value[0] == 0.0 && value[1] == 0.0 && value[2] == 0.0 && value[3] == 0.0) return;
     if (i < nlocal) history->store(i, tag[j], value);
     if (j < nlocal) history->store(j, tag[i], value);
   });
 }
 
 /* which contacts of the list have an intact bond (the owned atom's special 1-2 list names the
-   other), found again whenever the number of bonds changed: a bond broke */
+   other), found again whenever the number of bonds changed. With `broke`, a contact whose bond
+   is gone since the last look takes the overlap its pair had in the bonds' reference
+   configuration as its rest overlap, into the store at once (single() reads it there). */
 
-void PairBondgranFriction::find_bonded()
+void PairBondgranFriction::find_bonded(bool broke)
 {
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
+  double **ref = broke ? reference_positions() : nullptr;
   bonded.resize(contacts.size());
   int m = 0;
   contacts.for_each([&](int i, int j) {
-    const int o = i < nlocal ? i : j;
-    bonded[m++] =
-        BondgranUtil::find_tag(atom->special[o], atom->nspecial[o][0], tag[o == i ? j : i]) >= 0;
+    const int o = i < nlocal ? i : j, other = o == i ? j : i;
+    const bool now = BondgranUtil::find_tag(atom->special[o], atom->nspecial[o][0], tag[other]) >= 0;
+    if (ref && bonded[m] && !now) {
+      rest[m] = BondgranParallelLaw::rest_overlap(ref[i], ref[j], atom->radius[i], atom->radius[j]);
+      const double value[FixBondgranHistory::VALUES] = {0.0, 0.0, 0.0, rest[m]};
+      if (i < nlocal) history->store(i, tag[j], value);
+      if (j < nlocal) history->store(j, tag[i], value);
+    }
+    bonded[m++] = now;
   });
   bonds_then = atom->nbonds;
+}
+
+/* the reference positions (bondgran_store.h), or null where no bonds were made */
+
+double **PairBondgranFriction::reference_positions() const
+{
+  if (!BondgranStore::REFERENCE.exists(lmp)) return nullptr;
+  return atom->darray[BondgranStore::REFERENCE.index(lmp, "pair_style bondgran/friction")];
 }
 
 bool PairBondgranFriction::touching(int i, int j, int m, int &a, int &b) const
@@ -137,8 +161,8 @@ bool PairBondgranFriction::touching(int i, int j, int m, int &a, int &b) const
   if (bonded[m]) return false;
   double **x = atom->x;
   const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-  const double radsum = atom->radius[i] + atom->radius[j];
-  if (dx * dx + dy * dy + dz * dz >= radsum * radsum) return false;
+  const double reach = atom->radius[i] + atom->radius[j] - rest[m];
+  if (dx * dx + dy * dy + dz * dz >= reach * reach) return false;
   const tagint *tag = atom->tag;
   a = tag[i] < tag[j] ? i : j;
   b = a == i ? j : i;
@@ -149,7 +173,7 @@ void PairBondgranFriction::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (!contacts.built() || neighbor->ago == 0) build();
-  if (atom->nbonds != bonds_then) find_bonded();
+  if (atom->nbonds != bonds_then) find_bonded(true);
   contacts.refresh_near(lmp);
   using namespace BondgranTally;
   switch (2 * mode(evflag, eflag_global, eflag_atom, vflag_either) + force->newton_pair) {
@@ -186,8 +210,8 @@ template <int TALLY, int NEWTON_PAIR> void PairBondgranFriction::eval()
     const int ta = type[a], tb = type[b];
     ContactLoads load;
     BondgranParallelLaw::contact(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a],
-                                 radius[b], kc[ta][tb] * area, kt[ta][tb] * area, mu[ta][tb], dt,
-                                 increment, spring, load);
+                                 radius[b], rest[m], kc[ta][tb] * area, kt[ta][tb] * area,
+                                 mu[ta][tb], dt, increment, spring, load);
     // each slip once over the ranks (both ranks of a pair compute it with newton off)
     if (BondgranOwnership::counts(NEWTON_PAIR, a, b, nlocal, tag)) slip += load.slip;
     if (NEWTON_PAIR || a < nlocal)
@@ -345,26 +369,46 @@ void PairBondgranFriction::write_data_all(FILE *fp)
       fprintf(fp, "%d %d %.17g %.17g %.17g\n", i, j, kc[i][j], kt[i][j], mu[i][j]);
 }
 
-/* the normal force (over distance) and the normal spring's energy of i and j at rsq: the
-   contact's central part, for compute pair/local and the contact-law interface */
+/* the normal force (over distance) and the normal spring's energy of i and j at rsq, with the
+   rest overlap the store holds for the pair: the contact's central part, for compute
+   pair/local */
 
 double PairBondgranFriction::single(int i, int j, int itype, int jtype, double rsq,
                                     double /*factor_coul*/, double /*factor_lj*/, double &fforce)
 {
-  fforce = 0.0;
-  const double radsum = atom->radius[i] + atom->radius[j];
-  if (rsq >= radsum * radsum || rsq == 0.0) return 0.0;
-  const double r = sqrt(rsq), overlap = radsum - r;
-  const double K = kc[itype][jtype] * BondgranLaw::area(atom->radius[i], atom->radius[j]);
-  fforce = K * overlap / r;
-  return 0.5 * K * overlap * overlap;
+  double value[FixBondgranHistory::VALUES];
+  if (i < atom->nlocal)
+    history->find(i, atom->tag[j], value);
+  else
+    history->find(j, atom->tag[i], value);
+  return normal_contact(i, j, itype, jtype, rsq, value[3], fforce);
 }
+
+double PairBondgranFriction::normal_contact(int i, int j, int itype, int jtype, double rsq,
+                                            double rest_ij, double &fforce) const
+{
+  fforce = 0.0;
+  const double reach = atom->radius[i] + atom->radius[j] - rest_ij;
+  if (rsq >= reach * reach || rsq == 0.0) return 0.0;
+  const double r = sqrt(rsq), squeeze = reach - r;
+  const double K = kc[itype][jtype] * BondgranLaw::area(atom->radius[i], atom->radius[j]);
+  fforce = K * squeeze / r;
+  return 0.5 * K * squeeze * squeeze;
+}
+
+/* the contact-law interface: the contact a bond breaking now leaves (its rest overlap from the
+   bonds' reference configuration), and the contact's stiffness */
 
 double PairBondgranFriction::central_contact(int i, int j, double rsq, double &fpair)
 {
-  return single(i, j, atom->type[i], atom->type[j], rsq, 1.0, 1.0, fpair);
+  double **ref = reference_positions();
+  const double rest_ij =
+      ref ? BondgranParallelLaw::rest_overlap(ref[i], ref[j], atom->radius[i], atom->radius[j])
+          : 0.0;
+  return normal_contact(i, j, atom->type[i], atom->type[j], rsq, rest_ij, fpair);
 }
 
+// (taken whenever the spheres overlap, rest overlap or not: the time-step estimate errs stiff)
 double PairBondgranFriction::contact_stiffness(int i, int j, double rsq)
 {
   const double radsum = atom->radius[i] + atom->radius[j];
@@ -382,7 +426,7 @@ void PairBondgranFriction::add_springs(BondgranRows &rows)
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
-  if (atom->nbonds != bonds_then) find_bonded();
+  if (atom->nbonds != bonds_then) find_bonded(true);
   int m = 0;
   contacts.for_each([&](int i, int j) {
     int a, b;
@@ -414,7 +458,7 @@ void PairBondgranFriction::add_forces(BondgranForces &forces)
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
-  if (atom->nbonds != bonds_then) find_bonded();
+  if (atom->nbonds != bonds_then) find_bonded(true);
   int m = 0;
   contacts.for_each([&](int i, int j) {
     double spring[3] = {xi[3 * m], xi[3 * m + 1], xi[3 * m + 2]};
@@ -423,7 +467,7 @@ void PairBondgranFriction::add_forces(BondgranForces &forces)
     const double area = BondgranLaw::area(radius[a], radius[b]);
     ContactLoads load;
     BondgranParallelLaw::contact(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a],
-                                 radius[b], kc[type[a]][type[b]] * area,
+                                 radius[b], rest[m - 1], kc[type[a]][type[b]] * area,
                                  kt[type[a]][type[b]] * area, mu[type[a]][type[b]], 0.0, false,
                                  spring, load);
     const double fa[3] = {-load.fb[0], -load.fb[1], -load.fb[2]};
@@ -434,5 +478,6 @@ void PairBondgranFriction::add_forces(BondgranForces &forces)
 
 double PairBondgranFriction::memory_usage()
 {
-  return Pair::memory_usage() + contacts.memory_usage() + (double) xi.capacity() * sizeof(double);
+  return Pair::memory_usage() + contacts.memory_usage() +
+         (double) (xi.capacity() + rest.capacity()) * sizeof(double) + (double) bonded.capacity();
 }

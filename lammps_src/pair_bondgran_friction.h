@@ -54,13 +54,18 @@ class PairBondgranFriction : public Pair,
   double *maxrad;             // largest radius of each atom type, sets the neighbour cut-off
   BondgranContacts contacts;  // every pair within r_i + r_j + skin, bonded ones too
   std::vector<double> xi;     // the tangential spring of each contact of the list, 3 values
+  std::vector<double> rest;   // each contact's rest overlap: its pair's when the bonds were made,
+                              // if a bond joined it (0 otherwise)
   FixBondgranHistory *history;
   std::vector<unsigned char> bonded;    // each contact of the list has an intact bond
   bigint bonds_then;          // the number of bonds when bonded was found
 
   void allocate();
   void build();
-  void find_bonded();
+  void find_bonded(bool broke);
+  double **reference_positions() const;
+  double normal_contact(int i, int j, int itype, int jtype, double rsq, double rest_ij,
+                        double &fforce) const;
   // the contact of list entry m (i, j) now, a = its atom of the smaller ID; false if the two do
   // not overlap or are bonded
   bool touching(int i, int j, int m, int &a, int &b) const;

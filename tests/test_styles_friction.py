@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from bondgran.engine import PREAMBLE
+from bondgran.engine import PREAMBLE, new_lammps
 from lmpscripts import runs_ok
 from rotating import by_id, evaluate, system
 
@@ -134,6 +134,35 @@ def test_a_broken_bond_leaves_a_frictional_contact():
     lmp.close()
 
 
+def test_a_contact_a_bond_leaves_is_free_of_stress_where_the_bond_was_made(tmp_path):
+    """A pair bonded overlapping by REST and broken by a push of OVERLAP more: its contact
+    pushes by K_c A OVERLAP (the overlap beyond the bonding configuration's), not by K_c A
+    (REST + OVERLAP), in the break's evaluation, after list builds and after a restart."""
+    rest = 4 * OVERLAP
+    lmp = system([(0.0, 0.0, 0.0, R), (2 * R - rest, 0.0, 0.0, R)], bond_extra="compression 1e6",
+                 kc=KC, kt=KT, mu=MU, integrate=False, d0=1e-5)
+    assert int(lmp.get_thermo("bonds")) == 1
+    lmp.command(f"set atom 2 x {2 * R - rest - OVERLAP!r}")
+    expected = KC * AREA * OVERLAP
+    for _ in range(3):                     # the break's evaluation, then two list builds
+        _, f, _ = evaluate(lmp)
+        assert int(lmp.get_thermo("bonds")) == 0
+        assert f[1, 0] == pytest.approx(expected, rel=1e-6)
+    lmp.command(f"write_restart {tmp_path / 'broken.restart'}")
+    lmp.close()
+    again = new_lammps(screen=False)
+    again.commands_string(f"""
+        read_restart {tmp_path / 'broken.restart'}
+        comm_modify vel yes
+        pair_style bondgran/friction
+        pair_coeff * * {KC!r} {KT!r} {MU!r}
+        compute pe all pe
+        """)
+    _, f, _ = evaluate(again)
+    assert f[1, 0] == pytest.approx(expected, rel=1e-6)
+    again.close()
+
+
 def test_a_frictional_platen_sticks_then_slips_and_turns_the_sphere():
     """A sphere pressed into a platen (overlap 1e-5 m) and slid along it: the platen's
     tangential force grows as k_t A V t, then stays at mu F_n, with its torque about the
@@ -152,4 +181,30 @@ def test_a_frictional_platen_sticks_then_slips_and_turns_the_sphere():
         assert -f[0, 0] == pytest.approx(min(KT * AREA * V * DT * n, MU * FN), rel=1e-6)
         # the friction at the bottom spins the sphere up toward rolling (+y for motion along +x)
         assert t[0, 1] == pytest.approx(-f[0, 0] * (R - OVERLAP / 2), rel=1e-9)
+    lmp.close()
+
+
+@pytest.mark.parametrize("where", ["contact", "platen"])
+def test_friction_without_a_coefficient_dissipates_nothing(where):
+    """At mu = 0 a sliding surface carries no tangential force, so no work is lost to slip: the
+    slip energy stays 0 over the contact's and the platen's sliding (the spring is let go every
+    step: a count of the energy it lets go, not of the work, would grow by k_t A (V dt)^2 / 2 a
+    step)."""
+    if where == "contact":
+        lmp = system([(0.0, 0.0, 0.0, R), (2 * R - OVERLAP, 0.0, 0.0, R)], bond=False, kc=KC,
+                     kt=KT, mu=0.0, integrate=False)
+        lmp.commands_string(f"group b id 2\nfix slide b move linear 0 {V} 0\ntimestep {DT!r}")
+        slip = lambda: lmp.extract_fix("bondgran_history", 0, 0)       # noqa: E731
+    else:
+        lmp = system([(0.0, 0.0, R - OVERLAP, R)], bond=False, pair=False, integrate=False)
+        lmp.commands_string(f"fix platen all wall/bondgran {KC} friction 0 {KT} zlo 0.0 0 0\n"
+                            f"fix slide all move linear {V} 0 0\ntimestep {DT!r}")
+        slip = lambda: lmp.extract_fix("platen", 0, 1, 5)               # noqa: E731 (2n+4)
+    lmp.command(f"run {int(STICK)} post no")
+    assert slip() == 0.0
+    _, f, t = evaluate(lmp)
+    x = by_id(lmp, "x")
+    normal = (x[-1] - x[0]) / np.linalg.norm(x[-1] - x[0]) if where == "contact" else [0, 0, 1]
+    assert np.linalg.norm(f[-1] - np.dot(f[-1], normal) * np.asarray(normal)) < 1e-12 * FN
+    assert np.abs(t).max() == 0.0
     lmp.close()
