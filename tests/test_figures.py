@@ -197,3 +197,108 @@ def test_a_scene_that_breaks_nothing_shows_how_the_load_went_in(small_run, tmp_p
     z, r = start[:, 2], run.radii
     moved = frame.columns["z"] - z
     assert moved[np.argmax(z + r)] < 0 < moved[np.argmin(z - r)]
+
+
+CENTRAL_TITLE = ("# bond breaks: step atom1 atom2 kind(1=tension,2=compression) x y z "
+                 "stretch(l-l0) energy\n")
+PARALLEL_TITLE = ("# bond breaks: step atom1 atom2 kind(1=tension,2=compression,3=shear) x y z "
+                  "stretch(l-l0) energy\n")
+
+
+class _Run:
+    """What bonds_vs_step reads of a compress run folder: its steps table (the columns of
+    steps.dat), dt, and the break log in its folder."""
+
+    def __init__(self, folder, steps):
+        from bondgran.formats import breaklog
+        self.folder, self.dt = folder, 1e-3
+        self.steps = np.array([(s, 10 - s // 3, 0, 0, 0.05 - 1e-4 * s, 0.0) for s in range(steps)],
+                              dtype=[(n, float) for n in ("step", "bonds", "broken_tension",
+                                                           "broken_compression", "z_top",
+                                                           "z_bottom")])
+        self.breaks = breaklog.read(folder / "breaks.txt")
+
+
+def _break_log(tmp_path, title, kinds):
+    """A break log of breaks at steps 1, 2, ... of the given kinds, between atoms 1 and 2..n."""
+    from bondgran.formats import breaklog
+    rows = "".join(f"{step} 1 {step + 1} {kind} 0.001 0.002 0.003 1e-6 1e-9\n"
+                   for step, kind in enumerate(kinds, start=1))
+    (tmp_path / "breaks.txt").write_text(title + rows)
+    return breaklog.read(tmp_path / "breaks.txt")
+
+
+def _break_map(log):
+    """break_map of a log of breaks between atoms 1..n of a small cube, with BreakMap's
+    tension and compression counts (it counts no shear)."""
+    from types import SimpleNamespace
+    n = int(log.column("atom2").max()) if len(log) else 1
+    positions = np.random.default_rng(1).uniform(0, 0.01, (n, 3))
+    data = SimpleNamespace(ids=np.arange(1, n + 1), positions=positions, reference=None)
+    steps = np.arange(int(log.column("step").max()) + 1 if len(log) else 1)
+    counts = plots.cumulative_breaks(log, steps, plots.KINDS)
+    return SimpleNamespace(breaks=log, cumulative={"step": steps, **counts}), data
+
+
+def test_shear_breaks_are_counted_and_drawn_as_a_third_kind(tmp_path):
+    """A break log of the parallel bond with kind-3 rows: shear counted (and cumulated) beside
+    tension and compression, drawn in the third colour of the style as "broken in shear" in the
+    bonds and the break map's counts, with a third row of views in the map."""
+    log = _break_log(tmp_path, PARALLEL_TITLE, [1, 3, 2, 3, 3, 1])
+    assert plots.break_counts(log) == {"tension": 2, "compression": 1, "shear": 3}
+    assert plots.break_kinds(log) == ("tension", "compression", "shear")
+    cumulative = plots.cumulative_breaks(log, np.array([0, 2, 4, 6]))
+    np.testing.assert_array_equal(cumulative["shear"], [0, 1, 2, 3])
+    np.testing.assert_array_equal(cumulative["tension"], [0, 1, 1, 2])
+    assert len(log.of_kind("shear")) == 3
+
+    run = _Run(tmp_path, 8)
+    np.testing.assert_array_equal(plots.shear_series(run), [0, 0, 1, 1, 2, 3, 3, 3])
+    fig = plots.bonds_vs_step([("parallel", run)], tmp_path / "b.png")
+    (ax,) = [a for a in fig.axes if a.get_xlabel() == "time [s]"]
+    lines = {line.get_label(): line for line in ax.lines}
+    assert list(lines) == ["intact bonds", "broken in tension", "broken in compression",
+                           "broken in shear"]
+    assert lines["broken in shear"].get_color() == figstyle.KIND_COLOURS["shear"] == "#009E73"
+    np.testing.assert_array_equal(lines["broken in shear"].get_ydata(), [0, 0, 1, 1, 2, 3, 3, 3])
+    assert "broken in shear" in ax.get_legend_handles_labels()[1]
+
+    result, data = _break_map(log)
+    fig = plots.break_map(result, data, "parallel", tmp_path / "m.png")
+    views = [ax for ax in fig.axes if ax.get_title().startswith(("tension, ", "compression, ",
+                                                                 "shear, "))]
+    assert [ax.get_title().split(",")[0] for ax in views] == ["tension"] * 2 + \
+        ["compression"] * 2 + ["shear"] * 2
+    assert all(ax.collections[0].get_array().sum() == 3 for ax in views[4:])
+    (counts,) = [ax for ax in fig.axes if ax.get_ylabel() == "broken bonds (cumulative)"]
+    shear = [line for line in counts.lines if line.get_label() == "broken in shear"]
+    assert len(shear) == 1 and shear[0].get_ydata()[-1] == 3
+    assert shear[0].get_color() == figstyle.KIND_COLOURS["shear"]
+
+
+@pytest.mark.parametrize("title", [CENTRAL_TITLE, PARALLEL_TITLE])
+def test_a_log_without_shear_breaks_shows_no_shear(tmp_path, title):
+    """The central model's log (kinds 1 and 2), or the parallel bond's without a kind-3 row:
+    no shear count, series or views, the figures as they were with two kinds."""
+    log = _break_log(tmp_path, title, [1, 2, 1])
+    assert plots.break_counts(log) == {"tension": 2, "compression": 1}
+    assert plots.break_kinds(log) == ("tension", "compression")
+    assert "shear" not in plots.cumulative_breaks(log, np.arange(4))
+    assert len(log.of_kind("shear")) == 0
+
+    run = _Run(tmp_path, 5)
+    assert plots.shear_series(run) is None
+    fig = plots.bonds_vs_step([("central", run)], tmp_path / "b.png")
+    (ax,) = [a for a in fig.axes if a.get_xlabel() == "time [s]"]
+    assert [line.get_label() for line in ax.lines] == ["intact bonds", "broken in tension",
+                                                       "broken in compression"]
+
+    result, data = _break_map(log)
+    fig = plots.break_map(result, data, "central", tmp_path / "m.png")
+    assert fig.get_size_inches() == pytest.approx((figstyle.PAGE, 0.58 * figstyle.PAGE))
+    titles = [ax.get_title() for ax in fig.axes]
+    assert not any(t.startswith("shear") for t in titles)
+    assert sum(t.startswith(("tension, ", "compression, ")) for t in titles) == 4
+    (counts,) = [ax for ax in fig.axes if ax.get_ylabel() == "broken bonds (cumulative)"]
+    assert [line.get_label() for line in counts.lines] == ["broken in tension",
+                                                           "broken in compression"]

@@ -10,7 +10,7 @@ import re
 import numpy as np
 import pytest
 
-from bondgran.labtests import brazilian, tension
+from bondgran.labtests import brazilian, pace, tension
 from bondgran.formats import breaklog, datafile, dumpfile
 from bondgran import engine, scene
 from helpers import SMALL_PACK, SMALL_SCENE, bondgran
@@ -107,6 +107,9 @@ def test_the_input_scripts_alone_run_the_scene_defaults(tmp_path, small_run):
         path = engine.INPUTS / script
         declared = dict(re.findall(r"^variable\s+(\w+)\s+index\s+(\S+)", path.read_text(), re.M))
         for name, value in values.items():
+            if value == "auto":     # the scene's loading in the sample's own time: the script's
+                value = (pace.FINAL_CAP[script[:-3]] if name == "final_strain"    # own fallback
+                         else pace.SCRIPT_DEFAULTS[name])
             assert float(declared[name]) == value, (script, name)
         out = tmp_path / script
         out.mkdir()
@@ -152,6 +155,16 @@ def test_brazilian_on_a_small_disc(tmp_path):
     first = np.median(np.hypot(log.column("x")[:10] - xc, log.column("z")[:10] - zc))
     assert member["first_breaks_distance"] == pytest.approx(first / (diameter / 2), rel=1e-9)
     assert "BTS = 2 F_peak / (pi D t)" in proc.stdout
+
+
+def test_brazilian_refuses_a_pack_that_is_not_a_disc(tmp_path):
+    """The small scene's cube between the Brazilian platens would be a uniaxial test read as a
+    Brazilian one: refused, with the share of spheres outside the disc's circle."""
+    proc = bondgran("--quiet", "brazilian", "--pack", SMALL_PACK, "--config", SMALL_SCENE,
+                    "--out", tmp_path / "bts", check=False)
+    assert proc.returncode != 0
+    assert "not a disc with its axis along y" in proc.stderr + proc.stdout
+    assert re.search(r"(1\d|2\d) % of its spheres lie outside", proc.stderr + proc.stdout)
 
 
 def test_ucs_over_tensile_pairs_the_packs_by_seed(tmp_path):

@@ -15,7 +15,7 @@ from bondgran.analyses import affine
 from bondgran.formats import datafile
 from bondgran import engine, scene
 from bondgran.errors import SceneError
-from bondgran.labtests import uniaxial, loading as ua
+from bondgran.labtests import pace, uniaxial, loading as ua
 from helpers import SMALL_PACK, SMALL_SCENE, bondgran
 
 K_MODEL = 1000.0
@@ -87,6 +87,30 @@ def test_affine_stiffness_of_the_fcc_lattice_is_its_known_answer():
     e, nu = affine.moduli(c)
     e0, nu0 = affine.fcc_answer(K_MODEL, RADIUS)
     assert e == pytest.approx(e0, rel=1e-12) and nu == pytest.approx(nu0, rel=1e-12)
+
+
+def test_affine_stiffness_of_an_isotropic_network_with_shear_springs():
+    """Bonds of normal K and shear K_s in every direction (a Fibonacci sphere of 20000): Voigt's
+    Lame constants lambda = n l^2 (K - K_s) / (15 V), mu = n l^2 (2 K + 3 K_s) / (30 V), so
+    nu = (K - K_s) / (4 K + K_s): 1/4 without shear springs, 0.1 at K_s = 0.4 K."""
+    n = 20000
+    golden = math.pi * (3 - math.sqrt(5))
+    z = 1 - (2 * np.arange(n) + 1) / n
+    phi = golden * np.arange(n)
+    directions = np.c_[np.sqrt(1 - z * z) * np.cos(phi), np.sqrt(1 - z * z) * np.sin(phi), z]
+    length, volume = 2 * RADIUS, 1.0
+    points = np.vstack([np.zeros((n, 3)), length * directions])
+    bonds = np.c_[np.arange(n), n + np.arange(n)]
+    spring = K_MODEL * math.pi * RADIUS ** 2
+    for ratio in (0.0, 0.4):
+        c = affine.stiffness_tensor(points, np.full(2 * n, RADIUS), bonds, K_MODEL, volume,
+                                    ks=ratio * K_MODEL)
+        lam = n * length ** 2 * spring * (1 - ratio) / (15 * volume)
+        mu = n * length ** 2 * spring * (2 + 3 * ratio) / (30 * volume)
+        e, nu = affine.moduli(c)
+        assert nu == pytest.approx((1 - ratio) / (4 + ratio), rel=2e-3)
+        assert e == pytest.approx(mu * (3 * lam + 2 * mu) / (lam + mu), rel=2e-3)
+        assert c[2, 2] == pytest.approx(lam + 2 * mu, rel=2e-3)
 
 
 def static_moduli(cells, area=None):
@@ -191,7 +215,8 @@ def test_break_limits_given_as_strains_reach_the_bond_style(tmp_path):
     from bondgran.pipeline import compress
     p = scene.load(None, ["material.tension_strain=0.05", "material.compression_strain=0.08"])
     geometry = {"dmax": 0.01, "lo": [0, 0, 0], "hi": [0.05, 0.05, 0.05]}
-    v = uniaxial.test_variables(p, "x.data", tmp_path, 1e-4, geometry)
+    loading_pace = {"rate": 1e-3, "ramp_strain": 1e-3, "final_strain": 0.1}
+    v = uniaxial.test_variables(p, "x.data", tmp_path, 1e-4, geometry, loading_pace)
     assert (v["limits"], v["tension"], v["compression"]) == ("strain", 0.05, 0.08)
     assert float(v["ghost"]) == pytest.approx(0.0101 * 1.05 + 2 * p["ucs"]["skin"], rel=1e-5)
     assert compress.compress_variables(p, "crush", "x.data", tmp_path, 1e-4,
@@ -212,6 +237,9 @@ def test_the_input_script_alone_runs_the_scene_defaults(tmp_path, small_run):
     script = (uniaxial.INPUTS / "ucs.in").read_text()
     declared = dict(re.findall(r"^variable\s+(\w+)\s+index\s+(\S+)", script, re.M))
     defaults = scene.load(None, [])["ucs"]
+    # the scene's loading in the sample's own time; the script alone has the reference material's
+    assert defaults["rate"] == defaults["ramp_strain"] == defaults["final_strain"] == "auto"
+    defaults.update(pace.SCRIPT_DEFAULTS, final_strain=pace.FINAL_CAP["ucs"])
     for name in ("rate", "ramp_strain", "final_strain", "stop_fraction", "damping",
                  "dt_fraction", "rows", "skin"):
         assert float(declared[name]) == defaults[name], name

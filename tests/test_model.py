@@ -12,6 +12,7 @@ from bondgran import engine, model, scene
 from bondgran.engine import INPUTS
 from bondgran.errors import SceneError
 from bondgran.formats import runinfo
+from bondgran.labtests import pace
 
 BONDED = ("compress.in", "ucs.in", "tension.in", "brazilian.in", "triaxial.in")
 # each script's scene sections, in the order its variables are looked up
@@ -46,6 +47,11 @@ def test_the_scripts_defaults_are_the_scene_defaults():
             if section is None or (name, var) in DRIVER_RESOLVED:
                 continue
             default = scene.PARAMETERS[section][var][0]
+            if default == "auto" and var in ("rate", "ramp_strain", "final_strain"):
+                # the loading in the sample's own time is the driver's: the scripts alone
+                # take the reference material's (labtests/pace.py)
+                default = (pace.FINAL_CAP[name[:-3]] if var == "final_strain"
+                           else pace.SCRIPT_DEFAULTS[var])
             assert same(value, default), f"inputs/{name}: {var} = {value}, " \
                                          f"scene {section}.{var} = {default}"
             checked += 1

@@ -1,7 +1,7 @@
 """The parallel bond (bond_style bondgran/parallel) against LAMMPS's bond bpm/rotational in a
 current LAMMPS (scripts/build_current_lammps.sh), on one bonded block: 63 equal touching spheres
 on an FCC lattice, moved by a strain eps and turned by theta, every sphere at random, the same
-in both. With matched stiffnesses (Kr = K_n A, Ks = K_s A, Kt = K_s J, Kb = K_n I; touching
+in both. With matched stiffnesses (Kr = kn A, Ks = ks A, Kt = ks J, Kb = kn I; touching
 equal spheres, where both laws put the shear spring's lever at half the centre distance) their
 forces and torques agree to the order the two formulations differ by: a relative difference of
 the order of max(eps, theta), linear in it. Run with

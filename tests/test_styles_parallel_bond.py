@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pytest
 
+from bondgran.formats import datafile
 from rotating import evaluate, place, qmul, quat, rotate, system
 
 R = 1.0e-3
@@ -152,3 +153,19 @@ def test_the_energy_of_a_free_bonded_pair_is_conserved_without_damping(tmp_path)
     tenth = len(total) // 10
     drift = abs(total[-tenth:].mean() - total[:tenth].mean())
     assert drift < 1e-4 * stored.mean()
+
+
+def test_the_python_reader_takes_the_orientations_of_a_data_file(tmp_path):
+    """bondgran/write_data of a turned bonded pair writes its orientations (section Bond
+    Orientations, 17 digits); formats.datafile reads them with the rest of the file."""
+    lmp = system([(0.0, 0.0, 0.0, 1e-3), (2e-3, 0.0, 0.0, 1e-3)])
+    q = quat([1.0, 2.0, 3.0], 0.3)
+    place(lmp, 2, q=q)
+    path = tmp_path / "turned.data"
+    lmp.command(f"bondgran/write_data {path}")
+    lmp.close()
+    data = datafile.read(path)
+    assert data.orientations.shape == (2, 4) and len(data.bonds) == 1
+    np.testing.assert_array_equal(data.orientations[0], [1.0, 0.0, 0.0, 0.0])
+    np.testing.assert_allclose(data.orientations[1], q, rtol=0, atol=1e-16)
+    assert datafile.read(path, sections=("Atoms",)).orientations is None

@@ -5,6 +5,8 @@ shares (one builder), and the ghost reach those values carry. The scripts' own d
 scene.PARAMETERS' (tested); the results hold the parameters again, and the C++ styles check
 what they are given."""
 
+import numpy as np
+
 from .scene import PARAMETERS
 
 # the models a scene can name, each an inputs/material_<model>.in (the scene's choices)
@@ -20,19 +22,69 @@ def break_limits(material):
 
 
 def limit_keys(material):
-    """The material's active break-limit keys: lengths, or strains when they are given."""
+    """The material's active break-limit keys (tension, then compression or shear): the
+    central model's lengths, or strains when they are given; the parallel bond's tensile
+    strength and cohesion."""
+    if material["model"] == "parallel":
+        return "tensile_strength", "cohesion"
     if material["tension_strain"] != "off":
         return "tension_strain", "compression_strain"
     return "tension", "compression"
 
 
-def ghost_cutoff(material, dmax, d0, skin):
-    """The ghost cut-off a run needs: the longest bond that has not broken yet (rest length at
-    most dmax + d0, stretched to its tension limit) and twice the skin. Computed here once and
-    handed to the script (-var ghost), whose bond style checks it against the bonds it has."""
+def bond_springs(material):
+    """(k_n, k_s, bond radius multiplier) of the material's bonds, per area: the central
+    model's bond has no shear spring."""
+    if material["model"] == "parallel":
+        return material["k"], material["k"] * material["stiffness_ratio"], material["bond_radius"]
+    return material["k"], 0.0, 1.0
+
+
+def break_strains(material, rest_lengths):
+    """Each bond's tension break strain, (break stretch) / l0, for bonds of rest lengths
+    rest_lengths: the central model's tension limit (a length, or a strain), the parallel
+    bond's tensile strength over k_n (its stretch at sigma_t in pure tension)."""
+    if material["model"] == "parallel":
+        return material["tensile_strength"] / material["k"] / rest_lengths
     kind, tension, _ = break_limits(material)
-    longest = dmax + d0
-    reach = tension * longest if kind == "strain" else tension
+    rest_lengths = np.asarray(rest_lengths, dtype=float)
+    return tension / rest_lengths if kind == "length" else np.full_like(rest_lengths, tension)
+
+
+# ucs.transits = auto: each model's transits of its sample's wave per break strain, from the
+# rate ladders of doc/ucs.md (the central model's peak, reached through widespread breaking,
+# needs more than the parallel model's brittle one)
+TRANSITS = {"central": 600.0, "parallel": 100.0}
+
+
+def transits(params):
+    """The lab tests' transits per break strain (ucs.transits, or the model's)."""
+    given = params["ucs"]["transits"]
+    return TRANSITS[params["material"]["model"]] if given == "auto" else given
+
+
+# the material's keys each model takes (the rest of [material] is the other model's)
+PARALLEL_KEYS = ("stiffness_ratio", "bond_radius", "tensile_strength", "cohesion",
+                 "friction_angle", "moment_factor", "compressive_strength", "scatter",
+                 "scatter_seed", "mu", "mu_wall")
+# the longest stretch a bond of scattered strength reaches, in its mean strength's (the C++
+# style's SCATTER_REACH)
+SCATTER_REACH = 7.0
+
+
+def ghost_cutoff(material, dmax, d0, skin, bond_range=1.0):
+    """The ghost cut-off a run needs: the longest bond that has not broken yet (rest length at
+    most dmax + d0, or range x dmax out to the bonding range, stretched to its break: the central
+    model's tension limit, the parallel bond's tensile strength over k_n, with its scatter) and
+    twice the skin. Computed here once and handed to the script (-var ghost), whose bond style
+    checks it against the bonds it has."""
+    longest = max(dmax + d0, bond_range * dmax)
+    if material["model"] == "parallel":
+        reach = (1.0 + SCATTER_REACH * material["scatter"]) * material["tensile_strength"] \
+            / material["k"]
+    else:
+        kind, tension, _ = break_limits(material)
+        reach = tension * longest if kind == "strain" else tension
     return longest + reach + 2 * skin
 
 
@@ -44,7 +96,10 @@ def variables(params, data, out, d0, geometry, skin):
     check. Each script's caller adds its own loading."""
     mat = params["material"]
     limits, tension, compression = break_limits(mat)
-    return {"data": data, "out": out, "model": mat["model"], "k": mat["k"], "kc": mat["kc"],
-            "kw": mat["kw"], "limits": limits, "tension": tension, "compression": compression,
-            "skin": skin, "ghost": f"{ghost_cutoff(mat, geometry['dmax'], d0, skin):.6g}",
-            "dt_safety": params["run"]["dt_safety"]}
+    ghost = ghost_cutoff(mat, geometry["dmax"], d0, skin, params["bond"]["range"])
+    values = {"data": data, "out": out, "model": mat["model"], "k": mat["k"], "kc": mat["kc"],
+              "kw": mat["kw"], "limits": limits, "tension": tension, "compression": compression,
+              "skin": skin, "ghost": f"{ghost:.6g}", "dt_safety": params["run"]["dt_safety"]}
+    if mat["model"] == "parallel":
+        values.update({key: mat[key] for key in PARALLEL_KEYS})
+    return values

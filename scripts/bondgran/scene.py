@@ -25,11 +25,13 @@ UNITS = {
     "density": {"kg/m^3": 1.0, "g/cm^3": 1000.0},
     "damping": {"N*s/m": 1.0, "kg/s": 1.0},
     "strain rate": {"1/s": 1.0, "1/ms": 1e3},
+    "stress": {"Pa": 1.0, "kPa": 1e3, "MPa": 1e6, "GPa": 1e9},
+    "angle": {"deg": 1.0},
     None: {},
 }
 
 # name: (default, kind, dimension, meaning). kind: "int+" > 0, "int0+" >= 0, "+" > 0,
-# "0+" >= 0, "auto/0+" the string "auto" or >= 0, "off/+" the string "off" or > 0, "a|b|c" one
+# "0+" >= 0, "auto/0+" the string "auto" or >= 0, "auto/+" the string "auto" or > 0, "off/+" the string "off" or > 0, "a|b|c" one
 # of these words ("a": the only one so far)
 PARAMETERS = {
     "pack": {
@@ -58,20 +60,46 @@ PARAMETERS = {
         "bonds_per_sphere": (6.21, "+", None, "bonds per sphere that d0 = auto aims at (6.21: "
                              "10350 bonds for the reference 3334 spheres)"),
         "dp": (1e-4, "0+", "length", "largest allowed overlap [m]; deeper stops the set-up"),
+        "range": (1.0, "+", None, "also bond every pair whose centres are at most range x (r_i "
+                  "+ r_j) apart (YADE JCFPM's interaction range; 1: the gap rule alone)"),
     },
     "material": {
-        "model": ("central", "central", None, "the model (inputs/material_<model>.in): central: "
-                  "spheres that translate only, bonds and contacts that push and pull along the "
-                  "centre line"),
-        "k": (1000.0, "+", "stiffness", "bond stiffness [N/m^3]"),
-        "kc": (1000.0, "+", "stiffness", "contact stiffness [N/m^3]"),
-        "kw": (1000.0, "+", "stiffness", "platen stiffness [N/m^3]"),
-        "tension": (1e-3, "+", "length", "bond break limit on l - l0 [m]"),
-        "compression": (1e-3, "+", "length", "bond break limit on l0 - l [m]"),
-        "tension_strain": ("off", "off/+", None, "bond break limit on (l - l0) / l0 instead of "
-                           "tension (off: tension is used); give both strains or neither"),
-        "compression_strain": ("off", "off/+", None, "bond break limit on (l0 - l) / l0 "
-                               "instead of compression"),
+        "model": ("central", "central|parallel", None, "the model (inputs/material_<model>.in; "
+                  "doc/model.md): central: spheres that translate only, bonds and contacts that "
+                  "push and pull along the centre line; parallel: rotating spheres, parallel "
+                  "bonds that carry shear and bending, frictional contacts and platens"),
+        "k": (1000.0, "+", "stiffness", "bond stiffness [N/m^3] (parallel: the normal stiffness "
+              "per area k_n, PFC's pb_kn)"),
+        "kc": (1000.0, "+", "stiffness", "contact stiffness [N/m^3] (parallel: normal, per area)"),
+        "kw": (1000.0, "+", "stiffness", "platen stiffness [N/m^3] (parallel: normal, per area)"),
+        "tension": (1e-3, "+", "length", "central: bond break limit on l - l0 [m]"),
+        "compression": (1e-3, "+", "length", "central: bond break limit on l0 - l [m]"),
+        "tension_strain": ("off", "off/+", None, "central: bond break limit on (l - l0) / l0 "
+                           "instead of tension (off: tension is used); give both strains or "
+                           "neither"),
+        "compression_strain": ("off", "off/+", None, "central: bond break limit on (l0 - l) / "
+                               "l0 instead of compression"),
+        "stiffness_ratio": (0.4, "+", None, "parallel: k_s / k_n of the bonds, the contacts and "
+                            "the platens (PFC's pb_ks / pb_kn)"),
+        "bond_radius": (1.0, "+", None, "parallel: the bond's radius over the smaller sphere's "
+                        "(lambda, PFC's pb_rmul)"),
+        "tensile_strength": (0.003, "+", "stress", "parallel: the bond's tensile strength [Pa] "
+                             "(PFC's pb_ten)"),
+        "cohesion": (0.003, "+", "stress", "parallel: the bond's shear strength, its cohesion "
+                     "with a friction angle [Pa] (PFC's pb_coh)"),
+        "friction_angle": ("off", "off/+", "angle", "parallel: off: the peripheral-stress law "
+                           "(PFC 4); an angle [deg]: Mohr-Coulomb shear with a tension cut-off "
+                           "(PFC 5's pb_fa)"),
+        "moment_factor": (1.0, "0+", None, "parallel: the moments' weight in the peripheral "
+                          "stresses, in [0, 1] (PFC's pb_mcf)"),
+        "compressive_strength": ("off", "off/+", "stress", "parallel: off: bonds do not break in "
+                                 "compression; else the least normal stress they take [Pa]"),
+        "scatter": (0.0, "0+", None, "parallel: the coefficient of variation of each bond's "
+                    "strengths (normal; 0: none)"),
+        "scatter_seed": (1, "int+", None, "parallel: the seed of the strengths' scatter"),
+        "mu": (0.5, "0+", None, "parallel: the contacts' friction coefficient"),
+        "mu_wall": (0.0, "0+", None, "parallel: the platens' friction coefficient (0: "
+                    "lubricated platens)"),
     },
     "literal": {
         "accel": (0.001, "0+", "acceleration", "platen acceleration toward the centre [m/s^2]"),
@@ -87,12 +115,19 @@ PARAMETERS = {
                  "rebuilds the lists less often"),
     },
     "ucs": {
-        "rate": (1.25e-3, "+", "strain rate", "uniaxial compression: nominal strain rate of the "
-                 "platens [1/s] (each moves at rate x H0 / 2)"),
-        "ramp_strain": (0.005, "0+", None, "uniaxial compression: strain the platens reach "
-                        "while their speed rises smoothly from rest"),
-        "final_strain": (0.7, "+", None, "uniaxial compression: stop at this platen strain at "
-                         "the latest"),
+        "rate": ("auto", "auto/+", "strain rate", "uniaxial compression: nominal strain rate of "
+                 "the platens [1/s] (each moves at rate x H0 / 2); auto: the sample's own time, "
+                 "its bonds' break strain over ucs.transits transits of its elastic wave "
+                 "(labtests/pace.py, doc/ucs.md)"),
+        "transits": ("auto", "auto/+", None, "every lab test with rate = auto: the transits of "
+                     "the sample's elastic wave (its height over the P-wave speed of its bonds) "
+                     "in which it strains by its bonds' break strain; auto: the model's, from "
+                     "its rate ladder (doc/ucs.md)"),
+        "ramp_strain": ("auto", "auto/0+", None, "every lab test: strain the platens reach "
+                        "while their speed rises smoothly from rest; auto: the bonds' break "
+                        "strain / 50"),
+        "final_strain": ("auto", "auto/+", None, "uniaxial compression: stop at this platen "
+                         "strain at the latest; auto: 20 break strains, at most 0.7"),
         "stop_fraction": (0.85, "0+", None, "uniaxial compression: stop once the stress has "
                           "fallen below this fraction of its peak after a bond broke (0: never; "
                           "past ~20 % of softening the debris compacts between the platens and "
@@ -110,13 +145,13 @@ PARAMETERS = {
         "skin": (2e-3, "+", "length", "uniaxial compression: neighbour skin [m]"),
     },
     "tension": {
-        "rate": (1.25e-3, "+", "strain rate", "direct tension: nominal strain rate of the grips "
-                 "[1/s] (each moves at rate x H0 / 2; the ramp, damping, time step and skin "
-                 "are ucs.*'s)"),
+        "rate": ("auto", "auto/+", "strain rate", "direct tension: nominal strain rate of the "
+                 "grips [1/s] (each moves at rate x H0 / 2; auto, the ramp, damping, time step "
+                 "and skin as ucs.*'s)"),
         "grip": (0.2, "+", None, "direct tension: each grip holds the spheres within this "
                  "fraction of the height from its end"),
-        "final_strain": (0.5, "+", None, "direct tension: stop at this grip strain at the "
-                         "latest"),
+        "final_strain": ("auto", "auto/+", None, "direct tension: stop at this grip strain at "
+                         "the latest; auto: 20 break strains, at most 0.5"),
         "stop_fraction": (0.5, "0+", None, "direct tension: stop once the stress has fallen "
                           "below this fraction of its peak after a bond broke (0: never)"),
         "rows": (2000, "int+", None, "direct tension: rows of tension.dat over a test to "
@@ -126,11 +161,11 @@ PARAMETERS = {
         "diameter": (0.1, "+", "length", "Brazilian test: the disc's diameter D [m] (its "
                      "spheres: the pack's size law at the pack's solid fraction)"),
         "thickness_ratio": (0.5, "+", None, "Brazilian test: the disc's thickness / D"),
-        "rate": (1.25e-3, "+", "strain rate", "Brazilian test: nominal strain rate of the "
-                 "diameter [1/s] (each platen moves at rate x D / 2; the ramp, damping, time "
-                 "step and skin are ucs.*'s)"),
-        "final_strain": (0.4, "+", None, "Brazilian test: stop at this platen strain at the "
-                         "latest"),
+        "rate": ("auto", "auto/+", "strain rate", "Brazilian test: nominal strain rate of the "
+                 "diameter [1/s] (each platen moves at rate x D / 2; auto, the ramp, damping, "
+                 "time step and skin as ucs.*'s)"),
+        "final_strain": ("auto", "auto/+", None, "Brazilian test: stop at this platen strain "
+                         "at the latest; auto: 20 break strains, at most 0.4"),
         "stop_fraction": (0.5, "0+", None, "Brazilian test: stop once the load has fallen "
                           "below this fraction of its peak after a bond broke"),
         "centre_fraction": (0.15, "+", None, "Brazilian test: radius of the central region "
@@ -144,8 +179,8 @@ PARAMETERS = {
                   "damping, time step and skin are ucs.*'s)"),
         "servo_speed": (100.0, "+", None, "triaxial: the servo walls' speed limit, as a "
                         "multiple of the axial platens' speed"),
-        "final_strain": (0.6, "+", None, "triaxial: stop at this axial platen strain at the "
-                         "latest"),
+        "final_strain": ("auto", "auto/+", None, "triaxial: stop at this axial platen strain at "
+                         "the latest; auto: 20 break strains, at most 0.6"),
         "stop_fraction": (0.85, "0+", None, "triaxial: stop once the deviator stress has "
                           "fallen below this fraction of its peak after a bond broke"),
         "consolidate_tolerance": (0.005, "+", None, "triaxial: consolidation ends once every "
@@ -206,7 +241,7 @@ def _number(where, value, dimension):
 def _coerce(section, key, value):
     _, kind, dimension, _ = PARAMETERS[section][key]
     where = f"{section}.{key}"
-    if kind == "auto/0+" and value == "auto" or kind == "off/+" and value == "off":
+    if kind.startswith("auto/") and value == "auto" or kind == "off/+" and value == "off":
         return value
     if kind.replace("|", "").isalpha():       # one of these words
         if value not in kind.split("|"):
@@ -219,7 +254,7 @@ def _coerce(section, key, value):
         if number != int(number):
             raise SceneError(f"{where} = {value!r}: expected an integer")
         number = int(number)
-    if kind in ("+", "int+", "off/+") and number <= 0:
+    if kind in ("+", "int+", "off/+", "auto/+") and number <= 0:
         raise SceneError(f"{where} = {value!r}: must be > 0")
     if kind in ("0+", "int0+", "auto/0+") and number < 0:
         raise SceneError(f"{where} = {value!r}: must be >= 0")
@@ -305,6 +340,18 @@ def validate(p):
     # above; the C++ style refuses bonds that start beyond their limits, e.g. with a rest length
     # from another configuration).
     mat = p["material"]
+    if mat["moment_factor"] > 1.0:
+        raise SceneError(f"material.moment_factor = {mat['moment_factor']}: the moments' weight "
+                         "must be in [0, 1]")
+    if mat["scatter"] >= 1.0:
+        raise SceneError(f"material.scatter = {mat['scatter']}: the strengths' coefficient of "
+                         "variation must be below 1")
+    if mat["friction_angle"] != "off" and mat["friction_angle"] >= 90.0:
+        raise SceneError(f"material.friction_angle = {mat['friction_angle']}: an angle below 90 "
+                         "degrees")
+    if p["bond"]["range"] < 1.0:
+        raise SceneError(f"bond.range = {p['bond']['range']}: a multiple of r_i + r_j of at "
+                         "least 1")
     if (mat["tension_strain"] == "off") != (mat["compression_strain"] == "off"):
         raise SceneError("material.tension_strain and material.compression_strain: give both "
                          "break limits as strains, or neither")

@@ -6,7 +6,13 @@ vector n) strains with the sample, the elastic tensor is
 
     C_ijkl = (1 / V) sum_bonds K l^2 n_i n_j n_k n_l
 
-(Voigt's bound for a network; an isotropic network gives nu = 1/4). A real packing relaxes
+(Voigt's bound for a network; an isotropic network gives nu = 1/4). Bonds that also resist
+shear (the parallel model's, tangential stiffness K_s) add
+
+    C_ijkl += (1 / V) sum_bonds K_s l^2 (sym(delta_ik n_j n_l) - n_i n_j n_k n_l)
+
+(the tangential part of the affine relative displacement; sym over i <-> j and k <-> l), and an
+isotropic network then gives nu = (K - K_s) / (4 K + K_s). A real packing relaxes
 non-affinely, so its measured E lies below E_aff; in a Bravais lattice such as FCC every sphere
 sits at a centre of symmetry, the affine field is the equilibrium, and the bound is the answer:
 FCC with nearest-neighbour springs K and cubic lattice constant a has C11 = 2K/a,
@@ -19,19 +25,27 @@ import numpy as np
 VOIGT = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
 
 
-def stiffness_tensor(positions, radii, bonds, k, volume):
+def stiffness_tensor(positions, radii, bonds, k, volume, ks=0.0, bond_radius=1.0):
     """The 6x6 Voigt matrix of C_ijkl of bonds (n, 2) (indices into positions and radii) of
-    bond stiffness k (the model's k: K = k pi r_min^2) in a sample of volume V."""
+    normal stiffness k and tangential stiffness ks per area (the model's k: K = k A, A = pi
+    (bond_radius r_min)^2) in a sample of volume V."""
     i, j = bonds[:, 0], bonds[:, 1]
     d = positions[j] - positions[i]
     length = np.linalg.norm(d, axis=1)
     n = d / length[:, None]
-    spring = k * math.pi * np.minimum(radii[i], radii[j]) ** 2
-    weight = spring * length ** 2 / volume
+    area = math.pi * (bond_radius * np.minimum(radii[i], radii[j])) ** 2
+    weight = k * area * length ** 2 / volume
+    shear = ks * area * length ** 2 / volume
+    eye = np.eye(3)
     c = np.empty((6, 6))
     for a, (p, q) in enumerate(VOIGT):
         for b, (r, s) in enumerate(VOIGT):
-            c[a, b] = np.sum(weight * n[:, p] * n[:, q] * n[:, r] * n[:, s])
+            nnnn = n[:, p] * n[:, q] * n[:, r] * n[:, s]
+            c[a, b] = np.sum(weight * nnnn)
+            if ks:
+                sym = 0.25 * (eye[p, r] * n[:, q] * n[:, s] + eye[p, s] * n[:, q] * n[:, r]
+                              + eye[q, r] * n[:, p] * n[:, s] + eye[q, s] * n[:, p] * n[:, r])
+                c[a, b] += np.sum(shear * (sym - nnnn))
     return c
 
 
@@ -61,16 +75,22 @@ def fcc_answer(k, radius):
     return 4.0 * spring / (3.0 * a), 1.0 / 3.0
 
 
-def of_bonded_data(data, k):
+def of_bonded_data(data, k, ks=0.0, bond_radius=1.0):
     """(E_aff, nu_aff) along z of the bonds of a bonded data file (datafile.DataFile) at its
-    reference positions, in the volume of the box around the spheres' surfaces."""
+    reference positions, in the volume of the box around the spheres' surfaces; k, ks,
+    bond_radius: the model's bond springs (model.bond_springs)."""
+    return moduli(bonded_stiffness(data, k, ks, bond_radius))
+
+
+def bonded_stiffness(data, k, ks=0.0, bond_radius=1.0):
+    """The Voigt matrix (stiffness_tensor) of the bonds of a bonded data file, as
+    of_bonded_data takes it."""
     reference = data.reference if data.reference is not None else data.positions
     radii = data.diameters / 2
     lo = (reference - radii[:, None]).min(axis=0)
     hi = (reference + radii[:, None]).max(axis=0)
     index = np.searchsorted(data.ids, data.bonds)
-    c = stiffness_tensor(reference, radii, index, k, float(np.prod(hi - lo)))
-    return moduli(c)
+    return stiffness_tensor(reference, radii, index, k, float(np.prod(hi - lo)), ks, bond_radius)
 
 
 def fcc_top_area(cells, radius):

@@ -10,7 +10,7 @@ from pathlib import Path
 
 from ..analyses import statistics as st
 from ..figures import style as figstyle
-from ..labtests import base as labtest, brazilian, ensembles, tension, triaxial
+from ..labtests import base as labtest, brazilian, ensembles, pace, tension, triaxial
 from ..pipeline import ensemble
 from .common import add_member_arguments, add_own_pack_arguments, lammps_command, \
     start_groups, start_own_pack
@@ -106,8 +106,8 @@ def cmd_tension(args):
         groups = start_groups(args)
         world = groups.world
         seeds = ensemble.seeds(args.params, args.members)
-        world.say(f"tension: {args.members} packs (seeds {seeds[0]}..{seeds[-1]}), strain rate "
-                  f"{args.params['tension']['rate']:g} 1/s, grips of "
+        world.say(f"tension: {args.members} packs (seeds {seeds[0]}..{seeds[-1]}), "
+                  f"{pace.describe(args.params, 'tension')}, grips of "
                   f"{args.params['tension']['grip']:g} x the height, on {groups.count} "
                   "group(s)")
         results = ensembles.run_members(tension.TEST, groups, args.params, seeds,
@@ -162,8 +162,8 @@ def cmd_triaxial(args):
         world = groups.world
         seeds = ensemble.seeds(args.params, args.members)
         world.say(f"triaxial: {args.members} packs (seeds {seeds[0]}..{seeds[-1]}) at sigma3 = "
-                  + ", ".join(f"{s:g}" for s in confinements) + " Pa, axial strain rate "
-                  f"{args.params['ucs']['rate']:g} 1/s, on {groups.count} group(s)")
+                  + ", ".join(f"{s:g}" for s in confinements) + " Pa, axial "
+                  f"{pace.describe(args.params, 'triaxial')}, on {groups.count} group(s)")
         found = ensembles.run_members(triaxial.TEST, groups, args.params, seeds, variants,
                                       args.out, sigma3)
         results = None if found is None else triaxial.by_confinement(found, confinements)
@@ -214,7 +214,7 @@ def cmd_brazilian(args):
         pk = params["pack"]
         world.say(f"brazilian: {args.members} discs (seeds {seeds[0]}..{seeds[-1]}) of diameter "
                   f"{pk['side']:g} m and thickness {pk['thickness']:g} m, {pk['N']} spheres "
-                  f"each, strain rate {params['brazilian']['rate']:g} 1/s, on {groups.count} "
+                  f"each, {pace.describe(params, 'brazilian')}, on {groups.count} "
                   "group(s)")
         results = ensembles.run_members(brazilian.TEST, groups, params, seeds,
                                         {"brazilian": params}, args.out)

@@ -6,7 +6,7 @@ import time
 from pathlib import Path
 
 from ..figures import style as figstyle
-from ..labtests import base as labtest, ensembles, uniaxial
+from ..labtests import base as labtest, ensembles, pace, uniaxial
 from ..pipeline import ensemble
 from ..studies import rates
 from .common import add_member_arguments, add_own_pack_arguments, lammps_command, \
@@ -37,10 +37,12 @@ def register(commands):
     rates = lammps_command(
         commands, "ucs-rates", help="the uniaxial test at several strain rates and dampings: "
                                     "where is it quasi-static?",
-        description="The test on --members packs at ucs.rate x each --factors, with each "
-                    "--dampings coefficient; each observable's mean against the slowest rate's "
-                    "of the same damping, paired pack by pack, in units of its pack-to-pack "
-                    "standard deviation. Writes ucs_rates.json and ucs_rates.csv.")
+        description="The test on --members packs at ucs.rate x each --factors (with ucs.rate "
+                    "= auto, the default: at ucs.transits / each factor), with each --dampings "
+                    "coefficient; each observable's mean (E, nu, UCS, the strain at the peak) "
+                    "against the slowest rate's of the same damping, paired pack by pack, in "
+                    "units of its pack-to-pack standard deviation. Writes ucs_rates.json and "
+                    "ucs_rates.csv.")
     add_member_arguments(rates)
     rates.add_argument("--factors", type=float, nargs="+", default=[4, 2, 1, 0.5, 0.25],
                        help="rate factors (default 4 2 1 0.5 0.25)")
@@ -65,8 +67,9 @@ def cmd_ucs(args):
         world = groups.world
         seeds = ensemble.seeds(args.params, args.members)
         u = args.params["ucs"]
-        world.say(f"ucs: {args.members} packs (seeds {seeds[0]}..{seeds[-1]}), strain rate "
-                  f"{u['rate']:g} 1/s, damping {u['damping']:g}, on {groups.count} group(s)")
+        world.say(f"ucs: {args.members} packs (seeds {seeds[0]}..{seeds[-1]}), "
+                  f"{pace.describe(args.params, 'ucs')}, damping {u['damping']:g}, on "
+                  f"{groups.count} group(s)")
         results = ensembles.run_members(uniaxial.TEST, groups, args.params, seeds,
                                         {"ucs": args.params}, args.out)
         observations = results["ucs"] if results else None

@@ -17,8 +17,42 @@ import numpy as np                                  # noqa: E402
 from ..analyses import tables                       # noqa: E402
 
 MM = 1e3
+# the kinds of break every figure shows, and the parallel bond's third kind, shown only where
+# bonds broke in shear (the break log's kind 3; the central model's log has no such kind)
 KINDS = ("tension", "compression")
+SHEAR = "shear"
+# the break map's density colours of each kind, the hues of figstyle.KIND_COLOURS
+KIND_MAPS = {"tension": "Reds", "compression": "Blues", "shear": "Greens"}
 INTACT_MAP = plt.get_cmap("viridis").with_extremes(bad="0.75")
+
+
+def break_counts(breaks):
+    """{kind: breaks of that kind} of a break log (formats.breaklog.BreakLog) for the kinds its
+    figures show: tension and compression always, shear only when the log has shear breaks."""
+    kind = breaks.column("kind")
+    counts = {name: int(np.sum(kind == breaks.kinds[name])) if name in breaks.kinds else 0
+              for name in KINDS}
+    if SHEAR in breaks.kinds:
+        shear = int(np.sum(kind == breaks.kinds[SHEAR]))
+        if shear:
+            counts[SHEAR] = shear
+    return counts
+
+
+def break_kinds(breaks):
+    """The kinds of break the figures of a break log show, in their order (break_counts)."""
+    return tuple(break_counts(breaks))
+
+
+def cumulative_breaks(breaks, steps, kinds=None):
+    """{kind: breaks of that kind at or before each of `steps`} of a break log, for `kinds`
+    (default: break_kinds)."""
+    step = breaks.column("step")
+    kind = breaks.column("kind")
+    return {name: np.searchsorted(np.sort(step[kind == breaks.kinds[name]]), steps,
+                                  side="right") if name in breaks.kinds
+            else np.zeros(len(steps), dtype=int)
+            for name in (break_kinds(breaks) if kinds is None else kinds)}
 
 
 def snapshot_limits(frames, radii, z_platens=(), keep=0.99):
@@ -200,14 +234,37 @@ def _per_run(runs, path, draw):
     return fig
 
 
+def shear_series(run):
+    """The bonds broken in shear so far at each row of the run's steps table, or None when no
+    bond broke in shear: the table's broken_shear column where it has one, else counted from
+    the run's break log (steps.dat has no shear column; a run without a log shows none)."""
+    from ..formats import breaklog, runinfo
+    table = run.steps
+    if f"broken_{SHEAR}" in (table.dtype.names or ()):
+        series = np.asarray(table[f"broken_{SHEAR}"])
+    else:
+        try:       # the title first: a log that cannot hold shear breaks is not read
+            if SHEAR not in breaklog.read_kinds(Path(run.folder) / runinfo.BREAKS):
+                return None
+            breaks = run.breaks
+        except (AttributeError, OSError):
+            return None
+        series = cumulative_breaks(breaks, table["step"], (SHEAR,))[SHEAR]
+    return series if np.any(series > 0) else None
+
+
 def bonds_vs_step(runs, path):
-    """Intact bonds and breaks by kind against time and strain, one panel per run."""
+    """Intact bonds and breaks by kind against time and strain, one panel per run; the breaks
+    in shear too where the run has some (shear_series)."""
     def draw(ax, run, time):
         table = run.steps
         ax.plot(time, table["bonds"], "k-", label="intact bonds")
         for kind in KINDS:
             ax.plot(time, table[f"broken_{kind}"], color=figstyle.KIND_COLOURS[kind],
                     label=f"broken in {kind}")
+        shear = shear_series(run)
+        if shear is not None:
+            ax.plot(time, shear, color=figstyle.KIND_COLOURS[SHEAR], label=f"broken in {SHEAR}")
         ax.set_ylabel("bonds")
         ax.set_ylim(bottom=0)
     return _per_run(runs, path, draw)
@@ -350,17 +407,23 @@ def break_map(result, data, title, path):
     """Where bonds broke in the sample as it was made (the broken bonds' midpoints at the data
     file's positions: the sample's own coordinates), as the density of breaks of each kind in a
     side view (x-z) and a top view (x-y), and the cumulative counts of each kind against step
-    (result: analyses.frames.BreakMap's; data: datafile.read of the run's data file). Returns the
-    figure (closed)."""
-    breaks, cumulative = result.breaks, result.cumulative
-    fig = plt.figure(figsize=(figstyle.PAGE, 0.58 * figstyle.PAGE), constrained_layout=True)
-    grid = fig.add_gridspec(2, 3, width_ratios=[1, 1, 0.9])
+    (result: analyses.frames.BreakMap's; data: datafile.read of the run's data file). A row per
+    kind of break_kinds: tension and compression, and shear where bonds broke in shear (counted
+    here from the log when the result has no shear counts). Returns the figure (closed)."""
+    breaks, cumulative = result.breaks, dict(result.cumulative)
+    kinds = break_kinds(breaks)      # a third row of views where bonds broke in shear
+    for name in kinds:
+        if name not in cumulative:
+            cumulative.update(cumulative_breaks(breaks, cumulative["step"], (name,)))
+    fig = plt.figure(figsize=(figstyle.PAGE, 0.29 * len(kinds) * figstyle.PAGE),
+                     constrained_layout=True)
+    grid = fig.add_gridspec(len(kinds), 3, width_ratios=[1, 1, 0.9])
     kind = breaks.column("kind")
     reference = data.reference if data.reference is not None else data.positions
     lo, hi = reference.min(axis=0) * MM, reference.max(axis=0) * MM
     pos = break_midpoints(np.asarray(breaks), data) * MM if len(breaks) else np.zeros((0, 3))
     cell = max(hi - lo) / 20          # hexagons of the same size in every view
-    for row, name in enumerate(KINDS):
+    for row, name in enumerate(kinds):
         sel = kind == breaks.kinds[name]
         for column, (i, j, xl, yl, view) in enumerate(((0, 2, "x [mm]", "z [mm]", "side"),
                                                       (0, 1, "x [mm]", "y [mm]", "top"))):
@@ -370,7 +433,7 @@ def break_map(result, data, title, path):
                                   gridsize=(max(1, int((hi[i] - lo[i]) / cell)),
                                             max(1, int((hi[j] - lo[j]) / cell))),
                                   extent=(lo[i], hi[i], lo[j], hi[j]),
-                                  cmap="Reds" if name == "tension" else "Blues")
+                                  cmap=KIND_MAPS[name])
                 fig.colorbar(cells, ax=ax, label="breaks per cell", shrink=0.8)
             else:
                 ax.text(0.5, 0.5, f"no bond broke in {name}", transform=ax.transAxes,
@@ -382,7 +445,7 @@ def break_map(result, data, title, path):
             ax.set_ylabel(yl)
             ax.set_title(f"{name}, {view} view: {int(sel.sum())} breaks")
     c = fig.add_subplot(grid[:, 2])
-    for name in KINDS:
+    for name in kinds:
         c.plot(cumulative["step"], cumulative[name], color=figstyle.KIND_COLOURS[name],
                label=f"broken in {name}")
     c.set_xlabel("step")

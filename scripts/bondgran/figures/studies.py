@@ -4,6 +4,7 @@ ladders of variants and the size effect (matplotlib, Agg backend; loaded only to
 draw what the tests and studies return: observations and their reports."""
 
 from . import style as figstyle
+from ..formats import breaklog
 
 figstyle.apply()
 import matplotlib.pyplot as plt                     # noqa: E402
@@ -310,9 +311,11 @@ def brazilian(observations, props, path):
     radius = 0.5 * first["disc"][2] * MM
     b = first["breaks"]
     axes[1].add_patch(plt.Circle((0, 0), radius, fill=False, color="k", lw=0.8))
-    for kind, name in ((True, "tension"), (False, "compression")):
+    for name, kind in breaklog.KINDS.items():
         colour = figstyle.KIND_COLOURS[name]
-        chosen = b["tension"] == kind
+        chosen = b["kind"] == kind
+        if name == "shear" and not chosen.any():       # the central model breaks no bond in shear
+            continue
         axes[1].plot(b["x"][chosen] * MM, b["z"][chosen] * MM, ".", color=colour, ms=2,
                      alpha=0.5, label=f"{name} ({int(chosen.sum())})")
     axes[1].set_aspect("equal")

@@ -12,8 +12,9 @@ FORMATS = ("png", "pdf", "svg")
 # a journal's column and page widths [inch]: 89 mm and 183 mm (Elsevier, Springer, AIP alike)
 COLUMN, PAGE = 3.5, 7.2
 FONT_PT = 8
-# the kinds of break, the same in every figure (Okabe-Ito vermillion and blue: colour-blind safe)
-KIND_COLOURS = {"tension": "#D55E00", "compression": "#0072B2"}
+# the kinds of break, the same in every figure (Okabe-Ito vermillion, blue and bluish green:
+# colour-blind safe); shear only where bonds broke in shear (the parallel model's bond)
+KIND_COLOURS = {"tension": "#D55E00", "compression": "#0072B2", "shear": "#009E73"}
 CYCLE = ["#000000", "#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9"]
 
 _settings = {"format": "png", "dpi": 300}

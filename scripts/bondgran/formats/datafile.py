@@ -3,7 +3,8 @@ them: read at full precision with numpy, and written (packs made elsewhere, repl
 
 Atoms rows are `id type x y z diameter density molecule`; a bonded file ends with the section
 REFERENCE_SECTION (`id x y z`: the positions at bonding, which define the rest lengths; see
-lammps_src/bondgran_reference.h), which bondgran/read_data routes to its store."""
+lammps_src/bondgran_reference.h), which bondgran/read_data routes to its store; the parallel
+model's adds ORIENTATION_SECTION (`id w x y z`: each sphere's orientation quaternion)."""
 
 import re
 from pathlib import Path
@@ -15,6 +16,8 @@ from .files import write_text
 
 # the reference positions' section; its name must match lammps_src/bondgran_reference.h
 REFERENCE_SECTION = "Bond Reference Positions"
+# the parallel bond's orientations (lammps_src/bondgran_store.h)
+ORIENTATION_SECTION = "Bond Orientations"
 
 
 class DataFile(NamedTuple):
@@ -30,6 +33,7 @@ class DataFile(NamedTuple):
     types: np.ndarray       # atom types
     molecules: np.ndarray   # molecule IDs
     velocities: np.ndarray  # (N, 3), or None without that section
+    orientations: np.ndarray = None   # (N, 4) quaternions w x y z, or None without that section
 
 
 # rows of each data-file section: the header count that gives it, the columns read and their
@@ -39,7 +43,8 @@ SECTIONS = {"Masses": ("atom types", (0,), float),
             "Bond Coeffs": ("bond types", (0,), float),
             "Atoms": ("atoms", range(8), float), "Velocities": ("atoms", range(4), float),
             "Bonds": ("bonds", (2, 3), np.int64),
-            REFERENCE_SECTION: ("atoms", range(4), float)}
+            REFERENCE_SECTION: ("atoms", range(4), float),
+            ORIENTATION_SECTION: ("atoms", range(5), float)}
 
 
 def read(path, sections=None):
@@ -87,7 +92,7 @@ def read(path, sections=None):
         atoms = atoms[np.argsort(atoms[:, 0], kind="stable")]
     ids = atoms[:, 0].astype(np.int64)
     by_id = {name: table[np.argsort(table[:, 0], kind="stable"), 1:] for name, table in
-             tables.items() if name in (REFERENCE_SECTION, "Velocities")}
+             tables.items() if name in (REFERENCE_SECTION, ORIENTATION_SECTION, "Velocities")}
     bonds = tables.get("Bonds", np.zeros((0, 2), dtype=np.int64))
     step = re.search(r"timestep = (\d+)", title)
     return DataFile(step=int(step.group(1)) if step else 0,
@@ -95,7 +100,8 @@ def read(path, sections=None):
                     positions=atoms[:, 2:5], diameters=atoms[:, 5], densities=atoms[:, 6],
                     bonds=bonds, reference=by_id.get(REFERENCE_SECTION),
                     types=atoms[:, 1].astype(np.int64), molecules=atoms[:, 7].astype(np.int64),
-                    velocities=by_id.get("Velocities"))
+                    velocities=by_id.get("Velocities"),
+                    orientations=by_id.get(ORIENTATION_SECTION))
 
 
 def write(path, title, box, ids, positions, radii, density, bonds=None, reference=None):

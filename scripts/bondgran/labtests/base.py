@@ -38,13 +38,15 @@ QUASI_STATIC = {
 }
 
 
-def loading_variables(params, data, out, d0, geometry):
+def loading_variables(params, data, out, d0, geometry, loading_pace):
     """The -var values every test's script shares: the sample, the material and the ghost
-    cut-off for the longest bond (model.variables with ucs.skin), and the quasi-static settings
-    of ucs.* (ramp, damping, time step). Each test adds its rate, stops and rows."""
+    cut-off for the longest bond (model.variables with ucs.skin), its rate, ramp and final
+    strain (loading_pace: pace.resolve) and the quasi-static settings of ucs.* (damping, time
+    step). Each test adds its stops and rows."""
     u = params["ucs"]
     return {**model.variables(params, data, out, d0, geometry, u["skin"]),
-            "ramp_strain": u["ramp_strain"], "damping": u["damping"],
+            "rate": repr(loading_pace["rate"]), "ramp_strain": repr(loading_pace["ramp_strain"]),
+            "final_strain": repr(loading_pace["final_strain"]), "damping": u["damping"],
             "dt_fraction": u["dt_fraction"]}
 
 
@@ -54,7 +56,8 @@ class LabTest:
     report: str            # the report's name: <report>.json and <report>.png
     script: str            # its input script in inputs/
     table: str             # the table it writes
-    variables: Callable    # (params, data, out, d0, geometry) -> {-var name: value}
+    variables: Callable    # (params, data, out, d0, geometry, pace) -> {-var name: value}
+    loading: Callable      # (params, data) -> its rate, ramp and final strain (pace.resolve)
     observe: Callable      # folder -> {"values", "curves", ...}
     describe: Callable     # observation -> progress line
     observables: dict      # name -> meaning (unit): what a user reads off the test
@@ -71,14 +74,15 @@ def run_test(test, runner, params, data, d0, out, extra=None):
     out = output_folder(out)
     geometry = geo.pack_geometry(runner, data)
     lo, hi = geometry["lo"], geometry["hi"]
-    variables = {**test.variables(params, data, out, d0, geometry), **(extra or {})}
+    loading_pace = test.loading(params, data)
+    variables = {**test.variables(params, data, out, d0, geometry, loading_pace), **(extra or {})}
     lmp, wall = runner.script(test.script, variables, out / f"{Path(test.script).stem}.log")
     dt = lmp.extract_global("dt")
     lmp.close()
     info = {"test": test.name, "parameters": params, **runinfo.var_fields(variables),
             "data_file": str(Path(data).resolve()), "pack_lo": lo, "pack_hi": hi,
             "area_m2": (hi[0] - lo[0]) * (hi[1] - lo[1]), "height_m": hi[2] - lo[2],
-            "dt": dt, "wall_time_s": wall, "ranks": runner.size}
+            "dt": dt, "wall_time_s": wall, "ranks": runner.size, "pace": loading_pace}
     if runner.root:
         runinfo.write(out / TEST_INFO, info)
     runner.barrier()

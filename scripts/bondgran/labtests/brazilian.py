@@ -16,10 +16,14 @@ from copy import deepcopy
 
 import numpy as np
 
-from . import base as labtest, loading
-from ..formats import breaklog
+from . import base as labtest, loading, pace
+from ..formats import breaklog, datafile
 from .. import scene as scn
-from ..errors import AnalysisError
+from ..errors import AnalysisError, PackFormatError
+
+# the share of a sample's sphere centres outside the circle of its x-z extent that a disc can
+# have (its edge's spheres stick out by less than a radius; a square's corners hold 21 %)
+OUTSIDE_DISC = 0.05
 
 TABLE = "brazilian.dat"
 DISC = "disc.txt"
@@ -81,12 +85,28 @@ def elastic_centre_means(fraction, points=801):
     return float(sx.mean() / unit), float(-sz.mean() / unit)
 
 
-def test_variables(params, data, out, d0, geometry):
-    """The -var values of brazilian.in (the ramp, damping, time step and skin are ucs.*'s)."""
+def check_disc(data, geometry):
+    """Refuses a sample that is not a disc with its axis along y (a cube's pack tested between
+    the platens is a uniaxial test, whose numbers would pass for a Brazilian one)."""
+    lo, hi = geometry["lo"], geometry["hi"]
+    x = datafile.read(data, sections=("Atoms",)).positions
+    diameter, width = hi[2] - lo[2], hi[0] - lo[0]
+    centre = 0.5 * (lo[0] + hi[0]), 0.5 * (lo[2] + hi[2])
+    outside = float(np.mean(np.hypot(x[:, 0] - centre[0], x[:, 2] - centre[1]) > 0.5 * diameter))
+    if outside > OUTSIDE_DISC or abs(width - diameter) > 0.05 * diameter:
+        raise PackFormatError(
+            f"{data}: not a disc with its axis along y: {100 * outside:.0f} % of its spheres lie "
+            f"outside the circle of its x-z extent ({width:.4g} x {diameter:.4g} m); the "
+            "Brazilian test loads a disc (a pack with pack.thickness > 0, as the brazilian "
+            "command makes without --pack)")
+
+
+def test_variables(params, data, out, d0, geometry, loading_pace):
+    """The -var values of brazilian.in (the damping, time step and skin are ucs.*'s), for a
+    disc (check_disc)."""
+    check_disc(data, geometry)
     own = params["brazilian"]
-    return {**labtest.loading_variables(params, data, out, d0, geometry),
-            "rate": repr(params["brazilian"]["rate"]),
-            "final_strain": own["final_strain"],
+    return {**labtest.loading_variables(params, data, out, d0, geometry, loading_pace),
             "stop_fraction": own["stop_fraction"], "centre_fraction": own["centre_fraction"],
             "rows": own["rows"]}
 
@@ -104,8 +124,7 @@ def analyse(table, disc, centre_fraction, stop_fraction, final_strain):
     k = int(np.argmax(load))
     if not load[k] > 0:
         raise AnalysisError("the platens never loaded the disc (the largest load is 0)")
-    broken = table["broken_tension"] + table["broken_compression"]
-    first = np.nonzero(broken > 0)[0]
+    first = np.nonzero(loading.broken_bonds(table) > 0)[0]
     end = first[0] if first.size else len(table)
     rows = np.arange(end)
     rows = rows[load[rows] >= CHECK_FROM * load[end - 1]] if end else rows
@@ -124,10 +143,7 @@ def analyse(table, disc, centre_fraction, stop_fraction, final_strain):
         "centre_tension_at_peak_pa": float(table["sxx_centre"][k]),
         "elastic_centre_means": [m_x, m_z], "diameter_m": diameter, "thickness_m": thickness,
         "centre_spheres": int(disc[5]),
-        "broken_tension_at_peak": int(table["broken_tension"][k]),
-        "broken_compression_at_peak": int(table["broken_compression"][k]),
-        "broken_tension_final": int(table["broken_tension"][-1]),
-        "broken_compression_final": int(table["broken_compression"][-1]),
+        **loading.break_counts(table, k),
         **loading.quasi_static_check(table, load, k),
         "peak_is_real": bool(stop_fraction > 0 and platen[-1] < final_strain * (1 - 1e-9)
                              and k < len(table) - 1),
@@ -156,7 +172,8 @@ def observe(folder):
     info, table = labtest.read_test(folder, TABLE)
     b = info["parameters"]["brazilian"]
     disc = np.loadtxt(f"{folder}/{DISC}")
-    values = analyse(table, disc, b["centre_fraction"], b["stop_fraction"], b["final_strain"])
+    values = analyse(table, disc, b["centre_fraction"], b["stop_fraction"],
+                     float(info["var_values"]["final_strain"]))
     load = 0.5 * (table["F_top"] + table["F_bottom"])
     unit = 2 * load / (math.pi * disc[2] * disc[3])
     gap = table["z_top"] - table["z_bottom"]
@@ -168,10 +185,9 @@ def observe(folder):
                        "stress_pa": unit, "intact_fraction": table["bonds"] / table["bonds"][0]},
             "centre": {"elastic_x_pa": m_x * unit, "sxx_pa": table["sxx_centre"],
                        "elastic_z_pa": m_z * unit, "szz_pa": -table["szz_centre"],
-                       "before_first_break": (table["broken_tension"]
-                                              + table["broken_compression"]) == 0},
+                       "before_first_break": loading.broken_bonds(table) == 0},
             "breaks": {"x": log.column("x") - disc[0], "z": log.column("z") - disc[1],
-                       "tension": log.column("kind") == log.kinds["tension"]},
+                       "kind": log.column("kind").astype(int)},
             "disc": disc.tolist(),
             "unbalanced": table["unbalanced"], "wall_s": info["wall_time_s"], "dt": info["dt"]}
 
@@ -189,5 +205,7 @@ def _describe(o):
 
 TEST = labtest.LabTest(
     name="Brazilian disc", report="brazilian", script="brazilian.in", table=TABLE,
-    variables=test_variables, observe=observe, describe=_describe, observables=OBSERVABLES,
+    variables=test_variables,
+    loading=lambda params, data: pace.resolve(params, "brazilian", data),
+    observe=observe, describe=_describe, observables=OBSERVABLES,
     diagnostics=DIAGNOSTICS)

@@ -89,8 +89,7 @@ def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_str
     half = 0.5 * peak
     axial_half = _at_half(stress, axial, peak_row, half)
     lateral_half = float(np.interp(axial_half, axial[before], lateral[before]))
-    broken = table["broken_tension"] + table["broken_compression"]
-    first = np.nonzero(broken > 0)[0]
+    first = np.nonzero(broken_bonds(table) > 0)[0]
     past_peak = bool(stop_fraction > 0 and platen[-1] < final_strain * (1 - 1e-9)
                      and peak_row < len(stress) - 1)
     return {
@@ -109,15 +108,32 @@ def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_str
         "fit_stress_range_pa": [float(stress[window].min()), float(stress[window].max())],
         "platen_strain_at_first_break": float(platen[first[0]]) if first.size else None,
         "stress_at_first_break_pa": float(stress[first[0]]) if first.size else None,
-        "broken_tension_at_peak": int(table["broken_tension"][peak_row]),
-        "broken_compression_at_peak": int(table["broken_compression"][peak_row]),
-        "broken_tension_final": int(table["broken_tension"][-1]),
-        "broken_compression_final": int(table["broken_compression"][-1]),
+        **break_counts(table, peak_row),
         "intact_fraction_final": float(table["bonds"][-1] / table["bonds"][0]),
         "platen_strain_final": float(platen[-1]),
         **quasi_static_check(table, stress, peak_row),
         "steps": int(table["step"][-1]),
     }
+
+
+BREAK_KINDS = ("tension", "compression", "shear")
+
+
+def broken_bonds(table):
+    """The bonds broken so far at each row: the sum of the table's broken_<kind> columns (a
+    table written before the parallel model has no broken_shear)."""
+    return sum(table[f"broken_{kind}"] for kind in BREAK_KINDS
+               if f"broken_{kind}" in table.dtype.names)
+
+
+def break_counts(table, row):
+    """broken_<kind>_at_peak (at `row`) and broken_<kind>_final of each kind the table has."""
+    counts = {}
+    for kind in BREAK_KINDS:
+        if f"broken_{kind}" in table.dtype.names:
+            counts[f"broken_{kind}_at_peak"] = int(table[f"broken_{kind}"][row])
+            counts[f"broken_{kind}_final"] = int(table[f"broken_{kind}"][-1])
+    return counts
 
 
 def quasi_static_check(table, load, peak_row):

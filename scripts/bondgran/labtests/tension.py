@@ -16,7 +16,8 @@ shoulder), and the test says so."""
 
 import numpy as np
 
-from . import base as labtest, loading
+from . import base as labtest, loading, pace
+from .. import model
 from ..analyses import affine
 from ..formats import breaklog, datafile
 from ..engine import INPUTS
@@ -44,14 +45,12 @@ DIAGNOSTICS = {
 }
 
 
-def test_variables(params, data, out, d0, geometry):
+def test_variables(params, data, out, d0, geometry, loading_pace):
     """The -var values of tension.in (the quasi-static settings shared with ucs.in: ramp,
     damping, time step, skin)."""
     own = params["tension"]
-    return {**labtest.loading_variables(params, data, out, d0, geometry),
-            "rate": repr(params["tension"]["rate"]), "grip": own["grip"],
-            "final_strain": own["final_strain"], "stop_fraction": own["stop_fraction"],
-            "rows": own["rows"]}
+    return {**labtest.loading_variables(params, data, out, d0, geometry, loading_pace),
+            "grip": own["grip"], "stop_fraction": own["stop_fraction"], "rows": own["rows"]}
 
 
 def curves(table, area):
@@ -94,11 +93,11 @@ def observe(folder):
     info, table = labtest.read_test(folder, TABLE)
     t = info["parameters"]["tension"]
     values = loading.read_loading(*curves(table, info["area_m2"]), table, t["stop_fraction"],
-                                  t["final_strain"])
+                                  float(info["var_values"]["final_strain"]))
     values["tensile_strength_pa"] = values.pop("peak_pa")
     data = datafile.read(info["data_file"])
     values["youngs_modulus_affine_pa"] = affine.of_bonded_data(
-        data, info["parameters"]["material"]["k"])[0]
+        data, *model.bond_springs(info["parameters"]["material"]))[0]
     grips = np.loadtxt(f"{folder}/{GRIPS}")
     z, share, _, _ = failure_plane(data, breaklog.read(f"{folder}/breaks.txt"), grips)
     dmax = float(data.diameters.max())
@@ -127,6 +126,8 @@ def _describe(o):
 
 TEST = labtest.LabTest(
     name="direct tension", report="tension", script="tension.in", table=TABLE,
-    variables=test_variables, observe=observe, describe=_describe, observables=OBSERVABLES,
+    variables=test_variables,
+    loading=lambda params, data: pace.resolve(params, "tension", data),
+    observe=observe, describe=_describe, observables=OBSERVABLES,
     diagnostics=DIAGNOSTICS)
 SCRIPT = INPUTS / TEST.script

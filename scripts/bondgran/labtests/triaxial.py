@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import base as labtest, loading
+from . import base as labtest, loading, pace
 from ..analyses import statistics as st
 from ..errors import AnalysisError
 from ..formats.files import write_json, write_rows
@@ -55,13 +55,11 @@ ENVELOPE = {
 }
 
 
-def test_variables(params, data, out, d0, geometry):
+def test_variables(params, data, out, d0, geometry, loading_pace):
     """The -var values of triaxial.in but sigma3 (the axial rate, ramp, damping, time step
     and skin are ucs.*'s)."""
     own = params["triaxial"]
-    return {**labtest.loading_variables(params, data, out, d0, geometry),
-            "rate": repr(params["ucs"]["rate"]),
-            "final_strain": own["final_strain"],
+    return {**labtest.loading_variables(params, data, out, d0, geometry, loading_pace),
             "stop_fraction": own["stop_fraction"], "relax": own["relax"],
             "servo_speed": own["servo_speed"],
             "consolidate_tolerance": own["consolidate_tolerance"], "rows": own["rows"]}
@@ -113,7 +111,7 @@ def observe(folder):
     info, table = labtest.read_test(folder, TABLE)
     x = info["parameters"]["triaxial"]
     sigma3 = info["var_values"]["sigma3"]
-    values = analyse(table, sigma3, x["stop_fraction"], x["final_strain"])
+    values = analyse(table, sigma3, x["stop_fraction"], float(info["var_values"]["final_strain"]))
     consolidation = np.atleast_1d(np.loadtxt(Path(folder) / "consolidation.txt"))
     values.update(consolidation_steps=int(consolidation[0]),
                   consolidation_miss=float(consolidation[1]),
@@ -158,7 +156,9 @@ def label(sigma3):
 
 TEST = labtest.LabTest(
     name="triaxial compression", report="triaxial", script="triaxial.in", table=TABLE,
-    variables=test_variables, observe=observe, describe=_describe, observables=OBSERVABLES,
+    variables=test_variables,
+    loading=lambda params, data: pace.resolve(params, "triaxial", data),
+    observe=observe, describe=_describe, observables=OBSERVABLES,
     diagnostics=DIAGNOSTICS)
 
 

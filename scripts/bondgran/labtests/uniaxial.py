@@ -8,7 +8,8 @@ cross-section, the wall time, the ranks)."""
 
 import numpy as np
 
-from . import base as labtest, loading
+from . import base as labtest, loading, pace
+from .. import model
 from ..analyses import affine
 from ..engine import INPUTS
 from ..formats import datafile
@@ -40,14 +41,13 @@ DIAGNOSTICS = {
 }
 
 
-def test_variables(params, data, out, d0, geometry):
+def test_variables(params, data, out, d0, geometry, loading_pace):
     """The -var values of ucs.in for the sample in `data` (geometry:
-    pipeline.geometry.pack_geometry)."""
+    pipeline.geometry.pack_geometry; loading_pace: pace.resolve)."""
     own = params["ucs"]
-    return {**labtest.loading_variables(params, data, out, d0, geometry),
-            "rate": repr(params["ucs"]["rate"]),
-            "final_strain": own["final_strain"], "stop_fraction": own["stop_fraction"],
-            "rows": own["rows"], "max_steps": own["max_steps"]}
+    return {**labtest.loading_variables(params, data, out, d0, geometry, loading_pace),
+            "stop_fraction": own["stop_fraction"], "rows": own["rows"],
+            "max_steps": own["max_steps"]}
 
 
 def read_test(folder):
@@ -61,9 +61,10 @@ def observe(folder):
     strain up to the peak's row and a little past it."""
     info, table = read_test(folder)
     u = info["parameters"]["ucs"]
-    values = loading.analyse(table, info["area_m2"], u["stop_fraction"], u["final_strain"])
+    values = loading.analyse(table, info["area_m2"], u["stop_fraction"],
+                             float(info["var_values"]["final_strain"]))
     e_aff, nu_aff = affine.of_bonded_data(datafile.read(info["data_file"]),
-                                          info["parameters"]["material"]["k"])
+                                          *model.bond_springs(info["parameters"]["material"]))
     values.update(youngs_modulus_affine_pa=e_aff, poisson_ratio_affine=nu_aff)
     stress, platen, axial, lateral = loading.curves(table, info["area_m2"])
     rising = np.maximum.accumulate(axial)      # the statistics' grid needs a rising strain
@@ -85,7 +86,9 @@ def _describe(o):
 
 TEST = labtest.LabTest(
     name="uniaxial compression", report="ucs", script=SCRIPT.name, table=TABLE,
-    variables=test_variables, observe=observe, describe=_describe, observables=OBSERVABLES,
+    variables=test_variables,
+    loading=lambda params, data: pace.resolve(params, "ucs", data),
+    observe=observe, describe=_describe, observables=OBSERVABLES,
     diagnostics=DIAGNOSTICS)
 
 

@@ -79,8 +79,14 @@ def check_outputs(out, variables, frame_steps):
     if len(table) != steps + 1 or np.any(table["step"] != np.arange(steps + 1)):
         raise OutputError(f"{out / STEPS} holds {len(table)} of the {steps + 1} rows it should "
                           "(disk full?)")
+    # the kinds the table counts (its steps.dat has no shear column: the parallel model's shear
+    # breaks are in the log alone)
     counted = int(table["broken_tension"][-1] + table["broken_compression"][-1])
-    logged = len(breaklog.read(out / BREAKS)) if (out / BREAKS).exists() else counted
+    if (out / BREAKS).exists():
+        log = breaklog.read(out / BREAKS)
+        logged = len(log.of_kind("tension")) + len(log.of_kind("compression"))
+    else:
+        logged = counted
     if logged != counted:
         raise OutputError(f"{out / BREAKS} holds {logged} of the {counted} breaks the "
                           "run counted (disk full?)")

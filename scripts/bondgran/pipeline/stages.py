@@ -76,11 +76,16 @@ def run_bond(runner, params, pack_data, out):
         d0 = geo.choose_d0(gaps, target, bd["dp"])
         runner.say(f"bond: d0 = {d0:.3g} m gives the bond count nearest {target} "
                    f"({bd['bonds_per_sphere']} per sphere)")
-    runner.say(f"bond: every pair with gap <= {d0:.3g} m or overlap <= {bd['dp']:.3g} m")
+    runner.say(f"bond: every pair with gap <= {d0:.3g} m or overlap <= {bd['dp']:.3g} m"
+               + (f", and centres within {bd['range']:g} (r_i + r_j)" if bd["range"] > 1 else ""))
     # the pack's arrays (70 MB at 10^6 spheres) are not kept while LAMMPS makes the bonds
     spheres, gap_stats = len(r), geo.gap_statistics(gaps, d0, bd["dp"])
+    dmax = float(2 * r.max())
     del x, r, gaps
-    variables = {"pack": pack_data, "d0": d0, "dp": bd["dp"], "out": out / "bonded.data"}
+    variables = {"pack": pack_data, "d0": d0, "dp": bd["dp"], "range": bd["range"],
+                 "out": out / "bonded.data"}
+    if bd["range"] > 1.0:    # the ghosts reach the widest pair the range bonds
+        variables["ghost"] = f"{bd['range'] * dmax + d0 + 1e-4:.6g}"
     lmp, wall = runner.script("bond.in", variables, out / "bond.log")
     nbonds = int(lmp.get_thermo("bonds"))
     lmp.close()

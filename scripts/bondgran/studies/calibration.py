@@ -47,17 +47,25 @@ TEST_GATE = 0.25
 def scaled(params, lam=1.0, mu_t=1.0, mu_c=1.0, loading="tests"):
     """The scene with k, k_c, k_w x lam, its loading dynamically similar (loading "crush": the
     crush's acceleration x lam and dt / sqrt(lam); "tests": the quasi-static tests' strain
-    rates x sqrt(lam)), the tension limit x mu_t and the compression limit x mu_c (the active
-    ones: lengths, or strains when they are given)."""
+    rates x sqrt(lam) where they are numbers, auto follows by itself), the parallel bond's
+    strengths x lam (its break strains kept), then the tension limit x mu_t and the
+    compression limit x mu_c (model.limit_keys: the active ones; the parallel bond's tensile
+    strength and cohesion)."""
     p = deepcopy(params)
+    mat = p["material"]
     for key in ("k", "kc", "kw"):
-        p["material"][key] *= lam
+        mat[key] *= lam
+    if mat["model"] == "parallel":
+        for key in ("tensile_strength", "cohesion", "compressive_strength"):
+            if mat[key] != "off":
+                mat[key] *= lam
     if loading == "crush":
         p["crush"]["accel"] *= lam
         p["crush"]["dt"] /= math.sqrt(lam)
     else:
         for section in ("ucs", "tension", "brazilian"):
-            p[section]["rate"] *= math.sqrt(lam)
+            if p[section]["rate"] != "auto":
+                p[section]["rate"] *= math.sqrt(lam)
     t, c = model.limit_keys(p["material"])
     p["material"][t] *= mu_t
     p["material"][c] *= mu_c

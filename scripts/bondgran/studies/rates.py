@@ -9,12 +9,13 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import model
 from ..analyses import statistics as st
 from ..formats.files import write_json, write_rows
 from ..labtests import base
 
 # what the ladder compares each rate on
-GATE = ("youngs_modulus_tangent_pa", "poisson_ratio_tangent", "ucs_pa")
+GATE = ("youngs_modulus_tangent_pa", "poisson_ratio_tangent", "ucs_pa", "strain_at_peak")
 
 
 def label(factor, damping):
@@ -22,12 +23,16 @@ def label(factor, damping):
 
 
 def rate_variants(params, factors, dampings):
-    """The test at rate x f for each f and each damping coefficient: {label: parameters}."""
+    """The test at rate x f for each f and each damping coefficient: {label: parameters}
+    (with rate = auto, ucs.transits / f)."""
     variants = {}
     for alpha in dampings:
         for f in factors:
             p = deepcopy(params)
-            p["ucs"]["rate"] = params["ucs"]["rate"] * f
+            if params["ucs"]["rate"] == "auto":
+                p["ucs"]["transits"] = model.transits(params) / f
+            else:
+                p["ucs"]["rate"] = params["ucs"]["rate"] * f
             p["ucs"]["damping"] = alpha
             variants[label(f, alpha)] = p
     return variants
@@ -47,7 +52,9 @@ def ladder(test, results, params, factors, dampings, out, extra):
         comparisons[alpha] = comparison
         for name, f in zip(labels, factors):
             v = comparison["variants"][name]
-            row = {"damping": alpha, "rate": params["ucs"]["rate"] * f,
+            row = {"damping": alpha, "rate_factor": f,
+                   "rate": (f"auto, {model.transits(params) / f:g} transits"
+                            if params["ucs"]["rate"] == "auto" else params["ucs"]["rate"] * f),
                    "steps_mean": float(np.mean([o["values"]["steps"] for o in results[name]])),
                    "test_s_mean": v["wall_s_mean"], "within_gate": v["within_gate"]}
             for observable, e in v["observables"].items():
