@@ -196,3 +196,91 @@ def test_the_disc_keeps_the_scene_solid_fraction():
         scene.expected_porosity(scene.defaults()["pack"]), abs=1e-4)
     with pytest.raises(SceneError, match="no thicker than"):
         brazilian.disc_params(scene.load(None, ["brazilian.diameter=0.03"]))
+
+
+# what a review of the suite found unguarded (issue 36): each would have let a planted bug through
+
+def uniaxial_table(axial, stress, lateral, kinetic=1e-6):
+    """A ucs.dat table (area 1 m^2, height 1 m) of given curves, bonds breaking from 80 % of the
+    strain at the peak on."""
+    table = columns("step time bonds broken_tension broken_compression F_top F_bottom z_top "
+                    "z_bottom strain_xx strain_yy strain_zz unbalanced kinetic potential",
+                    len(axial))
+    peak_strain = axial[np.argmax(stress)]
+    table["broken_tension"] = np.where(axial > 0.8 * peak_strain, 10.0, 0.0)
+    table["bonds"] = 100.0 - table["broken_tension"]
+    table["F_top"] = table["F_bottom"] = stress
+    table["z_bottom"], table["z_top"] = 0.5 * axial, 1.0 - 0.5 * axial
+    table["strain_zz"] = -axial
+    table["strain_xx"] = table["strain_yy"] = lateral
+    table["kinetic"] = kinetic
+    return table
+
+
+def test_kinetic_energy_alone_can_make_a_test_not_quasi_static():
+    """Unbalanced ratio 0.004 (within its limit) but kinetic / elastic 0.05: not quasi-static
+    (a limit raised from 0.01 to 0.1 passes every table whose kinetic energy is 1e-6)."""
+    strain, stress, lateral = loading(2.0, 0.25, 0.5)
+    assert ua.analyse(uniaxial_table(strain, stress, lateral), 1.0, 0.85, 0.7)["quasi_static"]
+    moving = uniaxial_table(strain, stress, lateral, kinetic=0.05)
+    assert not ua.analyse(moving, 1.0, 0.85, 0.7)["quasi_static"]
+    assert ua.KINETIC_LIMIT == 0.01
+
+
+def test_the_tangent_takes_no_row_past_the_peak():
+    """A curve that softens after its peak to 0.3 of it crosses 50 % +- 10 % of the peak again on
+    the way down: those rows are not the elastic branch, and E and nu stay the linear part's."""
+    e, nu, peak = 2.0, 0.25, 0.5
+    top = peak / e
+    axial = np.linspace(0.0, 3.0 * top, 900)
+    stress = np.where(axial <= top, e * axial, np.maximum(peak * (1 - (axial - top) / top),
+                                                           0.3 * peak))
+    values = ua.analyse(uniaxial_table(axial, stress, nu * axial), 1.0, 0.0, 10.0)
+    assert values["youngs_modulus_tangent_pa"] == pytest.approx(e, rel=1e-9)
+    assert values["poisson_ratio_tangent"] == pytest.approx(nu, rel=1e-9)
+
+
+def test_the_tangent_is_the_least_squares_slope_over_its_window():
+    """A curved pre-peak branch, stress = s (1 - (1 - x)^2) with x the strain over the strain at
+    the peak: the tangent is the least-squares slope of the rows within 40-60 % of the peak, as
+    computed here, not the slope at the window's centre or at its ends."""
+    s, top, rows = 0.5, 0.25, 4001
+    axial = np.linspace(0.0, 1.5 * top, rows)
+    x = axial / top
+    stress = np.where(x <= 1, s * (1 - (1 - x) ** 2), s * (1 - 0.5 * (x - 1)))
+    values = ua.analyse(uniaxial_table(axial, stress, 0.2 * axial), 1.0, 0.85, 10.0)
+    window = (axial <= top) & (stress >= 0.4 * s) & (stress <= 0.6 * s)
+    expected = np.polyfit(axial[window], stress[window], 1)[0]
+    assert values["youngs_modulus_tangent_pa"] == pytest.approx(expected, rel=1e-9)
+    centre = 2 * s / top * math.sqrt(0.5)      # the slope where the stress is s / 2
+    assert abs(expected - centre) > 1e-3 * centre       # the two differ: the test tells them apart
+
+
+def test_the_tension_stress_is_the_mean_of_both_grips():
+    """A pull of 0.8 F at the bottom grip and F at the top: the stress is their mean, 0.9 F / A,
+    not one grip's."""
+    table = tension_table()
+    table["F_bottom"] = 0.8 * table["F_top"]
+    values = ua.read_loading(*tension.curves(table, 1.0), table, 0.5, 0.5)
+    assert values["peak_pa"] == pytest.approx(0.9 * 0.3, rel=1e-3)
+    assert values["youngs_modulus_tangent_pa"] == pytest.approx(0.9 * 2.0, rel=1e-9)
+
+
+def test_the_triaxial_stresses_take_the_area_the_walls_span():
+    """Unequal wall gaps (x 1.2 times as wide as the table's, y 0.8): sigma1 = F_z / (g_x g_y)
+    and each lateral stress on its own face (g_y g_z for x, g_x g_z for y), so walls that hold
+    sigma3 on those areas read no miss and sigma1 its own value."""
+    table = triaxial_table()
+    square = (table["x_hi"] - table["x_lo"]) * (table["y_hi"] - table["y_lo"])
+    sigma1 = table["F_zlo"] / square
+    gx, gy = 1.2 * (table["x_hi"] - table["x_lo"]), 0.8 * (table["y_hi"] - table["y_lo"])
+    gz = table["z_hi"] - table["z_lo"]
+    table["x_lo"], table["x_hi"] = -0.5 * gx, 0.5 * gx
+    table["y_lo"], table["y_hi"] = -0.5 * gy, 0.5 * gy
+    table["F_zlo"] = table["F_zhi"] = sigma1 * gx * gy
+    for face, area in (("F_xlo", gy * gz), ("F_xhi", gy * gz), ("F_ylo", gx * gz),
+                       ("F_yhi", gx * gz)):
+        table[face] = 0.1 * area
+    values = triaxial.analyse(table, 0.1, 0.85, 0.6)
+    assert values["sigma1_peak_pa"] == pytest.approx(0.6, rel=1e-3)
+    assert values["lateral_miss_max"] < 1e-12

@@ -136,6 +136,24 @@ def test_unbalanced_ratio_counts_spheres_and_interactions():
             assert values[3] == n - 1
 
 
+def test_unbalanced_ratio_counts_a_contact_in_its_denominator():
+    """Two overlapping spheres without a bond (the balance tests above have bonds only): one
+    interaction, the contact's k_c pi r^2 overlap, carried by both spheres: ratio 1, the mean
+    interaction force that force, its count 1, on either newton setting."""
+    r, overlap, kc = 1e-3, 2e-5, 3000.0
+    for newton in ("on", "off"):
+        lmp = system([(0.0, 0.0, 0.0, r), (2 * r - overlap, 0.0, 0.0, r)], bond=False, kc=kc,
+                     newton=newton)
+        lmp.commands_string("compute b all bondgran/balance\nrun 0 post no")
+        values = [lmp.extract_compute("b", 0, 1)[k] for k in range(4)]
+        lmp.close()
+        force = kc * math.pi * r ** 2 * overlap
+        assert values[0] == pytest.approx(1.0, rel=1e-12), newton
+        assert values[1] == pytest.approx(force, rel=1e-9)
+        assert values[2] == pytest.approx(force, rel=1e-9)
+        assert values[3] == 1
+
+
 @pytest.mark.slow
 def test_unbalanced_ratio_is_small_at_rest_and_large_in_motion(small_run, tmp_path):
     """The small pack between two platens that squeeze it a little: relaxed with damping, its
