@@ -139,23 +139,14 @@ void BondBondgran::compute(int eflag, int vflag)
   if (neighbor->ago == 0 || (int) springs.size() != neighbor->nbondlist) refresh_springs(ref);
 
   using namespace BondgranTally;
-  const int variant =
-      4 * mode(evflag, eflag_global, eflag_atom, vflag_either) + 2 * force->newton_bond +
-      any_strain;
-  switch (variant) {
-    case 0: eval<NONE, 0, 0>(); break;
-    case 1: eval<NONE, 0, 1>(); break;
-    case 2: eval<NONE, 1, 0>(); break;
-    case 3: eval<NONE, 1, 1>(); break;
-    case 4: eval<ENERGY, 0, 0>(); break;
-    case 5: eval<ENERGY, 0, 1>(); break;
-    case 6: eval<ENERGY, 1, 0>(); break;
-    case 7: eval<ENERGY, 1, 1>(); break;
-    case 8: eval<ALL, 0, 0>(); break;
-    case 9: eval<ALL, 0, 1>(); break;
-    case 10: eval<ALL, 1, 0>(); break;
-    default: eval<ALL, 1, 1>(); break;
-  }
+  dispatch(mode(evflag, eflag_global, eflag_atom, vflag_either), force->newton_bond,
+           [this](auto tally, auto newton) {
+             constexpr int T = decltype(tally)::value, N = decltype(newton)::value;
+             if (any_strain)
+               eval<T, N, 1>();
+             else
+               eval<T, N, 0>();
+           });
 }
 
 /* the force loop, specialised for energy/virial tallying, newton_bond and strain-type limits;

@@ -152,14 +152,10 @@ void BondBondgranParallel::compute(int eflag, int vflag)
     validate_pending = 0;
   }
   using namespace BondgranTally;
-  switch (2 * mode(evflag, eflag_global, eflag_atom, vflag_either) + force->newton_bond) {
-    case 0: eval<NONE, 0>(); break;
-    case 1: eval<NONE, 1>(); break;
-    case 2: eval<ENERGY, 0>(); break;
-    case 3: eval<ENERGY, 1>(); break;
-    case 4: eval<ALL, 0>(); break;
-    default: eval<ALL, 1>(); break;
-  }
+  dispatch(mode(evflag, eflag_global, eflag_atom, vflag_either), force->newton_bond,
+           [this](auto tally, auto newton) {
+             eval<decltype(tally)::value, decltype(newton)::value>();
+           });
 }
 
 template <int TALLY, int NEWTON_BOND> void BondBondgranParallel::eval()

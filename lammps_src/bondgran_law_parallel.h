@@ -290,6 +290,24 @@ namespace BondgranParallelLaw {
     return 0.5 * Kt * (work + dot(xi0, xi0) - dot(now, now));
   }
 
+  // The tangential spring K_t of displacement xi (moved from xi0 in this increment) under
+  // Coulomb's limit mu fn: its force ft, and xi scaled back onto the limit where the force would
+  // exceed it. Returns the energy the slip dissipated (slip_loss), 0 while it sticks.
+  inline double coulomb(const double *xi0, double *xi, double Kt, double mu, double fn,
+                        double *ft)
+  {
+    for (int k = 0; k < 3; k++) ft[k] = -Kt * xi[k];
+    const double ft_len = sqrt(dot(ft, ft)), limit = mu * fn;
+    if (!(ft_len > limit)) return 0.0;
+    const double scale = limit / ft_len;
+    const double trial[3] = {xi[0], xi[1], xi[2]};
+    for (int k = 0; k < 3; k++) {
+      ft[k] *= scale;
+      xi[k] *= scale;
+    }
+    return slip_loss(xi0, trial, xi, Kt);
+  }
+
   // A linear spring along the centre line, F_n = K_c (overlap - rest), repulsion only, and a
   // tangential spring K_t of displacement xi at the contact point (the middle of the overlap),
   // limited by Coulomb's mu F_n (it slips beyond): xi follows the relative tangential velocity
@@ -338,18 +356,8 @@ namespace BondgranParallelLaw {
     }
     const double squeeze = overlap - rest;
     const double fn = Kc * squeeze;
-    double ft[3] = {-Kt * xi[0], -Kt * xi[1], -Kt * xi[2]};
-    const double ft_len = sqrt(dot(ft, ft)), limit = mu * fn;
-    out.slip = 0.0;
-    if (ft_len > limit) {
-      const double scale = limit / ft_len;
-      const double trial[3] = {xi[0], xi[1], xi[2]};
-      for (int k = 0; k < 3; k++) {
-        ft[k] *= scale;
-        xi[k] *= scale;
-      }
-      out.slip = slip_loss(xi0, trial, xi, Kt);
-    }
+    double ft[3];
+    out.slip = coulomb(xi0, xi, Kt, mu, fn, ft);
     double fa[3];
     for (int k = 0; k < 3; k++) {
       out.fb[k] = fn * n[k] + ft[k];
@@ -390,18 +398,8 @@ namespace BondgranParallelLaw {
       for (int k = 0; k < 3; k++) xi[k] += (vc[k] - ve * e[k]) * dt;
     }
     const double fn = Kw * overlap;
-    double ft[3] = {-Kt * xi[0], -Kt * xi[1], -Kt * xi[2]};
-    const double ft_len = sqrt(dot(ft, ft)), limit = mu * fn;
-    slip = 0.0;
-    if (ft_len > limit) {
-      const double scale = limit / ft_len;
-      const double trial[3] = {xi[0], xi[1], xi[2]};
-      for (int k = 0; k < 3; k++) {
-        ft[k] *= scale;
-        xi[k] *= scale;
-      }
-      slip = slip_loss(xi0, trial, xi, Kt);
-    }
+    double ft[3];
+    slip = coulomb(xi0, xi, Kt, mu, fn, ft);
     for (int k = 0; k < 3; k++) f[k] = fn * e[k] + ft[k];
     cross(c, ft, t);
     energy = 0.5 * (Kw * overlap * overlap + Kt * dot(xi, xi));

@@ -8,6 +8,8 @@
 #ifndef LMP_BONDGRAN_TALLY_H
 #define LMP_BONDGRAN_TALLY_H
 
+#include <type_traits>
+
 namespace LAMMPS_NS {
 namespace BondgranTally {
 
@@ -17,6 +19,26 @@ namespace BondgranTally {
   {
     if (!evflag) return NONE;
     return eflag_global && !eflag_atom && !vflag_either ? ENERGY : ALL;
+  }
+
+  // A force loop compiled once for each tally and newton setting: calls
+  // visit(integral_constant<int, TALLY>, integral_constant<int, NEWTON>) for the run's, so that
+  // a style writes eval<decltype(tally)::value, decltype(newton)::value>() once
+  template <class Visit> inline void dispatch(Tally tally, int newton, Visit &&visit)
+  {
+    using Off = std::integral_constant<int, 0>;
+    using On = std::integral_constant<int, 1>;
+    using None = std::integral_constant<int, NONE>;
+    using Energy = std::integral_constant<int, ENERGY>;
+    using All = std::integral_constant<int, ALL>;
+    switch (2 * tally + (newton ? 1 : 0)) {
+      case 0: visit(None(), Off()); break;
+      case 1: visit(None(), On()); break;
+      case 2: visit(Energy(), Off()); break;
+      case 3: visit(Energy(), On()); break;
+      case 4: visit(All(), Off()); break;
+      default: visit(All(), On()); break;
+    }
   }
 
   // ENERGY: the energy e of pair (i, j) added to sum as ev_tally adds it to the global energy:

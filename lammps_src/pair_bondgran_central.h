@@ -65,14 +65,10 @@ class PairBondgranCentral : public Pair, public BondgranDiagnostics, public Bond
     if (!contacts.built() || neighbor->ago == 0) contacts.build(lmp, exclude_bonded);
     contacts.refresh_near(lmp);
     using namespace BondgranTally;
-    switch (2 * mode(evflag, eflag_global, eflag_atom, vflag_either) + force->newton_pair) {
-      case 0: eval<NONE, 0>(); break;
-      case 1: eval<NONE, 1>(); break;
-      case 2: eval<ENERGY, 0>(); break;
-      case 3: eval<ENERGY, 1>(); break;
-      case 4: eval<ALL, 0>(); break;
-      default: eval<ALL, 1>(); break;
-    }
+    dispatch(mode(evflag, eflag_global, eflag_atom, vflag_either), force->newton_pair,
+             [this](auto tally, auto newton) {
+               eval<decltype(tally)::value, decltype(newton)::value>();
+             });
     if (vflag_fdotr) virial_fdotr_compute();
   }
 
