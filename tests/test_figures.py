@@ -302,3 +302,36 @@ def test_a_log_without_shear_breaks_shows_no_shear(tmp_path, title):
     (counts,) = [ax for ax in fig.axes if ax.get_ylabel() == "broken bonds (cumulative)"]
     assert [line.get_label() for line in counts.lines] == ["broken in tension",
                                                            "broken in compression"]
+
+
+def _loading_ensemble(problems):
+    """Synthetic observations and report of a uniaxial test on len(problems) packs, linear to
+    a peak of 1 Pa at 1 % strain; a member with problems is not valid."""
+    from bondgran.labtests.loading import reading_checks
+    strain = np.linspace(0.0, 0.012, 25)
+    stress = np.minimum(strain, 0.01) * 100.0
+    observations = [{"curves": {"strain": strain, "stress_pa": stress, "lateral": 0.2 * strain},
+                     "values": {"strain_at_peak": 0.01, "ucs_pa": 1.0,
+                                **reading_checks(3, True, more=more)},
+                     "unbalanced": np.full_like(strain, 1e-3)} for more in problems]
+    band = {"mean": stress, "ci_lo": stress, "ci_hi": stress}
+    report = {"strain": strain, "curves": {"stress_pa": band, "lateral": {
+        "mean": 0.2 * strain, "ci_lo": 0.2 * strain, "ci_hi": 0.2 * strain}},
+        "statistics": {"youngs_modulus_tangent_pa": {"mean": 100.0},
+                       "poisson_ratio_tangent": {"mean": 0.2}, "ucs_pa": {"mean": 1.0}}}
+    return observations, report
+
+
+def test_a_reading_that_is_not_valid_says_so_on_the_figure(tmp_path):
+    """The loading figure of an ensemble with one member not valid carries a "NOT valid: 1 of 3
+    tests" line with its reason; with every member valid it carries none."""
+    from bondgran.figures import studies
+    observations, report = _loading_ensemble([(), ("the sample tilted",), ()])
+    fig = studies.loading(observations, report, "ucs_pa", "UCS", "compressive",
+                          tmp_path / "bad.png")
+    assert fig._suptitle is not None
+    assert fig._suptitle.get_text() == "NOT valid: 1 of 3 tests (the sample tilted)"
+    observations, report = _loading_ensemble([(), (), ()])
+    fig = studies.loading(observations, report, "ucs_pa", "UCS", "compressive",
+                          tmp_path / "good.png")
+    assert fig._suptitle is None

@@ -15,7 +15,7 @@ from bondgran.analyses import affine
 from bondgran.formats import datafile
 from bondgran import engine, scene
 from bondgran.errors import SceneError
-from bondgran.labtests import pace, uniaxial, loading as ua
+from bondgran.labtests import base as labtest, pace, uniaxial, loading as ua
 from helpers import SMALL_PACK, SMALL_SCENE, bondgran
 
 K_MODEL = 1000.0
@@ -259,3 +259,50 @@ def test_the_input_script_alone_runs_the_scene_defaults(tmp_path, small_run):
     assert f"strain rate {defaults['rate']} 1/s after a ramp of {ramp:g} s" in logs["defaults"]
     assert "after a ramp of 0 s); dt = 0.001 s" in logs["set"]
     assert "fix damp all bondgran/damping 0.7" in logs["defaults"]
+
+
+def test_every_reading_is_checked():
+    """Readings that are no material's are NOT valid, each with its reason (issue 36: an FCC
+    pack read nu 16.09 at a 'peak' at the final strain with no bond broken, another E < 0):
+    the linear sample is valid; with nu 0.6, with its axial strain reversed (E < 0), with no
+    bond broken, and at a stop before any softening, not."""
+    good = ua.analyse(synthetic_table(), 1.0, 0.85, 0.7)
+    assert good["valid"] and good["reading_problems"] == ""
+    cases = {"nu = 0.6 lies outside (-1, 0.5)": synthetic_table(nu=0.6),
+             "no bond broke by the peak": synthetic_table()}
+    cases["no bond broke by the peak"]["broken_tension"] = 0.0
+    reversed_table = synthetic_table()
+    reversed_table["strain_zz"] *= -1
+    cases["is not positive"] = reversed_table
+    for reason, table in cases.items():
+        v = ua.analyse(table, 1.0, 0.85, 0.7)
+        assert not v["valid"] and reason in v["reading_problems"], (reason, v["reading_problems"])
+    stopped = ua.analyse(synthetic_table(), 1.0, 0.0, 0.7)
+    assert not stopped["valid"] and "no real peak" in stopped["reading_problems"]
+    report = {"members": [good, stopped]}
+    assert labtest.invalid_readings(report) == [f"member 1: {stopped['reading_problems']}"]
+    # a triaxial report's rows: a member at each confinement, named by both
+    rows = [{"sigma3_pa": s, "member": m, **(stopped if (s, m) == (0.5, 1) else good)}
+            for s in (0.25, 0.5) for m in (0, 1)]
+    assert labtest.invalid_readings({"members": rows}) == [
+        f"sigma3 0.5 Pa, member 1: {stopped['reading_problems']}"]
+
+
+def test_fewer_than_three_packs_give_no_interval():
+    said = []
+    world = type("World", (), {"say": lambda self, line: said.append(line)})()
+    test = uniaxial.TEST
+    for n in (2, 3):
+        members = [dict(ua.analyse(synthetic_table(peak=0.5 + 0.01 * k), 1.0, 0.85, 0.7),
+                        youngs_modulus_affine_pa=1.0, poisson_ratio_affine=0.25)
+                   for k in range(n)]
+        observations = [{"values": m, "curves": {"strain": np.linspace(0, 0.3, 10),
+                                                 "stress_pa": np.linspace(0, 0.5, 10)}}
+                        for m in members]
+        report = labtest.properties(test, observations, "strain_at_peak")
+        report["members"] = members
+        said.clear()
+        labtest.say_properties(world, test, report)
+        ucs = next(line for line in said if "UCS, the peak stress" in line)
+        assert ("no interval" in ucs) == (n < 3), ucs
+        assert ("95 % of the mean" in ucs) == (n >= 3), ucs

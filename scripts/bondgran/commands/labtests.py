@@ -198,6 +198,8 @@ def cmd_triaxial(args):
                               "triaxial.servo_speed or slow the loading (ucs.rate)")
               + ("; every test quasi-static" if report["all_quasi_static"] else
                  "; NOT every test was quasi-static"))
+    for problem in labtest.invalid_readings(report):
+        world.say(f"triaxial: NOT valid: {problem}")
     world.say(f"triaxial: triaxial.json, members.csv and {figstyle.name('triaxial')} in "
               f"{args.out}")
 

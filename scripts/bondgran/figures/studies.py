@@ -3,6 +3,8 @@ envelope, the Brazilian disc, the reach map, accuracy and stability reports, cru
 ladders of variants and the size effect (matplotlib, Agg backend; loaded only to draw). They
 draw what the tests and studies return: observations and their reports."""
 
+import textwrap
+
 from . import style as figstyle
 from ..formats import breaklog
 
@@ -11,6 +13,20 @@ import matplotlib.pyplot as plt                     # noqa: E402
 import numpy as np                                  # noqa: E402
 
 MM = 1e3
+
+
+def not_valid_title(fig, observations):
+    """A red "NOT valid" line above the panels, with every reason given, when a member's
+    reading is not one of a material (labtests.loading.reading_checks); returns the invalid
+    members' indices."""
+    bad = [k for k, o in enumerate(observations) if not o["values"].get("valid", True)]
+    if bad:
+        reasons = sorted({r for k in bad
+                          for r in observations[k]["values"]["reading_problems"].split("; ")})
+        fig.suptitle(textwrap.fill(f"NOT valid: {len(bad)} of {len(observations)} tests "
+                                   f"({'; '.join(reasons)})", 120),
+                     color=figstyle.KIND_COLOURS["tension"], fontsize=figstyle.FONT_PT)
+    return bad
 
 
 def accuracy(report, scenes, path):
@@ -242,6 +258,7 @@ def loading(observations, props, peak_name, peak_label, kind, path):
     axes[2].set_title("quasi-static check (each pack)")
     for ax in axes:
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22))
+    not_valid_title(fig, observations)
     figstyle.save(fig, path)
     return fig
 
@@ -281,6 +298,7 @@ def triaxial(results, props, envelope, path):
                          if envelope["cohesion_pa"] is not None else
                          f"σ1 = {envelope['sigma_c_pa']:.3g} Pa + {envelope['slope']:.2f} σ3"),
                       fontsize=figstyle.FONT_PT)
+    not_valid_title(fig, [o for s in sorted(results) for o in results[s]])
     figstyle.save(fig, path)
     return fig
 
@@ -341,6 +359,7 @@ def brazilian(observations, props, path):
     axes[2].set_ylabel("central region's mean stress [Pa]")
     axes[2].set_title("the centre before the first break")
     axes[2].legend(loc="upper center", bbox_to_anchor=(0.5, -0.22))
+    not_valid_title(fig, observations)
     figstyle.save(fig, path)
     return fig
 

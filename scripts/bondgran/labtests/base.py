@@ -23,18 +23,23 @@ from ..formats.files import write_json, write_rows
 from ..formats.runinfo import TEST_INFO, output_folder
 from ..pipeline import geometry as geo
 
+# fewer packs give no interval (a t interval on one degree of freedom is 12.7 std wide)
+MIN_INTERVAL = 3
 # the report's key for "every member's flag held"
-FLAG_KEYS = {"quasi_static": "all_quasi_static", "peak_is_real": "all_real_peaks"}
+FLAG_KEYS = {"quasi_static": "all_quasi_static", "peak_is_real": "all_real_peaks",
+             "valid": "all_valid"}
 
 
-# how quasi-static a test ran (not material properties), for every test; each adds its own
-# peak_is_real and what else it checks
+# how quasi-static a test ran and whether its reading is a material's (not material
+# properties), for every test; each adds its own peak_is_real and what else it checks
 QUASI_STATIC = {
     "unbalanced_loading_median": "median unbalanced-force ratio on the loading branch",
     "kinetic_over_elastic_loading_median": "median kinetic / elastic energy on the loading "
                                            "branch",
     "quasi_static": f"the loading branch met unbalanced <= {loading.UNBALANCED_LIMIT} and "
                     f"kinetic/elastic <= {loading.KINETIC_LIMIT} (medians)",
+    "valid": "the reading is a material's: a bond broken by the peak, a real peak, E > 0 and "
+             "nu within (-1, 0.5) where the test reads them (reading_problems: what failed)",
 }
 
 
@@ -133,12 +138,26 @@ def write_report(test, out, params, observations, extra, peak_strain):
 
 
 def say_properties(world, test, report):
-    """The report's observables, one line each: mean +- std (95 % of the mean lo .. hi)."""
+    """The report's observables, one line each: mean +- std (95 % of the mean lo .. hi; no
+    interval from fewer than MIN_INTERVAL packs), then the readings that are not valid."""
     for name, meaning in test.observables.items():
         s = report["statistics"][name]
         if s["mean"] is None:       # e.g. no bond broke
             world.say(f"{test.report}: {meaning}: none")
             continue
-        spread = (f" +- {s['std']:.2g} (95 % of the mean {s['ci'][0]:.4g} .. {s['ci'][1]:.4g})"
-                  if s["ci"] else "")
+        if s["n"] < MIN_INTERVAL:
+            spread = f" (n = {s['n']}: no interval from fewer than {MIN_INTERVAL} packs)"
+        else:
+            spread = (f" +- {s['std']:.2g} (95 % of the mean {s['ci'][0]:.4g} .. "
+                      f"{s['ci'][1]:.4g})" if s["ci"] else "")
         world.say(f"{test.report}: {meaning}: {s['mean']:.4g}{spread}")
+    for problem in invalid_readings(report):
+        world.say(f"{test.report}: NOT valid: {problem}")
+
+
+def invalid_readings(report):
+    """'member k: its reasons' (with its sigma3 in a triaxial report) for each member whose
+    reading is not valid."""
+    return [(f"sigma3 {m['sigma3_pa']:g} Pa, " if "sigma3_pa" in m else "")
+            + f"member {m.get('member', k)}: {m['reading_problems']}"
+            for k, m in enumerate(report["members"]) if not m.get("valid", True)]

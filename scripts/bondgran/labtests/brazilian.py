@@ -180,6 +180,10 @@ def observe(folder):
     m_x, m_z = values["elastic_centre_means"]
     log = breaklog.read(f"{folder}/breaks.txt")
     values.update(where_it_cracked(log, disc, int(table["step"][np.argmax(load)])))
+    values.update(loading.reading_checks(
+        int(loading.broken_bonds(table)[int(np.argmax(load))]), values["peak_is_real"],
+        more=() if values["split_from_centre"] else
+        ("the cracking began away from the centre: BTS = 2F/(pi D t) assumes a central split",)))
     return {"values": values,
             "curves": {"strain": np.maximum.accumulate((gap[0] - gap) / gap[0]),
                        "stress_pa": unit, "intact_fraction": table["bonds"] / table["bonds"][0]},

@@ -23,6 +23,8 @@ sample reads, free of the platens' seating and contact springs); lateral strain
   quasi-static   the loading branch (rows before the peak with stress >= 10 % of it): median
             unbalanced-force ratio (compute bondgran/balance) <= UNBALANCED_LIMIT and median
             kinetic / elastic energy <= KINETIC_LIMIT
+  valid     the reading is one of a material (reading_checks): E > 0, nu within (-1, 0.5), a
+            bond broken by the peak, a real peak; reading_problems says what failed
 """
 
 import numpy as np
@@ -113,7 +115,28 @@ def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_str
         "platen_strain_final": float(platen[-1]),
         **quasi_static_check(table, stress, peak_row),
         "steps": int(table["step"][-1]),
-    }
+    } | reading_checks(int(broken_bonds(table)[peak_row]), past_peak,
+                       _fit(axial[window], stress[window]), _fit(axial[window], lateral[window]))
+
+
+def reading_checks(broken_at_peak, peak_is_real, youngs_modulus=None, poisson_ratio=None,
+                   more=()):
+    """Whether a test's reading is a material's (a bonded sample that deformed elastically and
+    then failed): {"valid": bool, "reading_problems": the reasons, "; "-joined, "" if none}.
+    A strength needs a bond broken by the peak and a peak the test went past; an isotropic
+    elastic solid has E > 0 and nu in (-1, 0.5) (each checked where the test reads it); `more`:
+    the test's own problems."""
+    problems = []
+    if youngs_modulus is not None and not youngs_modulus > 0:
+        problems.append(f"E = {youngs_modulus:.4g} Pa is not positive")
+    if poisson_ratio is not None and not -1.0 < poisson_ratio < 0.5:
+        problems.append(f"nu = {poisson_ratio:.4g} lies outside (-1, 0.5)")
+    if broken_at_peak == 0:
+        problems.append("no bond broke by the peak")
+    if not peak_is_real:
+        problems.append("no real peak (the test stopped at final_strain or before softening)")
+    problems += list(more)
+    return {"valid": not problems, "reading_problems": "; ".join(problems)}
 
 
 BREAK_KINDS = ("tension", "compression", "shear")

@@ -210,7 +210,8 @@ def write_report(out, params, results, extra):
               "envelope": envelope, "envelope_per_member": per_member,
               "envelope_pooled": pooled, "members": rows,
               "all_lateral_held": all(props[s]["all_lateral_held"] for s in confinements),
-              "all_quasi_static": all(props[s]["all_quasi_static"] for s in confinements)}
+              "all_quasi_static": all(props[s]["all_quasi_static"] for s in confinements),
+              "all_valid": all(props[s]["all_valid"] for s in confinements)}
     write_json(Path(out) / "triaxial.json", st.jsonable(report))
     write_rows(Path(out) / "members.csv", rows)
     return report
