@@ -133,3 +133,76 @@ def test_a_geo_file_needs_its_unit_and_an_empty_pack_is_one_error(tmp_path):
     assert proc.returncode != 0
     assert proc.stderr.strip().splitlines() == [f"bondgran: error: {tmp_path / 'empty.csv'}: "
                                                 "no spheres"]
+
+
+def _csv(path, rows):
+    path.write_text("id,x,y,z,r\n" + "".join(f"{i},{x},{y},{z},{r}\n" for i, x, y, z, r in rows))
+    return path
+
+
+def test_radii_in_mm_without_a_unit_ask_for_it(tmp_path):
+    """Radii of 1 read in metres (the CSV's default) are refused with the fix, --unit mm reads
+    them as 1 mm, and --unit m takes them in metres as asked; 0.1 m is still a sphere."""
+    path = _csv(tmp_path / "mm.csv", [(1, 0, 0, 0, 1.0), (2, 3, 0, 0, 1.0)])
+    with pytest.raises(PackFormatError, match=r"radii up to 1, read in metres.*--unit mm"):
+        packs.read_pack(path)
+    assert packs.read_pack(path, "mm").radii.max() == pytest.approx(1e-3, rel=1e-15)
+    assert packs.read_pack(path, "m").radii.max() == 1.0
+    edge = _csv(tmp_path / "edge.csv", [(1, 0, 0, 0, 0.1), (2, 0.3, 0, 0, 0.1)])
+    assert packs.read_pack(edge).radii.max() == 0.1
+
+
+def test_the_deepest_overlap_is_found_across_size_classes():
+    """Spheres of 1 and 4 mm (two size classes) and a pair of 1 mm ones: the deepest overlap is
+    the small sphere in the large one, 0.3 mm, by hand; apart, none."""
+    x = np.array([[0, 0, 0], [4.7e-3, 0, 0], [0, 9e-3, 0], [1.95e-3, 9e-3, 0]])
+    r = np.array([4e-3, 1e-3, 1e-3, 1e-3])
+    overlap, i, j = geometry.deepest_overlap(x, r)
+    assert (i, j) == (0, 1) and overlap == pytest.approx(3e-4, rel=1e-12)
+    x[1, 0] = 5.1e-3
+    overlap, i, j = geometry.deepest_overlap(x, r)
+    assert (i, j) == (2, 3) and overlap == pytest.approx(5e-5, rel=1e-9)
+    x[3, 0] = 2.1e-3
+    assert geometry.deepest_overlap(x, r) is None
+
+
+def test_import_refuses_an_overlap_the_bond_stage_would(tmp_path):
+    """'import' names the pair of a 0.5 mm overlap of 1 mm spheres (the issue's case) and the
+    --dp that admits it, writes no data file, and with that --dp imports it; a lab test of the
+    same CSV stops before it writes a folder."""
+    path = _csv(tmp_path / "over.csv", [(1, 0, 0, 0, 1), (2, 1.5, 0, 0, 1), (3, 5, 0, 0, 1)])
+    proc = bondgran("import", path, tmp_path / "over.data", "--unit", "mm", check=False)
+    assert proc.returncode != 0
+    assert ("spheres 1 and 2 (radii 0.001 and 0.001 m) overlap by 0.0005 m, deeper than the "
+            "bond stage takes (bond.dp = 0.0001 m)") in proc.stderr
+    assert "--dp 0.00051" in proc.stderr
+    assert not (tmp_path / "over.data").exists()
+    bondgran("import", path, tmp_path / "over.data", "--unit", "mm", "--dp", "0.00051")
+    assert datafile.atom_count(tmp_path / "over.data") == 3
+    proc = bondgran("ucs", "--pack", path, "--unit", "mm", "--out", tmp_path / "ucs",
+                    check=False)
+    assert proc.returncode != 0 and "--set bond.dp=0.00051" in proc.stderr
+    assert not (tmp_path / "ucs" / "pack").exists()
+
+
+def test_pack_density_is_refused_for_a_data_file_with_its_own(small_run, tmp_path):
+    """--set pack.density=2650 on a data-file pack of 1000 kg/m^3 spheres stops with both
+    densities named (it was silently ignored) before any folder is written; at the file's
+    own density, or at the default, the pack is taken."""
+    from bondgran import scene
+    from bondgran.engine import Runner
+    from bondgran.pipeline import stages
+    data = small_run / "pack" / "pack.data"
+    params = scene.load(None, ["pack.density=2650"])
+    with pytest.raises(PackFormatError, match=r"pack.density = 2650 kg/m\^3 does not apply to "
+                                              r"a data-file pack.*\(1000 to 1000 kg/m\^3"):
+        stages.prepare_pack(Runner(screen=False), params, tmp_path / "a", data)
+    assert not (tmp_path / "a").exists()
+    rock = tmp_path / "rock.data"
+    datafile.write(rock, "two spheres of 2650 kg/m^3", (np.full(3, -0.01), np.full(3, 0.01)),
+                   np.array([1, 2]), np.array([[0, 0, 0], [0.003, 0, 0]]), np.full(2, 1e-3),
+                   2650.0)
+    stages.check_density(rock, 2650.0)
+    stages.check_density(rock, scene.defaults()["pack"]["density"])    # the file's own
+    with pytest.raises(PackFormatError, match="2650 to 2650"):
+        stages.check_density(rock, 3000.0)

@@ -306,3 +306,23 @@ def test_fewer_than_three_packs_give_no_interval():
         ucs = next(line for line in said if "UCS, the peak stress" in line)
         assert ("no interval" in ucs) == (n < 3), ucs
         assert ("95 % of the mean" in ucs) == (n >= 3), ucs
+
+
+def test_a_failed_test_leaves_no_earlier_test_json(small_run, tmp_path):
+    """A test run into a folder that holds an earlier run's test.json, failing before its
+    tables are complete (here: its loading rule raises), leaves no test.json: the folder then
+    says no test finished, instead of vouching for half-written tables."""
+    import dataclasses
+
+    def fails(params, data):
+        raise SceneError("the loading rule failed")
+
+    out = tmp_path / "test"
+    out.mkdir()
+    (out / "test.json").write_text("{}")
+    (out / "ucs.dat").write_text("# step\n")
+    with pytest.raises(SceneError):
+        labtest.run_test(dataclasses.replace(uniaxial.TEST, loading=fails),
+                         engine.Runner(screen=False), scene.defaults(),
+                         small_run / "bond" / "bonded.data", 1e-4, out)
+    assert not (out / "test.json").exists()

@@ -12,6 +12,8 @@ from ..errors import PackFormatError
 from ..scene import UNITS
 
 LENGTH_UNITS = UNITS["length"]
+# a radius above this, read in metres because no unit was given, is taken for a file in mm
+LARGEST_RADIUS_WITHOUT_UNIT = 0.1
 
 
 class Pack(NamedTuple):
@@ -26,7 +28,8 @@ class Pack(NamedTuple):
 
 def read_pack(path, unit=None, bonds="gap"):
     """The spheres of a CSV or GenGeo .geo file in metres, ids from 1 (a Pack); bonds="file"
-    requires the file's own bonds (GenGeo's connections)."""
+    requires the file's own bonds (GenGeo's connections). A CSV read without a unit whose
+    radii exceed LARGEST_RADIUS_WITHOUT_UNIT is refused (a file in mm, most likely)."""
     path = Path(path)
     if path.suffix.lower() == ".geo":
         if unit is None:
@@ -38,6 +41,11 @@ def read_pack(path, unit=None, bonds="gap"):
     if bonds == "file" and pack.bonds is None:
         raise PackFormatError(f"{path}: --bonds file needs a .geo file with a BeginConnect "
                               "section; this file gives no bonds")
+    if unit is None and pack.radii.max() > LARGEST_RADIUS_WITHOUT_UNIT:
+        raise PackFormatError(
+            f"{path}: radii up to {pack.radii.max():.4g}, read in metres (no --unit given): "
+            f"spheres over {LARGEST_RADIUS_WITHOUT_UNIT:g} m are no lab sample's; give the "
+            f"file's unit, e.g. --unit mm (--unit m reads it in metres as it is)")
     scale = LENGTH_UNITS[unit or "m"]
     return pack._replace(positions=pack.positions * scale, radii=pack.radii * scale,
                          bonds=pack.bonds if bonds == "file" else None)

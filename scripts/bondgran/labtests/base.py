@@ -75,8 +75,12 @@ class LabTest:
 
 def run_test(test, runner, params, data, d0, out, extra=None):
     """test's input script on the bonded sample `data` (its bond stage's gap d0) into out/;
-    extra: further -var values. Returns the test's info (also out/test.json)."""
+    extra: further -var values. Returns the test's info (also out/test.json, written once the
+    run has ended: a folder without it holds no finished test)."""
     out = output_folder(out)
+    if runner.root:     # an earlier run's would vouch for this run's tables if it fails
+        (out / TEST_INFO).unlink(missing_ok=True)
+    runner.barrier()
     geometry = geo.pack_geometry(runner, data)
     lo, hi = geometry["lo"], geometry["hi"]
     loading_pace = test.loading(params, data)

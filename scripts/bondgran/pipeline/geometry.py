@@ -61,19 +61,36 @@ def porosity_in_cube(x, r, side):
 def gap_curve(x, r, gap_max):
     """Sorted surface gaps r_ij - r_i - r_j of all pairs with gap <= gap_max, in double
     precision: packs made elsewhere (GenGeo) have gaps of nanometres, which float32 distances
-    (MDAnalysis's) turn into overlaps of that size. Candidate pairs from scipy's k-d trees, one
-    per size class (radii within a factor GAP_CLASS_RATIO), searched class pair by class pair
-    with the cut-off of their largest radii: one cut-off of 2 r_max + gap_max for all pairs
-    gives ~150 candidates per sphere in a small-dominated pack (6 kB per sphere of memory at
-    10^6 spheres), the class pairs ~10."""
-    from scipy.spatial import cKDTree
+    (MDAnalysis's) turn into overlaps of that size."""
     if len(r) == 0:
         return np.empty(0)
+    return np.sort(np.concatenate([gap for _, _, gap in close_pairs(x, r, gap_max)]))
+
+
+def deepest_overlap(x, r):
+    """The pair (i, j) (indices) of the deepest overlap r_i + r_j - r_ij > 0 and that overlap,
+    or None if no two spheres overlap."""
+    best = None
+    for i, j, gap in close_pairs(x, r, 0.0):
+        if gap.size and (best is None or gap.min() < -best[0]):
+            k = int(np.argmin(gap))
+            best = (float(-gap[k]), int(i[k]), int(j[k]))
+    return best if best is not None and best[0] > 0.0 else None
+
+
+def close_pairs(x, r, gap_max):
+    """(i, j, gap) arrays, i < j, of the pairs with surface gap <= gap_max, block by block.
+    Candidate pairs from scipy's k-d trees, one per size class (radii within a factor
+    GAP_CLASS_RATIO), searched class pair by class pair with the cut-off of their largest
+    radii: one cut-off of 2 r_max + gap_max for all pairs gives ~150 candidates per sphere in a
+    small-dominated pack (6 kB per sphere of memory at 10^6 spheres), the class pairs ~10."""
+    from scipy.spatial import cKDTree
+    if len(r) == 0:
+        return
     bins = max(1, math.ceil(math.log(r.max() / r.min()) / math.log(GAP_CLASS_RATIO)))
     label = np.minimum((np.log(r / r.min()) / math.log(GAP_CLASS_RATIO)).astype(int), bins - 1)
     classes = [np.flatnonzero(label == c) for c in range(bins)]
     classes = [(ids, cKDTree(x[ids]), r[ids].max()) for ids in classes if ids.size]
-    found = []
     for a, (ids_a, tree_a, r_a) in enumerate(classes):
         for ids_b, tree_b, r_b in classes[a:]:
             cutoff = r_a + r_b + gap_max
@@ -86,8 +103,8 @@ def gap_curve(x, r, gap_max):
             # the lower index first, as for one tree: the same gap to the last bit
             i, j = np.minimum(i, j), np.maximum(i, j)
             gap = np.linalg.norm(x[i] - x[j], axis=1) - r[i] - r[j]
-            found.append(gap[gap <= gap_max])
-    return np.sort(np.concatenate(found))
+            near = gap <= gap_max
+            yield i[near], j[near], gap[near]
 
 
 def target_bonds(bond_params, spheres):

@@ -5,6 +5,7 @@ each member of an ensemble (prepare_members). pipeline.compress runs the loading
 pack; commands/scenes.py runs the stages."""
 
 import json
+import math
 import time
 from copy import deepcopy
 from pathlib import Path
@@ -127,22 +128,54 @@ def read_d0(bond_folder):
     return json.loads((Path(bond_folder) / BOND_JSON).read_text())["d0"]
 
 
+def check_overlaps(pack, source, dp, option):
+    """Refuses a Pack to be bonded by the gap rule whose deepest overlap exceeds dp, which the
+    bond stage would refuse only after writing its folders; option: the command-line form
+    that sets dp (e.g. "--set bond.dp="), for the message's fix."""
+    deepest = geo.deepest_overlap(pack.positions, pack.radii)
+    if deepest is not None and deepest[0] > dp:
+        overlap, i, j = deepest
+        raise PackFormatError(
+            f"{source}: spheres {pack.ids[i]} and {pack.ids[j]} (radii {pack.radii[i]:.4g} "
+            f"and {pack.radii[j]:.4g} m) overlap by {overlap:.4g} m, deeper than the bond "
+            f"stage takes (bond.dp = {dp:.4g} m): move them apart, or allow it with "
+            f"{option}{_two_digits_up(1.001 * overlap):g}")
+
+
+def _two_digits_up(value):
+    """value rounded up to two significant digits (a limit that admits it)."""
+    scale = 10.0 ** (math.floor(math.log10(value)) - 1)
+    up = math.ceil(value / scale) * scale
+    return up if up >= value else up + scale
+
+
+def check_density(data, density):
+    """Refuses a pack.density set to other than its default for a data-file pack whose spheres
+    carry other densities: the file's own are the ones LAMMPS reads, and setting it would
+    otherwise be silently ignored."""
+    if density == scn.defaults()["pack"]["density"]:
+        return
+    own = datafile.read(data, sections=("Atoms",)).densities
+    if own.size and not np.all(own == density):
+        raise PackFormatError(
+            f"{data}: pack.density = {density:g} kg/m^3 does not apply to a data-file pack: its "
+            f"spheres carry their own densities ({own.min():g} to {own.max():g} kg/m^3, the "
+            "Atoms section's density column); write yours there, or give the pack as a CSV "
+            "(id,x,y,z,r), which takes pack.density")
+
+
 def prepare_pack(runner, params, out, source=None, unit=None, bonds="gap"):
     """The pack data file to bond in out/pack/: made by stage 1 (source None), imported from a
     CSV or GenGeo .geo file (in `unit`), or a data file given; its summary; and with bonds
     "file" the imported Pack whose bonds replace the gap rule (else None)."""
     if source is None:
         return out / "pack" / "pack.data", run_pack(runner, params, out / "pack"), None
-    output_folder(out / "pack")
-    pack = None
+    # every check before out/pack/ is made: a refused pack leaves no folder behind
+    pack, copy = None, out / "pack" / "pack.data"
     if source.suffix.lower() in (".csv", ".geo"):
         pack = packs.read_pack(source, unit, bonds)
-        data = out / "pack" / "pack.data"
-        if runner.root:
-            packs.import_pack(pack, source, data, params["pack"]["density"])
-        runner.barrier()
-        runner.say(f"pack: {len(pack.ids)} spheres from {source}" + packs.describe(pack))
-        source = data
+        if bonds == "gap":
+            check_overlaps(pack, source, params["bond"]["dp"], "--set bond.dp=")
     elif bonds == "file":
         raise PackFormatError(f"{source}: --bonds file needs a .geo pack (a data "
                               "file's bonds are used as they are by 'compress')")
@@ -151,19 +184,28 @@ def prepare_pack(runner, params, out, source=None, unit=None, bonds="gap"):
                               f"('{source.suffix}'): a CSV id,x,y,z,r (.csv), a GenGeo "
                               "geometry file (.geo, with --unit) or a LAMMPS data file "
                               "(.data)")
-    elif source.resolve() != (out / "pack" / "pack.data").resolve():
-        # the run folder keeps its pack, as it does one it made; a file that is no data file is
-        # named as the user gave it, not as its copy
+    elif source.resolve() != copy.resolve():
+        # a file that is no data file is named as the user gave it, not as its copy
         try:
             datafile.atom_count(source)
         except (ValueError, UnicodeDecodeError):
             raise PackFormatError(f"{source}: no 'N atoms' header line: not a LAMMPS data "
                                   "file (packs are read from .csv, .geo and data files)") \
                 from None
+        check_density(source, params["pack"]["density"])
+    output_folder(out / "pack")
+    if pack is not None:
         if runner.root:
-            write_text(out / "pack" / "pack.data", source.read_text())
+            packs.import_pack(pack, source, copy, params["pack"]["density"])
         runner.barrier()
-        source = out / "pack" / "pack.data"
+        runner.say(f"pack: {len(pack.ids)} spheres from {source}" + packs.describe(pack))
+        source = copy
+    elif source.resolve() != copy.resolve():
+        # the run folder keeps its pack, as it does one it made
+        if runner.root:
+            write_text(copy, source.read_text())
+        runner.barrier()
+        source = copy
     x, r = geo.pack_spheres(runner, source)
     summary = {"spheres": len(r), "source": str(source),
                "porosity_in_cube": None, "diameter_min": 2 * r.min(),
