@@ -304,22 +304,45 @@ def test_a_log_without_shear_breaks_shows_no_shear(tmp_path, title):
                                                            "broken in compression"]
 
 
-def _loading_ensemble(problems):
+def _loading_ensemble(problems, ucs=1.0):
     """Synthetic observations and report of a uniaxial test on len(problems) packs, linear to
-    a peak of 1 Pa at 1 % strain; a member with problems is not valid."""
+    a peak of ucs [Pa] at 1 % strain; a member with problems is not valid."""
     from bondgran.labtests.loading import reading_checks
     strain = np.linspace(0.0, 0.012, 25)
-    stress = np.minimum(strain, 0.01) * 100.0
+    stress = np.minimum(strain, 0.01) * 100.0 * ucs
     observations = [{"curves": {"strain": strain, "stress_pa": stress, "lateral": 0.2 * strain},
-                     "values": {"strain_at_peak": 0.01, "ucs_pa": 1.0,
+                     "values": {"strain_at_peak": 0.01, "ucs_pa": ucs,
                                 **reading_checks(3, True, more=more)},
                      "unbalanced": np.full_like(strain, 1e-3)} for more in problems]
-    band = {"mean": stress, "ci_lo": stress, "ci_hi": stress}
+    band = {"mean": stress, "ci_lo": 0.9 * stress, "ci_hi": 1.1 * stress}
     report = {"strain": strain, "curves": {"stress_pa": band, "lateral": {
         "mean": 0.2 * strain, "ci_lo": 0.2 * strain, "ci_hi": 0.2 * strain}},
-        "statistics": {"youngs_modulus_tangent_pa": {"mean": 100.0},
-                       "poisson_ratio_tangent": {"mean": 0.2}, "ucs_pa": {"mean": 1.0}}}
+        "statistics": {"youngs_modulus_tangent_pa": {"mean": 100.0 * ucs},
+                       "poisson_ratio_tangent": {"mean": 0.2}, "ucs_pa": {"mean": ucs}}}
     return observations, report
+
+
+def test_a_rock_in_si_gets_its_prefix_and_one_pack_no_band(tmp_path):
+    """A UCS of 40 MPa is drawn in MPa (no x1e7 offset), its E in GPa in the legend; one pack
+    draws its mean curve without a 95 % band (an interval of one pack says nothing), three
+    packs draw the band."""
+    from bondgran.figures import studies
+    observations, report = _loading_ensemble([()], ucs=4e7)
+    fig = draw(studies.loading(observations, report, "ucs_pa", "UCS", "compressive",
+                               tmp_path / "rock.png"))
+    stress = fig.axes[0]
+    assert stress.get_ylabel() == "compressive stress [MPa]"
+    assert stress.get_ylim()[1] == pytest.approx(42, rel=0.1)
+    assert stress.get_title() == "UCS 40 MPa (mean of 1 packs)"
+    labels = stress.get_legend_handles_labels()[1]
+    assert "mean" in labels and "mean, 95 % interval" not in labels
+    assert "E = 4 GPa (tangent at 50 % of the peak)" in labels
+    assert not stress.collections        # no band
+    observations, report = _loading_ensemble([(), (), ()], ucs=4e7)
+    fig = studies.loading(observations, report, "ucs_pa", "UCS", "compressive",
+                          tmp_path / "three.png")
+    assert "mean, 95 % interval" in fig.axes[0].get_legend_handles_labels()[1]
+    assert len(fig.axes[0].collections) == 1
 
 
 def test_a_reading_that_is_not_valid_says_so_on_the_figure(tmp_path):

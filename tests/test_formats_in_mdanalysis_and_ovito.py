@@ -52,7 +52,8 @@ def data_files(small_run, tmp_path_factory):
     x, r = small_pack(small_run)
     (tmp / "zero.csv").write_text("id,x,y,z,r\n" + "".join(
         f"{i},{p[0]!r},{p[1]!r},{p[2]!r},{ri!r}\n" for i, (p, ri) in enumerate(zip(x, r))))
-    bondgran("import", tmp / "zero.csv", tmp / "csv.data")
+    # the small scene bonds overlaps up to its bond.dp of 0.2 mm
+    bondgran("import", tmp / "zero.csv", tmp / "csv.data", "--dp", 2e-4)
     bonds = datafile.read(small_run / "bond" / "bonded.data").bonds
     write_geo(tmp / "pack.geo", x, r, bonds - 1)
     bondgran("import", tmp / "pack.geo", tmp / "geo.data", "--unit", "mm", "--bonds", "file")

@@ -15,6 +15,17 @@ import numpy as np                                  # noqa: E402
 MM = 1e3
 
 
+def mean_band(ax, grid, band, colour, n, factor=1.0, label=True):
+    """An ensemble's mean curve with its 95 % interval of the mean (scaled by factor), the
+    interval left out for fewer than labtests.base.MIN_INTERVAL members (it says nothing)."""
+    from ..labtests.base import MIN_INTERVAL
+    if n >= MIN_INTERVAL:
+        ax.fill_between(grid, factor * band["ci_lo"], factor * band["ci_hi"], color=colour,
+                        alpha=0.3, label="mean, 95 % interval" if label else None)
+    ax.plot(grid, factor * band["mean"], color=colour, lw=1.2,
+            label="mean" if label and n < MIN_INTERVAL else None)
+
+
 def not_valid_title(fig, observations):
     """A red "NOT valid" line above the panels, with every reason given, when a member's
     reading is not one of a material (labtests.loading.reading_checks); returns the invalid
@@ -218,21 +229,19 @@ def loading(observations, props, peak_name, peak_label, kind, path):
     stats = props["statistics"]
     fig, axes = plt.subplots(1, 3, figsize=figstyle.size(2, 0.95), constrained_layout=True)
     grid, bands = props["strain"], props["curves"]
+    factor, stress_unit = figstyle.prefixed([o["values"][peak_name] for o in observations], "Pa")
     for k, o in enumerate(observations):
         c, v = o["curves"], o["values"]
         label = "packs" if k == 0 else None
-        axes[0].plot(c["strain"], c["stress_pa"], color="0.7", lw=0.6, label=label)
-        axes[0].plot(v["strain_at_peak"], v[peak_name], "v", color="0.3", ms=4,
+        axes[0].plot(c["strain"], factor * c["stress_pa"], color="0.7", lw=0.6, label=label)
+        axes[0].plot(v["strain_at_peak"], factor * v[peak_name], "v", color="0.3", ms=4,
                      label=f"peak ({peak_label})" if k == 0 else None)
         axes[1].plot(c["strain"], c["lateral"], color="0.7", lw=0.6, label=label)
     lateral_label = "lateral strain (widening > 0)" if kind == "compressive" else \
         "lateral strain (narrowing > 0)"
-    for ax, name, unit in ((axes[0], "stress_pa", f"{kind} stress [Pa]"),
-                           (axes[1], "lateral", lateral_label)):
-        band = bands[name]
-        ax.fill_between(grid, band["ci_lo"], band["ci_hi"], color="C1", alpha=0.3,
-                        label="mean, 95 % interval")
-        ax.plot(grid, band["mean"], "C1-", lw=1.2)
+    for ax, name, unit, scale in ((axes[0], "stress_pa", f"{kind} stress [{stress_unit}]",
+                                   factor), (axes[1], "lateral", lateral_label, 1.0)):
+        mean_band(ax, grid, bands[name], "C1", len(observations), scale)
         ax.set_xlabel(f"axial strain ({kind} > 0)")
         ax.set_ylabel(unit)
     e, nu, peak = (stats[n]["mean"] for n in ("youngs_modulus_tangent_pa",
@@ -242,11 +251,12 @@ def loading(observations, props, peak_name, peak_label, kind, path):
     at = float(np.interp(half, bands["stress_pa"]["mean"], grid))
     lateral = float(np.interp(at, grid, bands["lateral"]["mean"]))
     span = np.array([0.6 * at, 1.4 * at])
-    axes[0].plot(span, half + e * (span - at), "C2--", lw=1.2,
-                 label=f"E = {e:.3g} Pa (tangent at 50 % of the peak)")
+    axes[0].plot(span, factor * (half + e * (span - at)), "C2--", lw=1.2,
+                 label=f"E = {figstyle.si(e, 'Pa')} (tangent at 50 % of the peak)")
     axes[1].plot(span, lateral + nu * (span - at), "C2--", lw=1.2,
                  label=f"ν = {nu:.3f} (tangent at 50 % of the peak)")
-    axes[0].set_title(f"{peak_label} {peak:.3g} Pa (mean of {len(observations)} packs)")
+    axes[0].set_title(f"{peak_label} {figstyle.si(peak, 'Pa')} (mean of {len(observations)} "
+                      "packs)")
     axes[1].set_title("lateral against axial strain")
     for o in observations:
         c = o["curves"]
@@ -268,35 +278,38 @@ def triaxial(results, props, envelope, path):
     volumetric strain against the axial strain (mean with its 95 % band per confinement,
     members thin), and the peaks' sigma1 against sigma3 with the Mohr-Coulomb envelope."""
     fig, axes = plt.subplots(1, 3, figsize=figstyle.size(2, 0.8), constrained_layout=True)
+    factor, unit = figstyle.prefixed([o["values"]["sigma1_peak_pa"] for s in results
+                                      for o in results[s]], "Pa")
     for n, sigma3 in enumerate(sorted(results)):
         colour, grid, bands = f"C{n}", props[sigma3]["strain"], props[sigma3]["curves"]
         for o in results[sigma3]:
             c = o["curves"]
-            axes[0].plot(c["strain"], c["deviator_pa"], color=colour, lw=0.4, alpha=0.5)
+            axes[0].plot(c["strain"], factor * c["deviator_pa"], color=colour, lw=0.4,
+                         alpha=0.5)
             axes[1].plot(c["strain"], c["volumetric"], color=colour, lw=0.4, alpha=0.5)
-        for ax, name in ((axes[0], "deviator_pa"), (axes[1], "volumetric")):
-            band = bands[name]
-            ax.fill_between(grid, band["ci_lo"], band["ci_hi"], color=colour, alpha=0.3)
-            ax.plot(grid, band["mean"], color=colour, lw=1.5,
-                    label=f"σ3 = {sigma3:g} Pa" if ax is axes[0] else None)
-        peaks = [o["values"]["sigma1_peak_pa"] for o in results[sigma3]]
-        axes[2].plot([sigma3] * len(peaks), peaks, "o", color=colour, ms=4, alpha=0.7)
-    axes[0].set_ylabel("deviator stress σ1 − σ3 [Pa]")
+        for ax, name, scale in ((axes[0], "deviator_pa", factor), (axes[1], "volumetric", 1.0)):
+            mean_band(ax, grid, bands[name], colour, len(results[sigma3]), scale, label=False)
+        axes[0].lines[-1].set_label(f"σ3 = {figstyle.si(sigma3, 'Pa')}")
+        peaks = [factor * o["values"]["sigma1_peak_pa"] for o in results[sigma3]]
+        axes[2].plot([factor * sigma3] * len(peaks), peaks, "o", color=colour, ms=4, alpha=0.7)
+    axes[0].set_ylabel(f"deviator stress σ1 − σ3 [{unit}]")
     axes[1].set_ylabel("volumetric strain (contraction > 0)")
     for ax in axes[:2]:
         ax.set_xlabel("axial strain since the loading began")
     axes[0].legend(loc="lower right")
     top = max(results)
     s3 = np.array([0.0, 1.1 * top])
-    axes[2].plot(s3, envelope["sigma_c_pa"] + envelope["slope"] * s3, "k--", lw=1)
-    axes[2].set_xlabel("confining stress σ3 [Pa]")
-    axes[2].set_ylabel("σ1 at the peak [Pa]")
+    axes[2].plot(factor * s3, factor * (envelope["sigma_c_pa"] + envelope["slope"] * s3), "k--",
+                 lw=1)
+    axes[2].set_xlabel(f"confining stress σ3 [{unit}]")
+    axes[2].set_ylabel(f"σ1 at the peak [{unit}]")
     axes[2].set_xlim(left=0)
     axes[2].set_title("Mohr–Coulomb envelope (dashed; each pack a point):\n"
-                      + (f"c = {envelope['cohesion_pa']:.3g} Pa, φ = "
+                      + (f"c = {figstyle.si(envelope['cohesion_pa'], 'Pa')}, φ = "
                          f"{envelope['friction_angle_deg']:.1f}°"
                          if envelope["cohesion_pa"] is not None else
-                         f"σ1 = {envelope['sigma_c_pa']:.3g} Pa + {envelope['slope']:.2f} σ3"),
+                         f"σ1 = {figstyle.si(envelope['sigma_c_pa'], 'Pa')} + "
+                         f"{envelope['slope']:.2f} σ3"),
                       fontsize=figstyle.FONT_PT)
     not_valid_title(fig, [o for s in sorted(results) for o in results[s]])
     figstyle.save(fig, path)
@@ -310,19 +323,18 @@ def brazilian(observations, props, path):
     before the first break (each disc), with the 1:1 line."""
     fig, axes = plt.subplots(1, 3, figsize=figstyle.size(2, 1.0), constrained_layout=True)
     grid, band = props["strain"], props["curves"]["stress_pa"]
+    factor, unit = figstyle.prefixed([o["values"]["bts_pa"] for o in observations], "Pa")
     for k, o in enumerate(observations):
         c, v = o["curves"], o["values"]
-        axes[0].plot(c["strain"], c["stress_pa"], color="0.6", lw=0.7,
+        axes[0].plot(c["strain"], factor * c["stress_pa"], color="0.6", lw=0.7,
                      label="discs" if k == 0 else None)
-        axes[0].plot(v["platen_strain_at_peak"], v["bts_pa"], "kv", ms=5,
+        axes[0].plot(v["platen_strain_at_peak"], factor * v["bts_pa"], "kv", ms=5,
                      label="peak (BTS)" if k == 0 else None)
-    axes[0].fill_between(grid, band["ci_lo"], band["ci_hi"], color="C1", alpha=0.3,
-                         label="mean, 95 % interval")
-    axes[0].plot(grid, band["mean"], "C1-", lw=1.2)
+    mean_band(axes[0], grid, band, "C1", len(observations), factor)
     bts = props["statistics"]["bts_pa"]["mean"]
-    axes[0].set_title(f"BTS {bts:.3g} Pa (mean of {len(observations)} discs)")
+    axes[0].set_title(f"BTS {figstyle.si(bts, 'Pa')} (mean of {len(observations)} discs)")
     axes[0].set_xlabel("platen strain (D0 - gap) / D0")
-    axes[0].set_ylabel("2 F / (pi D t) [Pa]")
+    axes[0].set_ylabel(f"2 F / (pi D t) [{unit}]")
     axes[0].legend(loc="upper center", bbox_to_anchor=(0.5, -0.22))
 
     first = observations[0]
@@ -348,15 +360,16 @@ def brazilian(observations, props, path):
     for k, o in enumerate(observations):
         c = o["centre"]
         m = c["before_first_break"]
-        axes[2].plot(c["elastic_x_pa"][m], c["sxx_pa"][m], color=figstyle.KIND_COLOURS["tension"],
-                     lw=0.7, label="horizontal tension" if k == 0 else None)
-        axes[2].plot(c["elastic_z_pa"][m], c["szz_pa"][m],
+        axes[2].plot(factor * c["elastic_x_pa"][m], factor * c["sxx_pa"][m],
+                     color=figstyle.KIND_COLOURS["tension"], lw=0.7,
+                     label="horizontal tension" if k == 0 else None)
+        axes[2].plot(factor * c["elastic_z_pa"][m], factor * c["szz_pa"][m],
                      color=figstyle.KIND_COLOURS["compression"], lw=0.7,
                      label="vertical compression" if k == 0 else None)
         top = max(top, float(c["elastic_z_pa"][m].max(initial=0.0)))
-    axes[2].plot([0, top], [0, top], "k:", lw=1, label="the elastic solution")
-    axes[2].set_xlabel("the elastic solution [Pa]")
-    axes[2].set_ylabel("central region's mean stress [Pa]")
+    axes[2].plot([0, factor * top], [0, factor * top], "k:", lw=1, label="the elastic solution")
+    axes[2].set_xlabel(f"the elastic solution [{unit}]")
+    axes[2].set_ylabel(f"central region's mean stress [{unit}]")
     axes[2].set_title("the centre before the first break")
     axes[2].legend(loc="upper center", bbox_to_anchor=(0.5, -0.22))
     not_valid_title(fig, observations)

@@ -71,7 +71,8 @@ def save(fig, path):
     return path
 
 
-PREFIXES = ((1e-12, "p"), (1e-9, "n"), (1e-6, "µ"), (1e-3, "m"), (1.0, ""))
+PREFIXES = ((1e-12, "p"), (1e-9, "n"), (1e-6, "µ"), (1e-3, "m"), (1.0, ""), (1e3, "k"),
+            (1e6, "M"), (1e9, "G"), (1e12, "T"))
 
 
 def prefixed(values, unit):
@@ -84,4 +85,10 @@ def prefixed(values, unit):
     for scale, prefix in PREFIXES:
         if top < 1000 * scale:
             return 1.0 / scale, prefix + unit
-    return 1.0, unit
+    return 1.0 / PREFIXES[-1][0], PREFIXES[-1][1] + unit
+
+
+def si(value, unit, digits=3):
+    """value with its SI prefix, for titles and legends: si(3e7, "Pa") -> "30 MPa"."""
+    factor, shown = prefixed([value], unit)
+    return f"{value * factor:.{digits}g} {shown}"
