@@ -7,6 +7,8 @@ import json
 import pytest
 
 from bondgran import scene
+from bondgran.engine import ROOT
+from bondgran.formats import datafile
 from bondgran.errors import SceneError
 from helpers import bondgran
 
@@ -63,3 +65,36 @@ def test_a_result_json_re_runs_with_its_parameters(small_run):
     again = scene.load(small_run / "summary.json")
     assert again == summary["parameters"]
     assert again["pack"]["N"] == 417 and again["bond"]["dp"] == 2e-4
+
+
+MATERIALS = sorted((ROOT / "inputs" / "materials").glob("*.toml"))
+
+
+def material_targets(path):
+    """The '# target: E = .. nu = .. ucs = .. tensile = .. density = ..' line of a material
+    file, as numbers."""
+    (line,) = [l for l in path.read_text().splitlines() if l.startswith("# target:")]
+    words = line.split(":", 1)[1].replace("=", " ").split()
+    return {k: float(v) for k, v in zip(words[::2], words[1::2])}
+
+
+@pytest.mark.parametrize("path", MATERIALS, ids=lambda p: p.stem)
+def test_the_material_files_are_si_scenes_near_their_targets(path, small_run):
+    """Each of inputs/materials/ loads as a scene (SI, validated), is the parallel model at
+    its target density, and its bond network's affine E bound on a bonded pack lies 1.0-1.35
+    times the target E (the packs' E was 0.84-0.86 of the bound: doc/model.md), so that the
+    file starts a calibration near its answer."""
+    from bondgran import model
+    from bondgran.analyses import affine
+    params = scene.load(path, [])
+    target = material_targets(path)
+    assert params["material"]["model"] == "parallel"
+    assert params["pack"]["density"] == target["density"]
+    data = datafile.read(small_run / "bond" / "bonded.data")
+    e_aff, _ = affine.of_bonded_data(data, *model.bond_springs(params["material"]))
+    assert 1.0 < e_aff / target["E"] < 1.35, (e_aff, target["E"])
+    assert set(target) == {"E", "nu", "ucs", "tensile", "density"}
+
+
+def test_there_are_the_three_material_files():
+    assert [p.stem for p in MATERIALS] == ["concrete", "granite", "sandstone"]

@@ -57,6 +57,21 @@ def test_the_search_finds_the_limits_of_a_model_with_a_known_answer():
     assert len(done) < 12
 
 
+def test_a_ucs_over_t_beyond_the_model_is_reported_as_not_reached():
+    """A model whose UCS / T saturates (as the parallel bond's did, 2.61 -> 3.77 -> 3.74 for
+    the concrete of UCS / T 13.3): the target is NOT reached, the closest ensemble named; a
+    target within two of its std is reached."""
+    ensembles = [(1.0, 1.0, {"ucs_over_tensile": {"mean": 2.61, "std": 0.08}}, 1.0),
+                 (0.5, 1.0, {"ucs_over_tensile": {"mean": 3.77, "std": 0.10}}, 1.0),
+                 (0.25, 1.8, {"ucs_over_tensile": {"mean": 3.74, "std": 0.12}}, 1.0)]
+    far = calibration.ratio_reached(ensembles, {"E": 3e10, "ucs": 40e6, "tensile": 3e6})
+    assert far == {"target": pytest.approx(13.333333), "closest": 3.77, "closest_std": 0.10,
+                   "reached": False}
+    near = calibration.ratio_reached(ensembles, {"E": 3e10, "ucs": 3.9e6, "tensile": 1e6})
+    assert near["reached"] and near["closest"] == 3.77
+    assert not calibration.ratio_reached(ensembles, {"E": 1, "ucs": 4.0, "tensile": 1})["reached"]
+
+
 @pytest.mark.slow
 def test_reach_then_calibrate_on_small_packs(tmp_path):
     """reach on one cell, then calibrate with --reach: the map's files, the calibrated scene
@@ -82,6 +97,8 @@ def test_reach_then_calibrate_on_small_packs(tmp_path):
     assert calibrated["material"]["compression"] == pytest.approx(1e-3 * mu_c, rel=1e-6)
     assert calibrated["ucs"]["rate"] == pytest.approx(0.005 * math.sqrt(lam), rel=1e-6)
     assert len(report["search"]) == 2
+    assert report["ucs_over_tensile"]["target"] == pytest.approx(1.0 / 0.45)
+    assert ("is NOT reached" in proc.stdout) == (not report["ucs_over_tensile"]["reached"])
     e = report["verdicts"]["E"]
     assert e["ensemble_mean"] == pytest.approx(3.0, rel=1e-9)
     for verdict in report["verdicts"].values():

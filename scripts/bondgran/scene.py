@@ -213,6 +213,13 @@ def to_toml(params, header=""):
     return "\n".join(lines) + "\n"
 
 
+def si_unit(section, key):
+    """The SI unit of a parameter ("" for a number without one): si_unit("material",
+    "tensile_strength") -> "Pa"."""
+    dimension = PARAMETERS[section][key][2]
+    return next((unit for unit, factor in UNITS[dimension].items() if factor == 1.0), "")
+
+
 def defaults():
     return {sec: {key: spec[0] for key, spec in keys.items()} for sec, keys in PARAMETERS.items()}
 

@@ -241,8 +241,16 @@ def cmd_calibrate_tests(args):
     calibrated = scn.merge(calibration.scaled(args.params, lam, mu_t, mu_c), {})
     t_key, c_key = model.limit_keys(calibrated["material"])
     world.say(f"calibrate: lambda = {lam:.5g}, mu_t = {mu_t:.5g}, mu_c = {mu_c:.5g}: k = "
-              f"{calibrated['material']['k']:.5g} N/m^3, limits {calibrated['material'][t_key]:.4g}"
-              f" (tension) / {calibrated['material'][c_key]:.4g} (compression)")
+              f"{calibrated['material']['k']:.5g} N/m^3, {t_key} "
+              f"{calibrated['material'][t_key]:.4g} {scn.si_unit('material', t_key)}, {c_key} "
+              f"{calibrated['material'][c_key]:.4g} {scn.si_unit('material', c_key)}")
+    ratio = calibration.ratio_reached(done, targets)
+    if not ratio["reached"]:
+        world.say(f"calibrate: the target UCS / T = {ratio['target']:.3g} is NOT reached: the "
+                  f"closest of the {len(done)} ensembles gives {ratio['closest']:.3g} +- "
+                  f"{ratio['closest_std']:.2g}, so E, UCS and T cannot all be met by this model "
+                  "at these settings (bonds per sphere, break law; './bondgran reach' maps what "
+                  "it reaches, doc/calibration.md)")
     fresh = [args.params["pack"]["seed"] + args.members]
     check_prepared = stages.prepare_members(groups, calibrated, fresh, args.out / "check")
     check = calibration.tests_summary(ensembles.run_tests(
@@ -269,5 +277,6 @@ def cmd_calibrate_tests(args):
         "lambda": lam, "mu_tension": mu_t, "mu_compression": mu_c, "members": args.members,
         "search": [{"mu_tension": a, "mu_compression": b, "lambda": l, **s}
                    for a, b, s, l in done],
-        "check_seed": fresh[0], "check": check, "verdicts": verdicts}))
+        "check_seed": fresh[0], "check": check, "verdicts": verdicts,
+        "ucs_over_tensile": ratio}))
     world.say(f"calibrate: calibrated.toml (use with --config) and calibration.json in {args.out}")

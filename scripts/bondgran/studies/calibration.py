@@ -224,6 +224,22 @@ def tests_mismatch(stats, targets):
                               / (targets["tensile"] / targets["E"]))])
 
 
+# the target UCS / T counts as reached within this many pack-to-pack std of an ensemble's
+RATIO_GATE = 2.0
+
+
+def ratio_reached(done, targets):
+    """What the search reached of the target UCS / T, the ratio that E, UCS and T cannot all
+    meet unless the model reaches it: {"target", "closest" (the evaluated ensemble's UCS / T
+    nearest the target, mean and std), "reached" (the target within RATIO_GATE of its
+    std)}."""
+    target = targets["ucs"] / targets["tensile"]
+    ratios = [stats["ucs_over_tensile"] for _, _, stats, _ in done]
+    closest = min(ratios, key=lambda s: abs(math.log(s["mean"] / target)))
+    return {"target": target, "closest": closest["mean"], "closest_std": closest["std"],
+            "reached": abs(closest["mean"] - target) <= RATIO_GATE * closest["std"]}
+
+
 def tests_met(stats, targets, gate=TEST_GATE):
     """Whether UCS and T, stresses x tests_lam, are within `gate` pack-to-pack std of their
     targets (E is met exactly by lambda)."""
