@@ -182,3 +182,33 @@ def test_ucs_over_tensile_pairs_the_packs_by_seed(tmp_path):
     assert stats["std"] == pytest.approx(np.std([2.0, 3.0], ddof=1))
     with pytest.raises(SystemExit, match="1 of its packs"):
         ucs_over_tensile(ucs, observations[1:])
+
+
+@pytest.mark.slow
+def test_tension_and_triaxial_run_on_the_parallel_model(tmp_path):
+    """The second model through the tension and triaxial commands (ucs: test_labtests_models):
+    their tables carry the shear breaks and the slip energy, the readings are valid and
+    quasi-static at rate = auto, the tensile strength lies below the bonds' sigma_t (a pull
+    across a network of bonds, with bending), the confined peak grows with sigma3, and the
+    consolidation's breaks do not stop the loading at its first rows (they did: "the test's
+    table has 2 rows")."""
+    parallel = ("--config", SMALL_SCENE, "--pack", SMALL_PACK, "--set", "material.model=parallel")
+    bondgran("--quiet", "tension", *parallel, "--out", tmp_path / "tension")
+    (member,) = json.loads((tmp_path / "tension" / "tension.json").read_text())["members"]
+    assert member["valid"] and member["quasi_static"], member
+    assert 0 < member["tensile_strength_pa"] < 0.003
+    assert member["broken_shear_at_peak"] >= 0
+    _, table = tension.labtest.read_test(tmp_path / "tension" / "test", tension.TABLE)
+    assert {"broken_shear", "slip_energy"} <= set(table.dtype.names)
+    bondgran("--quiet", "triaxial", *parallel, "--sigma3", "0.0005", "0.001",
+             "--out", tmp_path / "triaxial")
+    report = json.loads((tmp_path / "triaxial" / "triaxial.json").read_text())
+    assert report["all_lateral_held"] and report["all_quasi_static"]
+    low, high = sorted(report["members"], key=lambda m: m["sigma3_pa"])
+    assert high["sigma1_peak_pa"] > low["sigma1_peak_pa"] > 0
+    # this 417-sphere pack dilates by half the peak (lateral / axial strain 0.57-0.71): the
+    # readings say so, and the report agrees with its members
+    assert report["all_valid"] == all(m["valid"] for m in report["members"])
+    for m in report["members"]:
+        assert m["valid"] == (m["reading_problems"] == "")
+        assert m["valid"] == (-1 < m["poisson_ratio_tangent"] < 0.5)
