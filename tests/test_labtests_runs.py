@@ -200,8 +200,8 @@ def test_tension_and_triaxial_run_on_the_parallel_model(tmp_path):
     assert member["broken_shear_at_peak"] >= 0
     _, table = tension.labtest.read_test(tmp_path / "tension" / "test", tension.TABLE)
     assert {"broken_shear", "slip_energy"} <= set(table.dtype.names)
-    bondgran("--quiet", "triaxial", *parallel, "--sigma3", "0.0005", "0.001",
-             "--out", tmp_path / "triaxial")
+    bondgran("--quiet", "triaxial", "--np", 2, *parallel, "--sigma3", "0.0005", "0.001",
+             "--out", tmp_path / "triaxial")       # a confinement on each core
     report = json.loads((tmp_path / "triaxial" / "triaxial.json").read_text())
     assert report["all_lateral_held"] and report["all_quasi_static"]
     low, high = sorted(report["members"], key=lambda m: m["sigma3_pa"])
