@@ -31,9 +31,11 @@ pytestmark = pytest.mark.skipif(
 
 
 def current(script, variables, cwd, log):
-    """The current lmp on an input script, the plugin loaded at start-up (LAMMPS_PLUGIN_PATH)."""
+    """The current lmp on an input script, the plugin loaded at start-up (LAMMPS_PLUGIN_PATH),
+    with -var inputs as engine.lammps_args gives every run (the scripts include material.in
+    from there)."""
     args = [LMP, "-in", str(script), "-log", str(log), "-screen", "none"]
-    for name, value in variables.items():
+    for name, value in {"inputs": INPUTS, **variables}.items():
         args += ["-var", name, str(value)]
     env = dict(os.environ, LAMMPS_PLUGIN_PATH=str(PLUGINS), OMP_NUM_THREADS="1")
     proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
