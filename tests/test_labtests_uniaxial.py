@@ -326,3 +326,22 @@ def test_a_failed_test_leaves_no_earlier_test_json(small_run, tmp_path):
                          engine.Runner(screen=False), scene.defaults(),
                          small_run / "bond" / "bonded.data", 1e-4, out)
     assert not (out / "test.json").exists()
+
+
+def test_the_loading_branch_statistics_by_hand():
+    """The unbalanced-force ratio rising linearly over the loading branch's rows (10 % of the
+    peak to the peak): its median and 95th percentile are those of that ramp by hand, the
+    largest its last row; kinetic / elastic the same, the verdict on the medians."""
+    table = synthetic_table()
+    peak_row = int(np.argmax(table["F_top"]))
+    rows = np.flatnonzero(table["F_top"][:peak_row + 1] >= 0.1 * table["F_top"][peak_row])
+    ramp = np.linspace(0.0, 0.02, len(rows))
+    table["unbalanced"][rows] = ramp
+    table["kinetic"][rows] = 0.5 * ramp
+    v = ua.analyse(table, 1.0, 0.85, 0.7)
+    n = len(rows) - 1
+    assert v["unbalanced_loading_median"] == pytest.approx(0.01, rel=1e-12)
+    assert v["unbalanced_loading_p95"] == pytest.approx(0.02 * (0.95 * n) / n, rel=1e-12)
+    assert v["unbalanced_loading_max"] == pytest.approx(0.02, rel=1e-12)
+    assert v["kinetic_over_elastic_loading_p95"] == pytest.approx(0.5 * 0.019, rel=1e-12)
+    assert v["quasi_static"]       # the medians: 0.01 and 0.005

@@ -36,6 +36,10 @@ QUASI_STATIC = {
     "unbalanced_loading_median": "median unbalanced-force ratio on the loading branch",
     "kinetic_over_elastic_loading_median": "median kinetic / elastic energy on the loading "
                                            "branch",
+    "unbalanced_loading_p95": "95th percentile of the unbalanced-force ratio on the loading "
+                              "branch",
+    "kinetic_over_elastic_loading_p95": "95th percentile of kinetic / elastic energy on the "
+                                        "loading branch",
     "quasi_static": f"the loading branch met unbalanced <= {loading.UNBALANCED_LIMIT} and "
                     f"kinetic/elastic <= {loading.KINETIC_LIMIT} (medians)",
     "valid": "the reading is a material's: a bond broken by the peak, a real peak, E > 0 and "

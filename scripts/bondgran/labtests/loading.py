@@ -161,16 +161,19 @@ def break_counts(table, row):
 
 def quasi_static_check(table, load, peak_row):
     """The quasi-static criterion of a test's loading branch (the rows up to peak_row whose load,
-    a stress or a force, is >= LOADING_FROM of the peak's): the medians and largest values of
-    the unbalanced-force ratio and of kinetic / elastic energy, and whether the medians meet
+    a stress or a force, is >= LOADING_FROM of the peak's): the medians, 95th percentiles and
+    largest values of the unbalanced-force ratio and of kinetic / elastic energy (numpy's
+    linear interpolation between the rows), and whether the medians meet
     UNBALANCED_LIMIT and KINETIC_LIMIT. Every lab test reads its quasi-statics here."""
     before = np.arange(peak_row + 1)
     loading = before[load[before] >= LOADING_FROM * load[peak_row]]
     unbalanced = table["unbalanced"][loading]
     kinetic = table["kinetic"][loading] / np.maximum(table["potential"][loading], 1e-300)
     return {"unbalanced_loading_median": float(np.median(unbalanced)),
+            "unbalanced_loading_p95": float(np.percentile(unbalanced, 95)),
             "unbalanced_loading_max": float(unbalanced.max()),
             "kinetic_over_elastic_loading_median": float(np.median(kinetic)),
+            "kinetic_over_elastic_loading_p95": float(np.percentile(kinetic, 95)),
             "kinetic_over_elastic_loading_max": float(kinetic.max()),
             "quasi_static": bool(np.median(unbalanced) <= UNBALANCED_LIMIT
                                  and np.median(kinetic) <= KINETIC_LIMIT)}
