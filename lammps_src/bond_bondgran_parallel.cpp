@@ -373,17 +373,19 @@ void BondBondgranParallel::coeff(int narg, char **arg)
         error->all(FLERR, "bond_coeff bondgran/parallel: moment {} must be in [0, 1] (PFC's "
                           "moment-contribution factor)", arg[iarg + 1]);
     } else if (key == "friction") {
-      friction_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(friction_one >= 0.0 && friction_one < 90.0))
+      // off: the peripheral-stress law (the scene's word, so a script need not test for it)
+      const bool off = strcmp(arg[iarg + 1], "off") == 0;
+      friction_one = off ? -1.0 : utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!off && !(friction_one >= 0.0 && friction_one < 90.0))
         error->all(FLERR, "bond_coeff bondgran/parallel: friction {} must be an angle in [0, 90) "
-                          "degrees", arg[iarg + 1]);
+                          "degrees, or off", arg[iarg + 1]);
     } else if (key == "compression") {
-      compression_one = strcmp(arg[iarg + 1], "none") == 0
-          ? 0.0 : utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      const bool none = strcmp(arg[iarg + 1], "none") == 0 || strcmp(arg[iarg + 1], "off") == 0;
+      compression_one = none ? 0.0 : utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(compression_one >= 0.0) || !std::isfinite(compression_one) ||
-          (compression_one == 0.0 && strcmp(arg[iarg + 1], "none") != 0))
+          (compression_one == 0.0 && !none))
         error->all(FLERR, "bond_coeff bondgran/parallel: compression {} must be a strength > 0 "
-                          "or none (bonds that do not break in compression)", arg[iarg + 1]);
+                          "or none / off (bonds that do not break in compression)", arg[iarg + 1]);
     } else if (key == "scatter") {
       scatter_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       seed_one = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);

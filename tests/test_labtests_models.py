@@ -45,3 +45,25 @@ def test_the_parallel_model_without_shear_or_friction_is_the_central_model(tmp_p
         np.testing.assert_allclose(parallel[column][before], central[column][before], rtol=0,
                                    atol=1e-7 * scale, err_msg=column)
     assert parallel["broken_shear"].max() == 0
+
+
+def test_the_parallel_bonds_options_reach_the_bond_style(tmp_path, small_run):
+    """material.in's friction_angle, compressive_strength and scatter, numbers or "off", become
+    bond_coeff's options, and the run goes on (a friction angle stopped every run with
+    'Invalid Boolean syntax': an if compared the number with "off"); the style takes off."""
+    data = small_run / "bond" / "bonded.data"
+    cases = {"all": ({"friction_angle": 30, "compressive_strength": 0.01, "scatter": 0.2,
+                      "scatter_seed": 7},
+                     "moment 1 friction 30 compression 0.01 scatter 0.2 7"),
+             "none": ({}, "moment 1 friction off compression off")}
+    for name, (options, expected) in cases.items():
+        out = tmp_path / name
+        proc = run_subprocess(INPUTS / "ucs.in", {**SHARED, "max_steps": 10, "model": "parallel",
+                                                  "tensile_strength": STRENGTH,
+                                                  "cohesion": STRENGTH, **options, "data": data,
+                                                  "out": out}, log=tmp_path / f"{name}.log",
+                              cwd=tmp_path, timeout=600)
+        assert proc.returncode == 0 and steptable.read(out / "ucs.dat")["step"][-1] == 10
+        coeff = [line for line in (tmp_path / f"{name}.log").read_text().splitlines()
+                 if line.startswith("bond_coeff      * ") and "$" not in line]
+        assert coeff and coeff[-1].rstrip().endswith(" " + expected), coeff
