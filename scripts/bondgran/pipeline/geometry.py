@@ -49,13 +49,15 @@ def pack_geometry(runner, data):
 
 
 def porosity_in_cube(x, r, side):
-    """1 - (sphere volume inside [0, side]^3) / side^3; caps cut by one face are subtracted."""
-    volume = 4.0 / 3.0 * math.pi * r**3
+    """1 - (sphere volume inside [0, side]^3) / side^3; caps cut by one face are subtracted.
+    The same bits on every machine: products rather than numpy's power (whose SIMD paths
+    differ between CPUs in the last digit) and a correctly rounded sum (math.fsum)."""
+    volume = 4.0 / 3.0 * math.pi * (r * r * r)
     for axis in range(3):
         for depth in (r - x[:, axis], x[:, axis] + r - side):   # cap height outside each face
             h = np.clip(depth, 0.0, 2 * r)
-            volume -= math.pi * h**2 * (3 * r - h) / 3.0
-    return 1.0 - volume.sum() / side**3
+            volume -= math.pi * (h * h) * (3 * r - h) / 3.0
+    return 1.0 - math.fsum(volume) / side**3
 
 
 def gap_curve(x, r, gap_max):
