@@ -10,8 +10,10 @@
    (free of the platens' seating and their contact springs). Spheres that have left the sample
    count too: read it where the sample is whole (before the peak).
 
-   Global vector: exx eyy ezz exy exz eyz (engineering-small strain, the symmetric part of G).
-   Positions are unwrapped with the image flags in periodic boxes. */
+   Global vector: exx eyy ezz exy exz eyz (engineering-small strain, the symmetric part of G),
+   then the angle [degrees] of the rotation R of the polar decomposition I + G = R U: how far
+   the sample has turned as a whole (a tilted cube, a disc tipped out of its plane), which the
+   symmetric part cannot show. Positions are unwrapped with the image flags in periodic boxes. */
 
 #include "compute_bondgran_strain.h"
 
@@ -21,6 +23,7 @@
 #include "domain.h"
 #include "error.h"
 #include "group.h"
+#include "math_const.h"
 #include "update.h"
 
 #include <cmath>
@@ -32,7 +35,7 @@ ComputeBondgranStrain::ComputeBondgranStrain(LAMMPS *lmp, int narg, char **arg) 
 {
   if (narg != 3) error->all(FLERR, "compute bondgran/strain takes no arguments");
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 7;
   extvector = 0;
   vector = new double[size_vector];
 }
@@ -47,13 +50,18 @@ void ComputeBondgranStrain::init()
   ref_index = BondgranReference::index(lmp, "compute bondgran/strain");
 }
 
+static double det3(const double M[3][3])
+{
+  return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+      M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+      M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+}
+
 /* the 3x3 system A G^T = B solved for G (A symmetric, positive definite for a 3D sample) */
 
 static bool solve3(const double A[3][3], const double B[3][3], double G[3][3])
 {
-  const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
-      A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
-      A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+  const double det = det3(A);
   if (!(std::fabs(det) > 0.0)) return false;
   double inv[3][3];
   for (int r = 0; r < 3; r++)
@@ -68,6 +76,39 @@ static bool solve3(const double A[3][3], const double B[3][3], double G[3][3])
       for (int c = 0; c < 3; c++) G[a][b] += B[a][c] * inv[c][b];
     }
   return true;
+}
+
+/* The angle [degrees] of R in F = R U (U symmetric positive definite), by Higham's iteration
+   R <- (R + R^-T) / 2, which converges quadratically from R = F when det F > 0. A fit turned
+   inside out (det F <= 0) has no rotation of that kind: 180, which every check reads as
+   turned. atan2 of the axial vector's length and (tr R - 1) / 2 keeps small angles' digits. */
+
+static double rotation_degrees(const double G[3][3])
+{
+  double R[3][3];
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) R[a][b] = G[a][b] + (a == b ? 1.0 : 0.0);
+  if (!(det3(R) > 0.0)) return 180.0;
+  for (int iteration = 0; iteration < 100; iteration++) {
+    const double det = det3(R);
+    double next[3][3], change = 0.0;
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) {
+        // (R^-T)[a][b] = cofactor of R[a][b] / det
+        const int a1 = (a + 1) % 3, a2 = (a + 2) % 3, b1 = (b + 1) % 3, b2 = (b + 2) % 3;
+        const double inverse_transposed = (R[a1][b1] * R[a2][b2] - R[a1][b2] * R[a2][b1]) / det;
+        next[a][b] = 0.5 * (R[a][b] + inverse_transposed);
+        change = std::fmax(change, std::fabs(next[a][b] - R[a][b]));
+      }
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) R[a][b] = next[a][b];
+    if (change < 1e-15) break;
+  }
+  const double w[3] = {0.5 * (R[2][1] - R[1][2]), 0.5 * (R[0][2] - R[2][0]),
+                       0.5 * (R[1][0] - R[0][1])};
+  const double sine = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+  const double cosine = 0.5 * (R[0][0] + R[1][1] + R[2][2] - 1.0);
+  return std::atan2(sine, cosine) * 180.0 / MathConst::MY_PI;
 }
 
 void ComputeBondgranStrain::compute_vector()
@@ -107,7 +148,7 @@ void ComputeBondgranStrain::compute_vector()
       covuX[a][b] = all[16 + 3 * a + b] / n - (all[4 + a] / n) * (all[1 + b] / n);
     }
   if (n < 4 || !solve3(covX, covuX, G)) {
-    for (int k = 0; k < 6; k++) vector[k] = 0.0;
+    for (int k = 0; k < size_vector; k++) vector[k] = 0.0;
     return;
   }
   vector[0] = G[0][0];
@@ -116,4 +157,5 @@ void ComputeBondgranStrain::compute_vector()
   vector[3] = 0.5 * (G[0][1] + G[1][0]);
   vector[4] = 0.5 * (G[0][2] + G[2][0]);
   vector[5] = 0.5 * (G[1][2] + G[2][1]);
+  vector[6] = rotation_degrees(G);
 }

@@ -358,3 +358,20 @@ def test_a_reading_that_is_not_valid_says_so_on_the_figure(tmp_path):
     fig = studies.loading(observations, report, "ucs_pa", "UCS", "compressive",
                           tmp_path / "good.png")
     assert fig._suptitle is None
+
+
+def test_the_figure_names_each_reason_once_with_the_range_of_its_numbers(tmp_path):
+    """Four packs turned by different angles, one of them also with no bond broken: the title
+    gives the turn once, with the range of the angles (and the limit, the same in every pack,
+    as it is), and the other reason once."""
+    from bondgran.figures import studies
+    turned = [(f"the sample turned {a} deg by the peak (more than 5)",) for a in
+              ("14.4", "7.99", "15.4")]
+    observations, report = _loading_ensemble(
+        turned + [("the sample turned 9.8 deg by the peak (more than 5)",
+                   "no bond broke by the peak")])
+    fig = studies.loading(observations, report, "ucs_pa", "UCS", "compressive",
+                          tmp_path / "turned.png")
+    assert fig._suptitle.get_text().replace("\n", " ") == (
+        "NOT valid: 4 of 4 tests (no bond broke by the peak; the sample turned 7.99-15.4 deg by "
+        "the peak (more than 5))")

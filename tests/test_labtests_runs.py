@@ -154,6 +154,10 @@ def test_brazilian_on_a_small_disc(tmp_path):
     log = breaklog.read(out / "test" / "breaks.txt")
     first = np.median(np.hypot(log.column("x")[:10] - xc, log.column("z")[:10] - zc))
     assert member["first_breaks_distance"] == pytest.approx(first / (diameter / 2), rel=1e-9)
+    # the disc's turn by the peak, from its own table, and the check on it
+    turn = table["rotation"][int(np.argmax(load))]
+    assert member["rotation_at_peak_deg"] == turn and 0 <= turn < 180
+    assert ("the sample turned" in member["reading_problems"]) == (turn > 5)
     assert "BTS = 2 F_peak / (pi D t)" in proc.stdout
 
 

@@ -22,16 +22,17 @@ K_MODEL = 1000.0
 RADIUS = 2.5e-3
 
 
-def synthetic_table(e=2.0, nu=0.25, peak=0.5, rows=400, unbalanced=0.004):
+def synthetic_table(e=2.0, nu=0.25, peak=0.5, rows=400, unbalanced=0.004, turn=0.0):
     """A ucs.dat table of a linear sample (stress = e x axial strain, lateral = nu x axial)
-    that softens past its peak to 60 % of it; area 1 m^2, height 1 m."""
+    that softens past its peak to 60 % of it, turning as a whole in proportion to its axial
+    strain, `turn` degrees by the peak; area 1 m^2, height 1 m."""
     strain_peak = peak / e
     axial = np.linspace(0.0, 1.5 * strain_peak, rows)
     stress = np.where(axial <= strain_peak, e * axial,
                       peak * (1.0 - 0.8 * (axial - strain_peak) / strain_peak))
     names = ("step time bonds broken_tension broken_compression F_top F_bottom z_top z_bottom "
              "strain_xx strain_yy strain_zz unbalanced kinetic potential platen_work "
-             "broken_energy damping_energy").split()
+             "broken_energy damping_energy rotation").split()
     table = np.zeros(rows, dtype=[(n, float) for n in names])
     table["step"] = np.arange(rows) * 10
     table["bonds"] = np.where(axial > 0.8 * strain_peak, 90.0, 100.0)
@@ -43,6 +44,7 @@ def synthetic_table(e=2.0, nu=0.25, peak=0.5, rows=400, unbalanced=0.004):
     table["strain_xx"] = table["strain_yy"] = nu * axial
     table["unbalanced"] = unbalanced
     table["kinetic"], table["potential"] = 1e-6, 1.0
+    table["rotation"] = turn * axial / strain_peak
     return table
 
 
@@ -265,11 +267,13 @@ def test_every_reading_is_checked():
     """Readings that are no material's are NOT valid, each with its reason (issue 36: an FCC
     pack read nu 16.09 at a 'peak' at the final strain with no bond broken, another E < 0):
     the linear sample is valid; with nu 0.6, with its axial strain reversed (E < 0), with no
-    bond broken, and at a stop before any softening, not."""
+    bond broken, with a turn of 8 degrees by the peak (a tilted cube), and at a stop before any
+    softening, not; a turn of 4 degrees by the peak (6 at the end) is within the limit."""
     good = ua.analyse(synthetic_table(), 1.0, 0.85, 0.7)
     assert good["valid"] and good["reading_problems"] == ""
     cases = {"nu = 0.6 lies outside (-1, 0.5)": synthetic_table(nu=0.6),
-             "no bond broke by the peak": synthetic_table()}
+             "no bond broke by the peak": synthetic_table(),
+             "the sample turned 8 deg by the peak (more than 5": synthetic_table(turn=8.0)}
     cases["no bond broke by the peak"]["broken_tension"] = 0.0
     reversed_table = synthetic_table()
     reversed_table["strain_zz"] *= -1
@@ -277,6 +281,9 @@ def test_every_reading_is_checked():
     for reason, table in cases.items():
         v = ua.analyse(table, 1.0, 0.85, 0.7)
         assert not v["valid"] and reason in v["reading_problems"], (reason, v["reading_problems"])
+    turned = ua.analyse(synthetic_table(turn=4.0), 1.0, 0.85, 0.7)
+    assert turned["rotation_at_peak_deg"] == pytest.approx(4.0, rel=1e-2)
+    assert turned["valid"], turned["reading_problems"]
     stopped = ua.analyse(synthetic_table(), 1.0, 0.0, 0.7)
     assert not stopped["valid"] and "no real peak" in stopped["reading_problems"]
     report = {"members": [good, stopped]}

@@ -218,6 +218,30 @@ def test_best_fit_strain_is_the_strain_of_an_affine_displacement():
     np.testing.assert_allclose(strain, expected, rtol=0, atol=1e-15)
 
 
+@pytest.mark.parametrize("angle", [0.0, 1e-4, 3.0, 12.0, 90.0, 170.0])
+def test_best_fit_rotation_is_the_rotation_of_the_polar_decomposition(angle):
+    """Spheres moved by x = c + R (I + E) (X - c), R a turn of `angle` degrees about an oblique
+    axis, E a stretch (symmetric, 0.5 % to 3 %): the seventh value of compute bondgran/strain is
+    `angle`, whatever the stretch (R U is F's polar decomposition, U = I + E)."""
+    rng = np.random.default_rng(5)
+    atoms = [(*rng.uniform(-0.02, 0.02, 3), 1e-3) for _ in range(40)]
+    axis = np.array([1.0, -2.0, 0.5]) / np.linalg.norm([1.0, -2.0, 0.5])
+    t = math.radians(angle)
+    cross = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    turn = np.eye(3) + math.sin(t) * cross + (1 - math.cos(t)) * cross @ cross
+    stretch = np.eye(3) + np.array([[5e-3, 1e-2, 0], [1e-2, -3e-2, 2e-3], [0, 2e-3, 2e-2]])
+    lmp = system(atoms, bond=True, d0=1e-9, dp=1.0)
+    x = np.array([a[:3] for a in atoms])
+    c = np.array([0.003, -0.001, 0.002])
+    moved = c + (x - c) @ (turn @ stretch).T
+    for i, p in enumerate(moved, start=1):
+        lmp.command(f"set atom {i} x {p[0]!r} y {p[1]!r} z {p[2]!r}")
+    lmp.commands_string("compute e all bondgran/strain\nrun 0 post no")
+    rotation = lmp.extract_compute("e", 0, 1)[6]
+    lmp.close()
+    assert rotation == pytest.approx(angle, abs=1e-9)
+
+
 def test_every_platen_motion_follows_its_law(tmp_path):
     """c0 v0 a: c0 + s (v0 t + a t^2 / 2), s = +1 for lo, -1 for hi; v_name: the variable's
     value; the speed between steps is the law's derivative at the half step."""

@@ -3,6 +3,7 @@ envelope, the Brazilian disc, the reach map, accuracy and stability reports, cru
 ladders of variants and the size effect (matplotlib, Agg backend; loaded only to draw). They
 draw what the tests and studies return: observations and their reports."""
 
+import re
 import textwrap
 
 from . import style as figstyle
@@ -32,12 +33,33 @@ def not_valid_title(fig, observations):
     members' indices."""
     bad = [k for k, o in enumerate(observations) if not o["values"].get("valid", True)]
     if bad:
-        reasons = sorted({r for k in bad
-                          for r in observations[k]["values"]["reading_problems"].split("; ")})
+        reasons = merged_reasons(r for k in bad
+                                 for r in observations[k]["values"]["reading_problems"].split("; "))
         fig.suptitle(textwrap.fill(f"NOT valid: {len(bad)} of {len(observations)} tests "
                                    f"({'; '.join(reasons)})", 120),
                      color=figstyle.KIND_COLOURS["tension"], fontsize=figstyle.FONT_PT)
     return bad
+
+
+NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
+
+
+def merged_reasons(reasons):
+    """The reasons once each, those that differ only in their numbers as one with each number
+    that differs given as its range ("the sample turned 8.0-15.4 deg by the peak ..."),
+    sorted."""
+    groups = {}
+    for reason in reasons:
+        groups.setdefault(NUMBER.sub("#", reason), []).append(NUMBER.findall(reason))
+    merged = []
+    for shape, numbers in groups.items():
+        slots = []
+        for column in zip(*numbers):
+            values = sorted(set(column), key=float)
+            slots.append(values[0] if len(values) == 1 else f"{values[0]}-{values[-1]}")
+        parts = shape.split("#")
+        merged.append("".join(p + q for p, q in zip(parts, slots + [""])))
+    return sorted(merged)
 
 
 def accuracy(report, scenes, path):

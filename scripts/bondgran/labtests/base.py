@@ -42,8 +42,11 @@ QUASI_STATIC = {
                                         "loading branch",
     "quasi_static": f"the loading branch met unbalanced <= {loading.UNBALANCED_LIMIT} and "
                     f"kinetic/elastic <= {loading.KINETIC_LIMIT} (medians)",
+    "rotation_at_peak_deg": "the sample's turn as a whole by the peak [degrees]: the rotation "
+                            "of its best-fit deformation",
     "valid": "the reading is a material's: a bond broken by the peak, a real peak, E > 0 and "
-             "nu within (-1, 0.5) where the test reads them (reading_problems: what failed)",
+             "nu within (-1, 0.5) where the test reads them, a turn by the peak of at most "
+             f"{loading.TURN_LIMIT:g} degrees (reading_problems: what failed)",
 }
 
 

@@ -179,9 +179,12 @@ def observe(folder):
     gap = table["z_top"] - table["z_bottom"]
     m_x, m_z = values["elastic_centre_means"]
     log = breaklog.read(f"{folder}/breaks.txt")
-    values.update(where_it_cracked(log, disc, int(table["step"][np.argmax(load)])))
+    peak_row = int(np.argmax(load))
+    values.update(where_it_cracked(log, disc, int(table["step"][peak_row])))
+    values["rotation_at_peak_deg"] = loading.rotation_at(table, peak_row)
     values.update(loading.reading_checks(
-        int(loading.broken_bonds(table)[int(np.argmax(load))]), values["peak_is_real"],
+        int(loading.broken_bonds(table)[peak_row]), values["peak_is_real"],
+        rotation=values["rotation_at_peak_deg"],
         more=() if values["split_from_centre"] else
         ("the cracking began away from the centre: BTS = 2F/(pi D t) assumes a central split",)))
     return {"values": values,

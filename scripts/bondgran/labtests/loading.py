@@ -24,7 +24,10 @@ sample reads, free of the platens' seating and contact springs); lateral strain
             unbalanced-force ratio (compute bondgran/balance) <= UNBALANCED_LIMIT and median
             kinetic / elastic energy <= KINETIC_LIMIT
   valid     the reading is one of a material (reading_checks): E > 0, nu within (-1, 0.5), a
-            bond broken by the peak, a real peak; reading_problems says what failed
+            bond broken by the peak, a real peak, a sample that has not turned as a whole by
+            more than TURN_LIMIT by the peak (the table's rotation column: the rotation of the
+            best-fit deformation's polar decomposition, compute bondgran/strain; a tilted cube
+            is no longer loaded along its axis); reading_problems says what failed
 """
 
 import numpy as np
@@ -36,6 +39,7 @@ INITIAL = (0.02, 0.1)       # the initial tangent's rows: stress within 2-10 % o
 LOADING_FROM = 0.1          # the loading branch of the quasi-static check: stress >= 10 % of it
 UNBALANCED_LIMIT = 0.01     # YADE's usual threshold on the unbalanced-force ratio
 KINETIC_LIMIT = 0.01        # kinetic / elastic energy
+TURN_LIMIT = 5.0            # degrees: the sample's (or disc's) turn by the peak
 
 
 def curves(table, area):
@@ -115,17 +119,26 @@ def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_str
         "platen_strain_final": float(platen[-1]),
         **quasi_static_check(table, stress, peak_row),
         "steps": int(table["step"][-1]),
+        "rotation_at_peak_deg": rotation_at(table, peak_row),
     } | reading_checks(int(broken_bonds(table)[peak_row]), past_peak,
-                       _fit(axial[window], stress[window]), _fit(axial[window], lateral[window]))
+                       _fit(axial[window], stress[window]), _fit(axial[window], lateral[window]),
+                       rotation_at(table, peak_row))
+
+
+def rotation_at(table, row):
+    """The sample's turn [degrees] at `row` (the table's rotation column), None for a table
+    written before it had one."""
+    return float(table["rotation"][row]) if "rotation" in table.dtype.names else None
 
 
 def reading_checks(broken_at_peak, peak_is_real, youngs_modulus=None, poisson_ratio=None,
-                   more=()):
+                   rotation=None, more=()):
     """Whether a test's reading is a material's (a bonded sample that deformed elastically and
     then failed): {"valid": bool, "reading_problems": the reasons, "; "-joined, "" if none}.
     A strength needs a bond broken by the peak and a peak the test went past; an isotropic
-    elastic solid has E > 0 and nu in (-1, 0.5) (each checked where the test reads it); `more`:
-    the test's own problems."""
+    elastic solid has E > 0 and nu in (-1, 0.5) (each checked where the test reads it); a
+    sample loaded along its axis has not turned by more than TURN_LIMIT degrees by the peak
+    (`rotation`, where the table has it); `more`: the test's own problems."""
     problems = []
     if youngs_modulus is not None and not youngs_modulus > 0:
         problems.append(f"E = {youngs_modulus:.4g} Pa is not positive")
@@ -135,6 +148,10 @@ def reading_checks(broken_at_peak, peak_is_real, youngs_modulus=None, poisson_ra
         problems.append("no bond broke by the peak")
     if not peak_is_real:
         problems.append("no real peak (the test stopped at final_strain or before softening)")
+    if rotation is not None and not rotation <= TURN_LIMIT:
+        problems.append(f"the sample turned {rotation:.3g} deg by the peak (more than "
+                        f"{TURN_LIMIT:g}: it tilted or tipped, so the load no longer acts "
+                        "along its axis)")
     problems += list(more)
     return {"valid": not problems, "reading_problems": "; ".join(problems)}
 
