@@ -50,20 +50,52 @@ def test_the_search_finds_the_limits_of_a_model_with_a_known_answer():
 
     targets = {"E": 5.0, "ucs": 0.9, "tensile": 0.2}
     done, best = calibration.tests_search(evaluate, targets, 12)
-    mu_t, mu_c, stats, lam = done[best]
+    (mu_t, mu_c, mu_s), stats, lam = done[best]
     assert lam * stats["youngs_modulus_tangent_pa"]["mean"] == pytest.approx(5.0, rel=1e-12)
     assert lam * stats["ucs_pa"]["mean"] == pytest.approx(0.9, abs=0.25 * 1e-4 * lam)
     assert lam * stats["tensile_strength_pa"]["mean"] == pytest.approx(0.2, abs=0.25e-4 * lam)
-    assert len(done) < 12
+    assert len(done) < 12 and mu_s == 1.0
+
+
+def test_the_search_finds_k_s_over_k_n_for_a_target_nu():
+    """The same model with nu = 0.15 mu_s^-0.6 (mu_s^0.05 in UCS/E as a cross term): with
+    search_nu the search meets nu = 0.22 (mu_s = (0.15/0.22)^(1/0.6)) with UCS and T; without
+    it (the central model) mu_s stays 1 and nu is left as it is."""
+    def evaluate(mu_t, mu_c, mu_s=1.0):
+        e = 2.0 * mu_t ** 0.1
+        stat = lambda v, s: {"mean": v, "std": s, "pi": [v - 3 * s, v + 3 * s]}
+        return {"youngs_modulus_tangent_pa": stat(e, 0.01 * e),
+                "poisson_ratio_tangent": stat(0.15 * mu_s ** -0.6, 1e-4),
+                "ucs_pa": stat(e * 0.3 * mu_c ** 1.3 * mu_t ** 0.2 * mu_s ** 0.05, 1e-4),
+                "tensile_strength_pa": stat(e * 0.15 * mu_t ** 0.9 * mu_c ** 0.15, 1e-4)}
+
+    targets = {"E": 5.0, "ucs": 0.9, "tensile": 0.2, "nu": 0.22, "search_nu": True}
+    done, best = calibration.tests_search(evaluate, targets, 12)
+    (mu_t, mu_c, mu_s), stats, lam = done[best]
+    assert stats["poisson_ratio_tangent"]["mean"] == pytest.approx(0.22, abs=0.25e-4)
+    assert mu_s == pytest.approx((0.15 / 0.22) ** (1 / 0.6), rel=1e-3)
+    assert lam * stats["ucs_pa"]["mean"] == pytest.approx(0.9, abs=0.25 * 1e-4 * lam)
+    assert lam * stats["tensile_strength_pa"]["mean"] == pytest.approx(0.2, abs=0.25e-4 * lam)
+    done, best = calibration.tests_search(evaluate, {**targets, "search_nu": False}, 12)
+    (_, _, mu_s), stats, _ = done[best]
+    assert mu_s == 1.0 and stats["poisson_ratio_tangent"]["mean"] == 0.15
+
+
+def test_k_s_over_k_n_is_a_lever_of_the_parallel_model_only():
+    parallel = scene.load(None, ["material.model=parallel"])
+    assert calibration.scaled(parallel, mu_s=0.5)["material"]["stiffness_ratio"] == \
+        0.5 * parallel["material"]["stiffness_ratio"]
+    with pytest.raises(ValueError, match="parallel model only"):
+        calibration.scaled(scene.load(None, []), mu_s=0.5)
 
 
 def test_a_ucs_over_t_beyond_the_model_is_reported_as_not_reached():
     """A model whose UCS / T saturates (as the parallel bond's did, 2.61 -> 3.77 -> 3.74 for
     the concrete of UCS / T 13.3): the target is NOT reached, the closest ensemble named; a
     target within two of its std is reached."""
-    ensembles = [(1.0, 1.0, {"ucs_over_tensile": {"mean": 2.61, "std": 0.08}}, 1.0),
-                 (0.5, 1.0, {"ucs_over_tensile": {"mean": 3.77, "std": 0.10}}, 1.0),
-                 (0.25, 1.8, {"ucs_over_tensile": {"mean": 3.74, "std": 0.12}}, 1.0)]
+    ensembles = [((1.0, 1.0, 1.0), {"ucs_over_tensile": {"mean": 2.61, "std": 0.08}}, 1.0),
+                 ((0.5, 1.0, 1.0), {"ucs_over_tensile": {"mean": 3.77, "std": 0.10}}, 1.0),
+                 ((0.25, 1.8, 1.0), {"ucs_over_tensile": {"mean": 3.74, "std": 0.12}}, 1.0)]
     far = calibration.ratio_reached(ensembles, {"E": 3e10, "ucs": 40e6, "tensile": 3e6})
     assert far == {"target": pytest.approx(13.333333), "closest": 3.77, "closest_std": 0.10,
                    "reached": False}
@@ -85,7 +117,7 @@ def test_reach_then_calibrate_on_small_packs(tmp_path):
     assert (tmp_path / "reach" / "reach.png").exists()
     out = tmp_path / "cal"
     proc = bondgran("--quiet", "calibrate", "--E", 3.0, "--ucs", 1.0, "--tensile", 0.45,
-                    "--members", 2, "--iterations", 2, *SMALL, "--reach",
+                    "--nu", 0.3, "--members", 2, "--iterations", 2, *SMALL, "--reach",
                     tmp_path / "reach" / "reach.json", "--out", out)
     assert ("target UCS / T = 2.22; at 6.21 bonds per sphere (the map's nearest to "
             "bond.bonds_per_sphere = 6.21) the model reached") in proc.stdout
@@ -99,6 +131,9 @@ def test_reach_then_calibrate_on_small_packs(tmp_path):
     assert len(report["search"]) == 2
     assert report["ucs_over_tensile"]["target"] == pytest.approx(1.0 / 0.45)
     assert ("is NOT reached" in proc.stdout) == (not report["ucs_over_tensile"]["reached"])
+    # the central model has no lever for nu: it is checked, not searched
+    assert report["mu_shear_stiffness"] == 1.0 and "nu" in report["verdicts"]
+    assert "(not calibrated: the central model has no lever for nu" in proc.stdout
     e = report["verdicts"]["E"]
     assert e["ensemble_mean"] == pytest.approx(3.0, rel=1e-9)
     for verdict in report["verdicts"].values():

@@ -36,7 +36,9 @@ def _register_calibrate(commands):
                     "factors mu_t, mu_c whose uniaxial compression and direct tension tests, "
                     "on --members packs, give the target E (tangent at 50 % of the UCS test's "
                     "peak), UCS and tensile strength (a Broyden search in the limits on UCS/E "
-                    "and T/E); says whether the target UCS/T lies within what the model "
+                    "and T/E; with --nu in the parallel model also a factor on k_s / k_n for "
+                    "the target Poisson's ratio, which the central model has no lever for and "
+                    "only checks); says whether the target UCS/T lies within what the model "
                     "reaches (reach.json of './bondgran reach', if --reach names it), writes "
                     "calibrated.toml and calibration.json, and runs both tests on a fresh pack "
                     "as a check (doc/calibration.md). With --strength instead: the crush's "
@@ -56,6 +58,11 @@ def _register_calibrate(commands):
                           "calibration to the quasi-static tests)")
     cal.add_argument("--tensile", type=float, metavar="PA",
                      help="target direct tensile strength [Pa]")
+    cal.add_argument("--nu", type=float, metavar="NU",
+                     help="target Poisson's ratio (tangent at 50 %% of the UCS test's peak; with "
+                          "--ucs and --tensile): the parallel model searches k_s / k_n "
+                          "(material.stiffness_ratio) for it; the central model has no lever "
+                          "for it and reports whether its nu meets it")
     cal.add_argument("--reach", type=Path, metavar="JSON",
                      help="reach.json of './bondgran reach': say whether the target UCS / "
                           "tensile strength lies within what the model reached at the scene's "
@@ -79,6 +86,9 @@ def cmd_calibrate(args):
     if lab == (args.strength is not None) or (lab and (args.ucs is None or args.tensile is None)):
         raise SceneError("calibrate needs --E with either --ucs and --tensile (the "
                          "quasi-static tests) or --strength (the crush)")
+    if args.nu is not None and not lab:
+        raise SceneError("calibrate: --nu is a target of the quasi-static tests: give it with "
+                         "--ucs and --tensile")
     if lab:
         return cmd_calibrate_tests(args)
     for name in ("E", "strength", "first_break_strain"):
@@ -216,7 +226,12 @@ def cmd_calibrate_tests(args):
     targets = {"E": args.E, "ucs": args.ucs, "tensile": args.tensile}
     for name, value in targets.items():
         if not value > 0:
-            raise SystemExit(f"calibrate: --{name} {value}: must be > 0")
+            raise SceneError(f"calibrate: --{name} {value}: must be > 0")
+    if args.nu is not None:
+        if not -1.0 < args.nu < 0.5:
+            raise SceneError(f"calibrate: --nu {args.nu}: an isotropic solid's Poisson's ratio "
+                             "lies within (-1, 0.5)")
+        targets.update(nu=args.nu, search_nu=args.params["material"]["model"] == "parallel")
     groups = start_groups(args)
     world = groups.world
     if args.reach is not None:
@@ -225,25 +240,30 @@ def cmd_calibrate_tests(args):
     seeds = ensemble.seeds(args.params, args.members)
     prepared = stages.prepare_members(groups, args.params, seeds, args.out)
 
-    def evaluate(mu_t, mu_c):
-        label = f"limits_t{mu_t:.4g}_c{mu_c:.4g}"
+    def evaluate(mu_t, mu_c, mu_s=1.0):
+        label = f"limits_t{mu_t:.4g}_c{mu_c:.4g}" + (f"_s{mu_s:.4g}" if mu_s != 1.0 else "")
         stats = calibration.tests_summary(ensembles.run_tests(
-            TESTS, groups, prepared, seeds, calibration.scaled(args.params, mu_t=mu_t, mu_c=mu_c),
-            label, args.out))
-        world.say(f"calibrate: mu_t {mu_t:.4g}, mu_c {mu_c:.4g}: E "
-                  f"{stats['youngs_modulus_tangent_pa']['mean']:.4g} Pa, UCS "
+            TESTS, groups, prepared, seeds,
+            calibration.scaled(args.params, mu_t=mu_t, mu_c=mu_c, mu_s=mu_s), label, args.out))
+        world.say(f"calibrate: mu_t {mu_t:.4g}, mu_c {mu_c:.4g}"
+                  + (f", mu_s {mu_s:.4g}" if calibration.searches_nu(targets) else "") + ": E "
+                  f"{stats['youngs_modulus_tangent_pa']['mean']:.4g} Pa, nu "
+                  f"{stats['poisson_ratio_tangent']['mean']:.3g}, UCS "
                   f"{stats['ucs_pa']['mean']:.4g} Pa, T {stats['tensile_strength_pa']['mean']:.4g}"
                   f" Pa, UCS/T {stats['ucs_over_tensile']['mean']:.3g}")
         return stats
 
     done, best = calibration.tests_search(evaluate, targets, args.iterations)
-    mu_t, mu_c, stats, lam = done[best]
-    calibrated = scn.merge(calibration.scaled(args.params, lam, mu_t, mu_c), {})
+    (mu_t, mu_c, mu_s), stats, lam = done[best]
+    calibrated = scn.merge(calibration.scaled(args.params, lam, mu_t, mu_c, mu_s=mu_s), {})
     t_key, c_key = model.limit_keys(calibrated["material"])
-    world.say(f"calibrate: lambda = {lam:.5g}, mu_t = {mu_t:.5g}, mu_c = {mu_c:.5g}: k = "
+    world.say(f"calibrate: lambda = {lam:.5g}, mu_t = {mu_t:.5g}, mu_c = {mu_c:.5g}"
+              + (f", mu_s = {mu_s:.5g}" if calibration.searches_nu(targets) else "") + ": k = "
               f"{calibrated['material']['k']:.5g} N/m^3, {t_key} "
               f"{calibrated['material'][t_key]:.4g} {scn.si_unit('material', t_key)}, {c_key} "
-              f"{calibrated['material'][c_key]:.4g} {scn.si_unit('material', c_key)}")
+              f"{calibrated['material'][c_key]:.4g} {scn.si_unit('material', c_key)}"
+              + (f", stiffness_ratio {calibrated['material']['stiffness_ratio']:.4g}"
+                 if calibration.searches_nu(targets) else ""))
     ratio = calibration.ratio_reached(done, targets)
     if not ratio["reached"]:
         world.say(f"calibrate: the target UCS / T = {ratio['target']:.3g} is NOT reached: the "
@@ -259,24 +279,32 @@ def cmd_calibrate_tests(args):
         return
     verdicts = {}
     for name, (_, observable) in calibration.TEST_TARGETS.items():
+        if targets.get(name) is None:
+            continue
+        factor = 1.0 if name == "nu" else lam        # a ratio does not scale with lambda
         s = stats[observable]
-        mean, std = s["mean"] * lam, s["std"] * lam
-        pi = [v * lam for v in s["pi"]]
+        mean, std = s["mean"] * factor, s["std"] * factor
+        pi = [v * factor for v in s["pi"]]
         got = check[observable]["mean"]
         verdicts[name] = calibration.verdict(targets[name], mean, std, pi, got)
         world.say(f"calibrate: {name} target {targets[name]:.4g}, ensemble {mean:.4g} +- "
                   f"{std:.2g} (95 % for one more pack {pi[0]:.4g} .. {pi[1]:.4g}), check run on "
                   f"seed {fresh[0]}: {got:.4g}"
-                  + ("" if verdicts[name]["check_in_interval"] else "  OUTSIDE"))
-    header = (f"bondgran calibrate --E {args.E} --ucs {args.ucs} --tensile {args.tensile}\n"
+                  + ("" if verdicts[name]["check_in_interval"] else "  OUTSIDE")
+                  + ("" if name != "nu" or targets["search_nu"] else
+                     " (not calibrated: the central model has no lever for nu; the parallel "
+                     "model's k_s / k_n is one)"))
+    header = (f"bondgran calibrate --E {args.E} --ucs {args.ucs} --tensile {args.tensile}"
+              + (f" --nu {args.nu}" if args.nu is not None else "") + "\n"
               f"lambda = {lam:.8g} (k, kc, kw; the tests' rates x sqrt), mu_t = {mu_t:.8g}, "
-              f"mu_c = {mu_c:.8g}")
+              f"mu_c = {mu_c:.8g}" + (f", mu_s = {mu_s:.8g} (k_s / k_n)" if mu_s != 1.0 else ""))
     write_text(args.out / "calibrated.toml", scn.to_toml(calibrated, header))
     write_json(args.out / "calibration.json", st.jsonable({
         "parameters": args.params, "calibrated_parameters": calibrated, "targets": targets,
-        "lambda": lam, "mu_tension": mu_t, "mu_compression": mu_c, "members": args.members,
-        "search": [{"mu_tension": a, "mu_compression": b, "lambda": l, **s}
-                   for a, b, s, l in done],
+        "lambda": lam, "mu_tension": mu_t, "mu_compression": mu_c, "mu_shear_stiffness": mu_s,
+        "members": args.members,
+        "search": [{"mu_tension": a, "mu_compression": b, "mu_shear_stiffness": c, "lambda": l,
+                    **s} for (a, b, c), s, l in done],
         "check_seed": fresh[0], "check": check, "verdicts": verdicts,
         "ucs_over_tensile": ratio}))
     world.say(f"calibrate: calibrated.toml (use with --config) and calibration.json in {args.out}")

@@ -2,7 +2,8 @@
 either on the crush (E and its strength, the peak stress, or its strain at the first break: one
 factor mu on both limits) or on the quasi-static tests (E, UCS and the direct tensile strength
 T: a factor mu_t on the tension limit and mu_c on the compression limit), with a check run on a
-fresh pack. One core for both: the scaling, the gate and the search; the caller runs the
+fresh pack; with a target nu as well, in the parallel model, a factor mu_s on its k_s / k_n,
+the lever of nu). One core for both: the scaling, the gate and the search; the caller runs the
 ensembles (the search's evaluate) and reports.
 
 The scaling (tested): multiplying k, k_c, k_w by lambda with the loading made dynamically
@@ -32,7 +33,12 @@ CRUSH_STRESSES = ("youngs_modulus_pa", "peak_stress_pa", "stress_at_first_break_
 CRUSH_MU_RANGE = (0.2, 5.0)
 # the quasi-static tests' targets: name -> (test report, observable); the range of mu_t, mu_c
 TEST_TARGETS = {"E": ("ucs", "youngs_modulus_tangent_pa"), "ucs": ("ucs", "ucs_pa"),
-                "tensile": ("tension", "tensile_strength_pa")}
+                "tensile": ("tension", "tensile_strength_pa"),
+                "nu": ("ucs", "poisson_ratio_tangent")}
+# d log(nu) / d log(k_s / k_n), the search's first guess: a stiffer shear spring makes the
+# lateral strain smaller (the parallel model's defaults, 2 packs paired: k_s / k_n 0.4 -> 0.2
+# raised nu from 0.1515 to 0.2145, a slope of -0.50)
+NU_SLOPE = -0.5
 TEST_MU_RANGE = (0.05, 20.0)
 # a trust region of the tests' search: no limit changes by more than this factor in one step
 # (near a target UCS / T the model barely moves, the Jacobian is nearly singular and a full
@@ -44,13 +50,13 @@ STEP_FACTOR = 2.0
 TEST_GATE = 0.25
 
 
-def scaled(params, lam=1.0, mu_t=1.0, mu_c=1.0, loading="tests"):
+def scaled(params, lam=1.0, mu_t=1.0, mu_c=1.0, loading="tests", mu_s=1.0):
     """The scene with k, k_c, k_w x lam, its loading dynamically similar (loading "crush": the
     crush's acceleration x lam and dt / sqrt(lam); "tests": the quasi-static tests' strain
     rates x sqrt(lam) where they are numbers, auto follows by itself), the parallel bond's
     strengths x lam (its break strains kept), then the tension limit x mu_t and the
     compression limit x mu_c (model.limit_keys: the active ones; the parallel bond's tensile
-    strength and cohesion)."""
+    strength and cohesion) and the parallel model's k_s / k_n x mu_s."""
     p = deepcopy(params)
     mat = p["material"]
     for key in ("k", "kc", "kw"):
@@ -69,6 +75,10 @@ def scaled(params, lam=1.0, mu_t=1.0, mu_c=1.0, loading="tests"):
     t, c = model.limit_keys(p["material"])
     p["material"][t] *= mu_t
     p["material"][c] *= mu_c
+    if mu_s != 1.0:
+        if mat["model"] != "parallel":
+            raise ValueError("k_s / k_n is a lever of the parallel model only")
+        mat["stiffness_ratio"] *= mu_s
     return p
 
 
@@ -217,11 +227,22 @@ def tests_lam(stats, targets):
 
 
 def tests_mismatch(stats, targets):
-    """(log((UCS/E) / target's), log((T/E) / target's)) of an ensemble (tests_summary)."""
+    """(log((UCS/E) / target's), log((T/E) / target's)[, log(nu / target's)]) of an ensemble
+    (tests_summary); nu where the targets search it (searches_nu)."""
     e = stats["youngs_modulus_tangent_pa"]["mean"]
-    return np.array([math.log(stats["ucs_pa"]["mean"] / e / (targets["ucs"] / targets["E"])),
-                     math.log(stats["tensile_strength_pa"]["mean"] / e
-                              / (targets["tensile"] / targets["E"]))])
+    f = [math.log(stats["ucs_pa"]["mean"] / e / (targets["ucs"] / targets["E"])),
+         math.log(stats["tensile_strength_pa"]["mean"] / e / (targets["tensile"] / targets["E"]))]
+    if searches_nu(targets):
+        # a nu <= 0 (no material's, flagged by the reading) counts as far below any target
+        nu = max(stats["poisson_ratio_tangent"]["mean"], 1e-3)
+        f.append(math.log(nu / targets["nu"]))
+    return np.array(f)
+
+
+def searches_nu(targets):
+    """Whether the search has nu among its targets (targets["search_nu"]: the parallel model,
+    whose k_s / k_n sets it; the central model has no lever, its nu is only checked)."""
+    return targets.get("nu") is not None and targets.get("search_nu", False)
 
 
 # the target UCS / T counts as reached within this many pack-to-pack std of an ensemble's
@@ -234,28 +255,33 @@ def ratio_reached(done, targets):
     nearest the target, mean and std), "reached" (the target within RATIO_GATE of its
     std)}."""
     target = targets["ucs"] / targets["tensile"]
-    ratios = [stats["ucs_over_tensile"] for _, _, stats, _ in done]
+    ratios = [stats["ucs_over_tensile"] for _, stats, _ in done]
     closest = min(ratios, key=lambda s: abs(math.log(s["mean"] / target)))
     return {"target": target, "closest": closest["mean"], "closest_std": closest["std"],
             "reached": abs(closest["mean"] - target) <= RATIO_GATE * closest["std"]}
 
 
 def tests_met(stats, targets, gate=TEST_GATE):
-    """Whether UCS and T, stresses x tests_lam, are within `gate` pack-to-pack std of their
-    targets (E is met exactly by lambda)."""
-    return within(stats, [("ucs_pa", targets["ucs"], True),
-                          ("tensile_strength_pa", targets["tensile"], True)],
-                  tests_lam(stats, targets), gate)
+    """Whether UCS and T, stresses x tests_lam, and nu where searched, are within `gate`
+    pack-to-pack std of their targets (E is met exactly by lambda)."""
+    wanted = [("ucs_pa", targets["ucs"], True), ("tensile_strength_pa", targets["tensile"], True)]
+    if searches_nu(targets):
+        wanted.append(("poisson_ratio_tangent", targets["nu"], False))
+    return within(stats, wanted, tests_lam(stats, targets), gate)
 
 
 def tests_search(evaluate, targets, iterations):
-    """Broyden's method in (log mu_t, log mu_c) on tests_mismatch, from the Jacobian guess
-    [[0, 1], [1, 0]] (UCS follows the compression limit, T the tension limit), each step within
-    STEP_FACTOR, until both targets are met; evaluate(mu_t, mu_c) returns the tests_summary of
-    that ensemble. Returns the evaluations [(mu_t, mu_c, summary, lambda)] and the best's
-    index."""
+    """Broyden's method in (log mu_t, log mu_c[, log mu_s]) on tests_mismatch, from the
+    Jacobian guess that UCS follows the compression limit, T the tension limit (and nu k_s / k_n
+    with the slope NU_SLOPE), each step within STEP_FACTOR, until the targets are met;
+    evaluate(mu_t, mu_c[, mu_s]) returns the tests_summary of that ensemble. Returns the
+    evaluations [(factors, summary, lambda)], factors (mu_t, mu_c, mu_s) (mu_s 1 where nu is
+    not searched), and the best's index."""
+    jacobian = [[0.0, 1.0], [1.0, 0.0]]
+    if searches_nu(targets):
+        jacobian = [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, NU_SLOPE]]
     done, best = search(evaluate, lambda stats: tests_mismatch(stats, targets),
-                        lambda stats: tests_met(stats, targets), [[0.0, 1.0], [1.0, 0.0]],
+                        lambda stats: tests_met(stats, targets), jacobian,
                         TEST_MU_RANGE, iterations, STEP_FACTOR)
-    return [(mu_t, mu_c, stats, tests_lam(stats, targets))
-            for (mu_t, mu_c), stats in done], best
+    return [((tuple(factors) + (1.0,))[:3], stats, tests_lam(stats, targets))
+            for factors, stats in done], best
