@@ -7,6 +7,7 @@ import csv
 import json
 import math
 import re
+import shutil
 
 import numpy as np
 import pytest
@@ -14,7 +15,7 @@ import pytest
 from bondgran.analyses import affine
 from bondgran.formats import datafile
 from bondgran import engine, scene
-from bondgran.errors import SceneError
+from bondgran.errors import AnalysisError, SceneError
 from bondgran.labtests import base as labtest, pace, uniaxial, loading as ua
 from helpers import SMALL_PACK, SMALL_SCENE, bondgran
 
@@ -191,6 +192,19 @@ def test_ucs_on_the_committed_small_pack(tmp_path):
     assert ("every test quasi-static" in proc.stdout) == member["quasi_static"]
     rows = list(csv.DictReader(open(out / "members.csv")))
     assert float(rows[0]["ucs_pa"]) == pytest.approx(member["ucs_pa"], rel=1e-9)
+    # the same test by the input script alone, from the folder above, with paths relative to
+    # it: no test.json, and its own record reads the same numbers (the wall time excepted)
+    shutil.copy(out / "bond" / "bonded.data", tmp_path / "mine.data")
+    variables = {**info["variables"], "data": "mine.data", "out": "alone/ucs"}
+    engine.run_subprocess(uniaxial.SCRIPT, variables, cwd=tmp_path, log=tmp_path / "alone.log")
+    assert not (tmp_path / "alone" / "ucs" / "test.json").exists()
+    alone = uniaxial.observe(tmp_path / "alone" / "ucs")
+    driven = uniaxial.observe(out / "test")
+    assert alone["values"] == driven["values"]
+    assert alone["wall_s"] is None and alone["dt"] == driven["dt"]
+    (tmp_path / "alone" / "ucs" / "script_vars.txt").unlink()
+    with pytest.raises(AnalysisError, match="holds no finished test"):
+        uniaxial.observe(tmp_path / "alone" / "ucs")
 
 
 @pytest.mark.slow

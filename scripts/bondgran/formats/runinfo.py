@@ -15,6 +15,7 @@ from .files import write_json
 
 INFO = "run.json"             # a compress run's (pipeline.compress)
 TEST_INFO = "test.json"       # a laboratory test's (labtests.base)
+SCRIPT_VARS = "script_vars.txt"   # what a lab test's script writes by itself (test_record.in)
 STEPS = "steps.dat"
 BREAKS = "breaks.txt"
 SPHERES = "spheres.csv"
@@ -71,3 +72,17 @@ def read(path):
     if "var_values" not in info:
         info["var_values"] = var_fields(info["variables"])["var_values"]
     return info
+
+
+def read_script_vars(path):
+    """A lab test script's own record (inputs/test_record.in: "name value" lines, the value
+    being the rest of the line) as {name: the string the script had}."""
+    values = {}
+    for number, line in enumerate(Path(path).read_text().splitlines(), start=1):
+        if not line.strip():
+            continue
+        name, _, value = line.strip().partition(" ")
+        if not value:
+            raise ValueError(f"{path}:{number}: '{line}' is not a 'name value' line")
+        values[name] = value.strip()
+    return values

@@ -18,7 +18,8 @@ from . import loading
 from .. import model
 from ..analyses import statistics as st
 from ..engine import INPUTS
-from ..formats import runinfo, steptable
+from ..errors import AnalysisError
+from ..formats import datafile, runinfo, steptable
 from ..formats.files import write_json, write_rows
 from ..formats.runinfo import TEST_INFO, output_folder
 from ..pipeline import geometry as geo
@@ -87,6 +88,7 @@ def run_test(test, runner, params, data, d0, out, extra=None):
     out = output_folder(out)
     if runner.root:     # an earlier run's would vouch for this run's tables if it fails
         (out / TEST_INFO).unlink(missing_ok=True)
+        (out / runinfo.SCRIPT_VARS).unlink(missing_ok=True)
     runner.barrier()
     geometry = geo.pack_geometry(runner, data)
     lo, hi = geometry["lo"], geometry["hi"]
@@ -107,9 +109,42 @@ def run_test(test, runner, params, data, d0, out, extra=None):
 
 def read_test(folder, table):
     """(info, table) of a test folder: test.json with its var_values (runinfo.read) and the
-    test's table."""
+    test's table; a folder made by the input script alone has no test.json, and its info comes
+    from the script's own record (script_info)."""
     folder = Path(folder)
-    return runinfo.read(folder / TEST_INFO), steptable.read(folder / table)
+    if (folder / TEST_INFO).exists():
+        info = runinfo.read(folder / TEST_INFO)
+    elif (folder / runinfo.SCRIPT_VARS).exists():
+        info = script_info(folder / runinfo.SCRIPT_VARS)
+    else:
+        raise AnalysisError(f"{folder} holds no finished test: neither {TEST_INFO} (written by "
+                            f"./bondgran) nor {runinfo.SCRIPT_VARS} (by the input script once "
+                            "the test has ended)")
+    return info, steptable.read(folder / table)
+
+
+def _script_path(name, out, folder):
+    """A path the script was given, relative to the folder it ran in: the one that `out` (the
+    test's folder as the script was given it) is relative to."""
+    name, out = Path(name), Path(out)
+    if name.is_absolute() or out.is_absolute():
+        return name
+    return folder.resolve().parents[len(out.parts) - 1] / name if out.parts else folder / name
+
+
+def script_info(path):
+    """What test.json holds that the readers take, from a script's record (runinfo.SCRIPT_VARS):
+    the -var values, the data file, the time step and the sample's initial extent from the
+    data file (as run_test computes it); the wall time is not recorded (None)."""
+    variables = runinfo.read_script_vars(path)
+    data = datafile.read(_script_path(variables["data"], variables["out"], Path(path).parent))
+    x, r = data.positions, 0.5 * data.diameters
+    lo, hi = (x - r[:, None]).min(axis=0).tolist(), (x + r[:, None]).max(axis=0).tolist()
+    return {"test": variables["test"], **runinfo.var_fields(variables),
+            "data_file": str(_script_path(variables["data"], variables["out"],
+                                          Path(path).parent)), "pack_lo": lo, "pack_hi": hi,
+            "area_m2": (hi[0] - lo[0]) * (hi[1] - lo[1]), "height_m": hi[2] - lo[2],
+            "dt": float(variables["dt"]), "wall_time_s": None}
 
 
 def member_rows(observations):

@@ -170,10 +170,10 @@ def where_it_cracked(log, disc, peak_step):
 def observe(folder):
     """The numbers and curves of one test folder, with its breaks for the crack pattern."""
     info, table = labtest.read_test(folder, TABLE)
-    b = info["parameters"]["brazilian"]
+    v = info["var_values"]
     disc = np.loadtxt(f"{folder}/{DISC}")
-    values = analyse(table, disc, b["centre_fraction"], b["stop_fraction"],
-                     float(info["var_values"]["final_strain"]))
+    values = analyse(table, disc, v["centre_fraction"], v["stop_fraction"],
+                     float(v["final_strain"]))
     load = 0.5 * (table["F_top"] + table["F_bottom"])
     unit = 2 * load / (math.pi * disc[2] * disc[3])
     gap = table["z_top"] - table["z_bottom"]

@@ -91,13 +91,13 @@ def failure_plane(data, breaks, grips, planes=PLANES):
 def observe(folder):
     """The numbers and curves of one test folder (as uniaxial.observe) with where it broke."""
     info, table = labtest.read_test(folder, TABLE)
-    t = info["parameters"]["tension"]
-    values = loading.read_loading(*curves(table, info["area_m2"]), table, t["stop_fraction"],
+    values = loading.read_loading(*curves(table, info["area_m2"]), table,
+                                  info["var_values"]["stop_fraction"],
                                   float(info["var_values"]["final_strain"]))
     values["tensile_strength_pa"] = values.pop("peak_pa")
     data = datafile.read(info["data_file"])
     values["youngs_modulus_affine_pa"] = affine.of_bonded_data(
-        data, *model.bond_springs(info["parameters"]["material"]))[0]
+        data, *model.bond_springs(info["var_values"]))[0]
     grips = np.loadtxt(f"{folder}/{GRIPS}")
     z, share, _, _ = failure_plane(data, breaklog.read(f"{folder}/breaks.txt"), grips)
     dmax = float(data.diameters.max())

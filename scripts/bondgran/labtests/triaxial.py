@@ -109,9 +109,9 @@ def analyse(table, sigma3, stop_fraction, final_strain):
 def observe(folder):
     """The numbers and curves of one test folder (as uniaxial.observe)."""
     info, table = labtest.read_test(folder, TABLE)
-    x = info["parameters"]["triaxial"]
-    sigma3 = info["var_values"]["sigma3"]
-    values = analyse(table, sigma3, x["stop_fraction"], float(info["var_values"]["final_strain"]))
+    v = info["var_values"]
+    sigma3 = v["sigma3"]
+    values = analyse(table, sigma3, v["stop_fraction"], float(v["final_strain"]))
     consolidation = np.atleast_1d(np.loadtxt(Path(folder) / "consolidation.txt"))
     values.update(consolidation_steps=int(consolidation[0]),
                   consolidation_miss=float(consolidation[1]),

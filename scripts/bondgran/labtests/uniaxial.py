@@ -60,11 +60,10 @@ def observe(folder):
     statistics take them: {"values", "curves", "wall_s"}; curves against the sample's axial
     strain up to the peak's row and a little past it."""
     info, table = read_test(folder)
-    u = info["parameters"]["ucs"]
-    values = loading.analyse(table, info["area_m2"], u["stop_fraction"],
+    values = loading.analyse(table, info["area_m2"], info["var_values"]["stop_fraction"],
                              float(info["var_values"]["final_strain"]))
     e_aff, nu_aff = affine.of_bonded_data(datafile.read(info["data_file"]),
-                                          *model.bond_springs(info["parameters"]["material"]))
+                                          *model.bond_springs(info["var_values"]))
     values.update(youngs_modulus_affine_pa=e_aff, poisson_ratio_affine=nu_aff)
     stress, platen, axial, lateral = loading.curves(table, info["area_m2"])
     rising = np.maximum.accumulate(axial)      # the statistics' grid needs a rising strain
