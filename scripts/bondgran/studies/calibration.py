@@ -95,7 +95,7 @@ def within(stats, wanted, lam, gate):
 def search(evaluate, mismatch, met, jacobian, bounds, iterations, step_factor=None):
     """Broyden's method in x = the logs of the limit factors, from x = 0 (every factor 1) with
     the Jacobian guess `jacobian` of mismatch(evaluation) in x, each factor kept within `bounds`
-    and, with step_factor, each step shortened to change no factor by more than that, until
+    and, with step_factor, each factor's step cut to change it by no more than that, until
     met(evaluation) or `iterations` evaluations: evaluate(*factors) runs the ensemble. Returns
     the evaluations [(factors, evaluation)] in the order run and the index of the one whose
     mismatch is the smallest (the sum of its magnitudes)."""
@@ -115,12 +115,11 @@ def search(evaluate, mismatch, met, jacobian, bounds, iterations, step_factor=No
             if dx @ dx > 0:
                 jacobian += np.outer(df - jacobian @ dx, dx) / (dx @ dx)
         previous = (x.copy(), f)
-        try:
-            step = np.linalg.solve(jacobian, -f)
-        except np.linalg.LinAlgError:
-            step = -f[::-1]
+        step = np.linalg.lstsq(jacobian, -f, rcond=None)[0]     # a singular one: least squares
         if step_factor is not None:
-            step *= min(1.0, math.log(step_factor) / max(float(np.abs(step).max()), 1e-300))
+            # each factor's change bounded by itself: a target the model cannot reach (UCS / T)
+            # asks for large steps in its factor that must not stall the others' (nu's)
+            step = np.clip(step, -math.log(step_factor), math.log(step_factor))
         x = np.clip(x + step, low, high)
     best = min(range(len(done)), key=lambda k: float(np.abs(mismatch(done[k][1])).sum()))
     return done, best
