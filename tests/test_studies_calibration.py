@@ -82,22 +82,24 @@ def test_the_search_finds_k_s_over_k_n_for_a_target_nu():
 
 
 def test_a_target_the_model_cannot_reach_does_not_stall_the_others():
-    """UCS / E that barely follows its limit (0.3 mu_c^0.05: the target 0.9 lies far beyond the
-    bounds, as concrete's UCS / T does for the parallel model) beside nu = 0.15 mu_s^-0.5: each
-    factor's step is bounded by itself, so nu reaches 0.2 while mu_c runs to its bound (a step
-    scaled as a whole by its largest part, mu_c's, would move mu_s by a few per cent a step)."""
+    """UCS / E that barely follows its limit (0.3 mu_c^0.05: the target lies far beyond the
+    bounds, as concrete's UCS / T does for the parallel model, and rising a little with k_s /
+    k_n) beside nu = 0.15 mu_s^-0.5 mu_t^0.02: each factor's step is bounded by itself, so nu
+    reaches 0.2 (a step scaled as a whole by its largest part, mu_c's, would move mu_s by a few
+    per cent a step) and stays there (nu's row keeps its slope: learned from steps in which the
+    limits moved nu as well, it threw k_s / k_n off)."""
     def evaluate(mu_t, mu_c, mu_s=1.0):
         stat = lambda v, s: {"mean": v, "std": s, "pi": [v - 3 * s, v + 3 * s]}
         return {"youngs_modulus_tangent_pa": stat(2.0, 0.02),
-                "poisson_ratio_tangent": stat(0.15 * mu_s ** -0.5, 1e-4),
-                "ucs_pa": stat(2.0 * 0.3 * mu_c ** 0.05, 1e-4),
+                "poisson_ratio_tangent": stat(0.15 * mu_s ** -0.5 * mu_t ** 0.02, 1e-4),
+                "ucs_pa": stat(2.0 * 0.3 * mu_c ** 0.05 * mu_s ** 0.2, 1e-4),
                 "tensile_strength_pa": stat(2.0 * 0.15 * mu_t ** 0.9, 1e-4)}
 
     targets = {"E": 5.0, "ucs": 10.0, "tensile": 0.2, "nu": 0.2, "search_nu": True}
-    done, _ = calibration.tests_search(evaluate, targets, 6)
-    (_, mu_c, mu_s), stats, _ = done[-1]
-    assert stats["poisson_ratio_tangent"]["mean"] == pytest.approx(0.2, abs=1e-3)
-    assert mu_c == pytest.approx(calibration.TEST_MU_RANGE[1], rel=1e-9)
+    done, _ = calibration.tests_search(evaluate, targets, 8)
+    for _, stats, _ in done[3:]:
+        assert stats["poisson_ratio_tangent"]["mean"] == pytest.approx(0.2, abs=2e-3)
+    assert max(mu_c for (_, mu_c, _), _, _ in done) >= 8.0
 
 
 def test_k_s_over_k_n_is_a_lever_of_the_parallel_model_only():

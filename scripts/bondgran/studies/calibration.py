@@ -92,14 +92,21 @@ def within(stats, wanted, lam, gate):
     return True
 
 
-def search(evaluate, mismatch, met, jacobian, bounds, iterations, step_factor=None):
+def search(evaluate, mismatch, met, jacobian, bounds, iterations, step_factor=None,
+           structure=None):
     """Broyden's method in x = the logs of the limit factors, from x = 0 (every factor 1) with
     the Jacobian guess `jacobian` of mismatch(evaluation) in x, each factor kept within `bounds`
     and, with step_factor, each factor's step cut to change it by no more than that, until
-    met(evaluation) or `iterations` evaluations: evaluate(*factors) runs the ensemble. Returns
-    the evaluations [(factors, evaluation)] in the order run and the index of the one whose
+    met(evaluation) or `iterations` evaluations: evaluate(*factors) runs the ensemble.
+    structure (0/1, the Jacobian's shape): the entries the method learns, each row updated on
+    its own (Schubert's sparse Broyden update); the others keep their first guess. nu's row
+    keeps its measured slope: learned, it took its slope from steps that moved k_s / k_n a
+    little while the limits moved nu too, and sent k_s / k_n off (on concrete, nu 0.205 ->
+    0.301 in two steps, measured). Returns the
+    evaluations [(factors, evaluation)] in the order run and the index of the one whose
     mismatch is the smallest (the sum of its magnitudes)."""
     jacobian = np.array(jacobian, dtype=float)
+    structure = np.ones_like(jacobian) if structure is None else np.array(structure, dtype=float)
     x = np.zeros(len(jacobian))
     low, high = math.log(bounds[0]), math.log(bounds[1])
     done, previous = [], None
@@ -112,8 +119,10 @@ def search(evaluate, mismatch, met, jacobian, bounds, iterations, step_factor=No
         f = mismatch(evaluation)
         if previous is not None:
             dx, df = x - previous[0], f - previous[1]
-            if dx @ dx > 0:
-                jacobian += np.outer(df - jacobian @ dx, dx) / (dx @ dx)
+            for row in range(len(jacobian)):
+                moved = structure[row] * dx
+                if moved @ moved > 0:
+                    jacobian[row] += (df[row] - jacobian[row] @ dx) * moved / (moved @ moved)
         previous = (x.copy(), f)
         step = np.linalg.lstsq(jacobian, -f, rcond=None)[0]     # a singular one: least squares
         if step_factor is not None:
@@ -276,11 +285,14 @@ def tests_search(evaluate, targets, iterations):
     evaluate(mu_t, mu_c[, mu_s]) returns the tests_summary of that ensemble. Returns the
     evaluations [(factors, summary, lambda)], factors (mu_t, mu_c, mu_s) (mu_s 1 where nu is
     not searched), and the best's index."""
-    jacobian = [[0.0, 1.0], [1.0, 0.0]]
+    jacobian, structure = [[0.0, 1.0], [1.0, 0.0]], None
     if searches_nu(targets):
+        # UCS / E and T / E learn how they follow the limits; nu follows k_s / k_n with the
+        # measured NU_SLOPE, not learned
         jacobian = [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, NU_SLOPE]]
+        structure = [[1, 1, 0], [1, 1, 0], [0, 0, 0]]
     done, best = search(evaluate, lambda stats: tests_mismatch(stats, targets),
                         lambda stats: tests_met(stats, targets), jacobian,
-                        TEST_MU_RANGE, iterations, STEP_FACTOR)
+                        TEST_MU_RANGE, iterations, STEP_FACTOR, structure)
     return [((tuple(factors) + (1.0,))[:3], stats, tests_lam(stats, targets))
             for factors, stats in done], best
