@@ -98,13 +98,19 @@ def run_test(test, runner, params, data, d0, out, extra=None):
     dt = lmp.extract_global("dt")
     lmp.close()
     info = {"test": test.name, "parameters": params, **runinfo.var_fields(variables),
-            "data_file": str(Path(data).resolve()), "pack_lo": lo, "pack_hi": hi,
-            "area_m2": (hi[0] - lo[0]) * (hi[1] - lo[1]), "height_m": hi[2] - lo[2],
+            "data_file": str(Path(data).resolve()), **sample_size(lo, hi),
             "dt": dt, "wall_time_s": wall, "ranks": runner.size, "pace": loading_pace}
     if runner.root:
         runinfo.write(out / TEST_INFO, info)
     runner.barrier()
     return info
+
+
+def sample_size(lo, hi):
+    """test.json's sample: its extent (pack_lo, pack_hi) and the initial cross-section and
+    height that the readers divide by."""
+    return {"pack_lo": lo, "pack_hi": hi, "area_m2": (hi[0] - lo[0]) * (hi[1] - lo[1]),
+            "height_m": hi[2] - lo[2]}
 
 
 def read_test(folder, table):
@@ -137,13 +143,11 @@ def script_info(path):
     the -var values, the data file, the time step and the sample's initial extent from the
     data file (as run_test computes it); the wall time is not recorded (None)."""
     variables = runinfo.read_script_vars(path)
-    data = datafile.read(_script_path(variables["data"], variables["out"], Path(path).parent))
-    x, r = data.positions, 0.5 * data.diameters
-    lo, hi = (x - r[:, None]).min(axis=0).tolist(), (x + r[:, None]).max(axis=0).tolist()
+    data_file = _script_path(variables["data"], variables["out"], Path(path).parent)
+    data = datafile.read(data_file)
     return {"test": variables["test"], **runinfo.var_fields(variables),
-            "data_file": str(_script_path(variables["data"], variables["out"],
-                                          Path(path).parent)), "pack_lo": lo, "pack_hi": hi,
-            "area_m2": (hi[0] - lo[0]) * (hi[1] - lo[1]), "height_m": hi[2] - lo[2],
+            "data_file": str(data_file),
+            **sample_size(*geo.extent(data.positions, 0.5 * data.diameters)),
             "dt": float(variables["dt"]), "wall_time_s": None}
 
 

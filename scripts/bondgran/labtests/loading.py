@@ -98,6 +98,7 @@ def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_str
     first = np.nonzero(broken_bonds(table) > 0)[0]
     past_peak = bool(stop_fraction > 0 and platen[-1] < final_strain * (1 - 1e-9)
                      and peak_row < len(stress) - 1)
+    rotation = rotation_at(table, peak_row)
     return {
         "peak_pa": peak, "peak_is_real": past_peak,
         "strain_at_peak": float(axial[peak_row]), "platen_strain_at_peak": float(platen[peak_row]),
@@ -119,10 +120,10 @@ def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_str
         "platen_strain_final": float(platen[-1]),
         **quasi_static_check(table, stress, peak_row),
         "steps": int(table["step"][-1]),
-        "rotation_at_peak_deg": rotation_at(table, peak_row),
+        "rotation_at_peak_deg": rotation,
     } | reading_checks(int(broken_bonds(table)[peak_row]), past_peak,
                        _fit(axial[window], stress[window]), _fit(axial[window], lateral[window]),
-                       rotation_at(table, peak_row))
+                       rotation)
 
 
 def rotation_at(table, row):

@@ -44,8 +44,13 @@ def pack_geometry(runner, data):
     """Box around the spheres' surfaces (lower, upper corner) and the largest diameter of a
     pack or bonded data file."""
     x, r = pack_spheres(runner, data)
-    return {"lo": (x - r[:, None]).min(axis=0).tolist(),
-            "hi": (x + r[:, None]).max(axis=0).tolist(), "dmax": float(2 * r.max())}
+    lo, hi = extent(x, r)
+    return {"lo": lo, "hi": hi, "dmax": float(2 * r.max())}
+
+
+def extent(x, r):
+    """(lower, upper corner) of the box around the spheres' surfaces, as lists."""
+    return (x - r[:, None]).min(axis=0).tolist(), (x + r[:, None]).max(axis=0).tolist()
 
 
 def porosity_in_cube(x, r, side):
