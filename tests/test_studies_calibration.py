@@ -102,6 +102,24 @@ def test_a_target_the_model_cannot_reach_does_not_stall_the_others():
     assert max(mu_c for (_, mu_c, _), _, _ in done) >= 8.0
 
 
+def test_the_ensembles_tests_are_said_quasi_static_and_valid_or_not():
+    """tests_summary over two packs: every test quasi-static, past a real peak and valid gives
+    the line that says so; one uniaxial test that turned gives NOT valid with its reason."""
+    def obs(**values):
+        base = {"youngs_modulus_tangent_pa": 2.0, "poisson_ratio_tangent": 0.2, "ucs_pa": 1.0,
+                "tensile_strength_pa": 0.5, "quasi_static": True, "peak_is_real": True,
+                "valid": True, "reading_problems": ""}
+        return {"values": {**base, **values}}
+    good = calibration.tests_summary({"ucs": [obs(), obs()], "tension": [obs(), obs()]})
+    assert good["all_valid"] and good["reading_problems"] == []
+    assert calibration.tests_verdict(good) == ("every test quasi-static, every peak real, "
+                                               "every reading valid")
+    turned = obs(valid=False, reading_problems="the sample turned 9 deg by the peak")
+    bad = calibration.tests_summary({"ucs": [obs(), turned], "tension": [obs(), obs()]})
+    assert calibration.tests_verdict(bad).endswith(
+        "NOT valid: the sample turned 9 deg by the peak")
+
+
 def test_k_s_over_k_n_is_a_lever_of_the_parallel_model_only():
     parallel = scene.load(None, ["material.model=parallel"])
     assert calibration.scaled(parallel, mu_s=0.5)["material"]["stiffness_ratio"] == \
@@ -155,6 +173,7 @@ def test_reach_then_calibrate_on_small_packs(tmp_path):
     # the central model has no lever for nu: it is checked, not searched
     assert report["mu_shear_stiffness"] == 1.0 and "nu" in report["verdicts"]
     assert "(not calibrated: the central model has no lever for nu" in proc.stdout
+    assert "calibrate: the chosen ensemble: " in proc.stdout and "; the check run: " in proc.stdout
     e = report["verdicts"]["E"]
     assert e["ensemble_mean"] == pytest.approx(3.0, rel=1e-9)
     for verdict in report["verdicts"].values():

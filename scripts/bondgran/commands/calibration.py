@@ -277,6 +277,8 @@ def cmd_calibrate_tests(args):
         TESTS, groups, check_prepared, fresh, calibrated, "check", args.out / "check"))
     if not world.root:
         return
+    world.say(f"calibrate: the chosen ensemble: {calibration.tests_verdict(stats)}; the check "
+              f"run: {calibration.tests_verdict(check)}")
     verdicts = {}
     for name, (_, observable) in calibration.TEST_TARGETS.items():
         if targets.get(name) is None:

@@ -211,7 +211,9 @@ def crush_verdicts(targets, stats, values):
 
 def tests_summary(found):
     """The statistics of E, nu, UCS and T over the members ({test report: observations}: the
-    uniaxial and tension tests on the same packs), and of UCS / T pack by pack."""
+    uniaxial and tension tests on the same packs), of UCS / T pack by pack, and whether every
+    test was quasi-static, went past a real peak and read valid (reading_problems: the
+    reasons of those that did not, once each)."""
     ucs, pull = found["ucs"], found["tension"]
     ratio = [u["values"]["ucs_pa"] / t["values"]["tensile_strength_pa"]
              for u, t in zip(ucs, pull)]
@@ -226,7 +228,20 @@ def tests_summary(found):
                 [o["values"]["youngs_modulus_tangent_pa"] for o in pull]),
             "ucs_over_tensile": st.statistics(ratio),
             "all_quasi_static": all(o["values"]["quasi_static"] for o in ucs + pull),
-            "all_real_peaks": all(o["values"]["peak_is_real"] for o in ucs + pull)}
+            "all_real_peaks": all(o["values"]["peak_is_real"] for o in ucs + pull),
+            "all_valid": all(o["values"]["valid"] for o in ucs + pull),
+            "reading_problems": sorted({o["values"]["reading_problems"] for o in ucs + pull
+                                        if not o["values"]["valid"]})}
+
+
+def tests_verdict(stats):
+    """One line on an ensemble's tests (tests_summary): quasi-static, real peaks, valid."""
+    said = ["every test quasi-static" if stats["all_quasi_static"]
+            else "NOT every test quasi-static",
+            "every peak real" if stats["all_real_peaks"] else "NOT every peak real",
+            "every reading valid" if stats["all_valid"]
+            else "NOT valid: " + "; ".join(stats["reading_problems"])]
+    return ", ".join(said)
 
 
 def tests_lam(stats, targets):
