@@ -75,6 +75,22 @@ def test_every_bonded_script_includes_the_material_and_takes_model_variables():
     assert (INPUTS / f"material_{model.MODELS[0]}.in").exists()
 
 
+def test_a_lab_tests_record_holds_every_material_and_loading_variable():
+    """inputs/test_record.in writes a line for every -var of material.in and of the loading
+    every lab test shares (labtests.base.loading_variables), so a folder made by a script alone
+    reads with the material it ran with; each lab script includes it last."""
+    from bondgran.labtests import base as labtest
+    recorded = set(re.findall(r"^(?:print\s+\"\"\")?(\w+) \$", (INPUTS / "test_record.in").read_text(),
+                              re.M))
+    loading = labtest.loading_variables(scene.defaults(), "x.data", "out", 1e-4,
+                                        {"lo": [0, 0, 0], "hi": [1, 1, 1], "dmax": 0.01},
+                                        {"rate": 1.0, "ramp_strain": 0.01, "final_strain": 0.5})
+    wanted = (set(index_defaults("material.in")) - {"breaklog", "logkey"}) | set(loading)
+    assert wanted <= recorded, wanted - recorded
+    for name in ("ucs.in", "tension.in", "brazilian.in", "triaxial.in"):
+        assert "include         ${inputs}/test_record.in" in (INPUTS / name).read_text(), name
+
+
 def test_the_ghost_cutoff_holds_the_longest_bond_before_it_breaks():
     material = scene.defaults()["material"]
     assert model.ghost_cutoff(material, 0.01, 1e-4, 2e-3) == pytest.approx(
