@@ -75,20 +75,39 @@ def test_every_bonded_script_includes_the_material_and_takes_model_variables():
     assert (INPUTS / f"material_{model.MODELS[0]}.in").exists()
 
 
+def recorded(*scripts):
+    """The names a record's print lines write ("name ${...}" or "name $(...)")."""
+    return {name for script in scripts for name in
+            re.findall(r"^(?:print\s+\"\"\")?(\w+) \$", (INPUTS / script).read_text(), re.M)}
+
+
 def test_a_lab_tests_record_holds_every_material_and_loading_variable():
-    """inputs/test_record.in writes a line for every -var of material.in and of the loading
-    every lab test shares (labtests.base.loading_variables), so a folder made by a script alone
-    reads with the material it ran with; each lab script includes it last."""
+    """inputs/test_record.in writes a line for every -var of material.in (material_record.in)
+    and of the loading every lab test shares (labtests.base.loading_variables), so a folder
+    made by a script alone reads with the material it ran with; each lab script includes it
+    last."""
     from bondgran.labtests import base as labtest
-    recorded = set(re.findall(r"^(?:print\s+\"\"\")?(\w+) \$", (INPUTS / "test_record.in").read_text(),
-                              re.M))
     loading = labtest.loading_variables(scene.defaults(), "x.data", "out", 1e-4,
                                         {"lo": [0, 0, 0], "hi": [1, 1, 1], "dmax": 0.01},
                                         {"rate": 1.0, "ramp_strain": 0.01, "final_strain": 0.5})
     wanted = (set(index_defaults("material.in")) - {"breaklog", "logkey"}) | set(loading)
-    assert wanted <= recorded, wanted - recorded
+    assert wanted <= recorded("test_record.in", "material_record.in"), \
+        wanted - recorded("test_record.in", "material_record.in")
+    assert "include         ${inputs}/material_record.in" in \
+        (INPUTS / "test_record.in").read_text()
     for name in ("ucs.in", "tension.in", "brazilian.in", "triaxial.in"):
         assert "include         ${inputs}/test_record.in" in (INPUTS / name).read_text(), name
+
+
+def test_a_compress_runs_record_holds_every_variable_the_driver_gives():
+    """compress.in's own record (its last lines and material_record.in) writes every -var the
+    driver gives it (pipeline.compress.compress_variables) but the data file's output path."""
+    from bondgran.pipeline import compress
+    given = compress.compress_variables(scene.defaults(), "crush", "x.data", "out", 1e-4,
+                                        {"lo": [0, 0, 0], "hi": [1, 1, 1], "dmax": 0.01})
+    assert set(given) - {"breaklog", "logkey"} <= recorded("compress.in", "material_record.in")
+    text = (INPUTS / "compress.in").read_text()
+    assert text.rstrip().endswith("include         ${inputs}/material_record.in")
 
 
 def test_the_ghost_cutoff_holds_the_longest_bond_before_it_breaks():

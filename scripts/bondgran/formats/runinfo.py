@@ -15,7 +15,7 @@ from .files import write_json
 
 INFO = "run.json"             # a compress run's (pipeline.compress)
 TEST_INFO = "test.json"       # a laboratory test's (labtests.base)
-SCRIPT_VARS = "script_vars.txt"   # what a lab test's script writes by itself (test_record.in)
+SCRIPT_VARS = "script_vars.txt"   # what a script writes by itself (test_record.in, compress.in)
 STEPS = "steps.dat"
 BREAKS = "breaks.txt"
 SPHERES = "spheres.csv"
@@ -72,6 +72,22 @@ def read(path):
     if "var_values" not in info:
         info["var_values"] = var_fields(info["variables"])["var_values"]
     return info
+
+
+def script_path(name, out, folder):
+    """A path a script was given, relative to the folder it ran in: the one that `out` (its
+    output folder as the script was given it) is relative to."""
+    name, out = Path(name), Path(out)
+    if name.is_absolute() or out.is_absolute():
+        return name
+    return folder.resolve().parents[len(out.parts) - 1] / name if out.parts else folder / name
+
+
+def read_script_record(path):
+    """(the -var values as strings, the data file's path) of a script's own record
+    (SCRIPT_VARS, in the folder it wrote)."""
+    variables = read_script_vars(path)
+    return variables, script_path(variables["data"], variables["out"], Path(path).parent)
 
 
 def read_script_vars(path):

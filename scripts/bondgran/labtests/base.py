@@ -129,21 +129,11 @@ def read_test(folder, table):
     return info, steptable.read(folder / table)
 
 
-def _script_path(name, out, folder):
-    """A path the script was given, relative to the folder it ran in: the one that `out` (the
-    test's folder as the script was given it) is relative to."""
-    name, out = Path(name), Path(out)
-    if name.is_absolute() or out.is_absolute():
-        return name
-    return folder.resolve().parents[len(out.parts) - 1] / name if out.parts else folder / name
-
-
 def script_info(path):
     """What test.json holds that the readers take, from a script's record (runinfo.SCRIPT_VARS):
     the -var values, the data file, the time step and the sample's initial extent from the
     data file (as run_test computes it); the wall time is not recorded (None)."""
-    variables = runinfo.read_script_vars(path)
-    data_file = _script_path(variables["data"], variables["out"], Path(path).parent)
+    variables, data_file = runinfo.read_script_record(path)
     data = datafile.read(data_file)
     return {"test": variables["test"], **runinfo.var_fields(variables),
             "data_file": str(data_file),

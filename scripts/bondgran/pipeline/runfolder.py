@@ -2,9 +2,10 @@
 write there (formats.runinfo names the files), which analyses, plots and reports take
 (doc/outputs.md lists every file and column).
 
-inputs/compress.in writes steps.dat, breaks.txt, snap.lammpstrj and bonds.dump into the folder;
-the driver adds run.json (scene, parameters, -var values, pack bounds, box; pipeline.compress)
-and spheres.csv (final positions and radii). Each file is read once, when first used, with numpy
+inputs/compress.in writes steps.dat, breaks.txt, snap.lammpstrj and bonds.dump into the folder,
+and its own record script_vars.txt at the end; the driver adds run.json (scene, parameters, -var
+values, pack bounds, box; pipeline.compress) and spheres.csv (final positions and radii). A
+folder made by compress.in alone is read from its record and the data file it names. Each file is read once, when first used, with numpy
 (the dumps at full precision, the snapshot dump a frame at a time: dumpfile.DumpFrames);
 RunFolder.universe() opens the run in MDAnalysis.
 """
@@ -14,8 +15,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ..formats import breaklog, dumpfile, runinfo, spherecsv, steptable
-from ..formats.runinfo import BOND_COLUMNS, BOND_DUMP, BREAKS, INFO, SNAPSHOTS, SPHERES, STEPS
+from . import geometry as geo
+from ..errors import AnalysisError
+from ..formats import breaklog, datafile, dumpfile, runinfo, spherecsv, steptable
+from ..formats.runinfo import (BOND_COLUMNS, BOND_DUMP, BREAKS, INFO, SCRIPT_VARS, SNAPSHOTS,
+                               SPHERES, STEPS)
 
 
 class RunFolder:
@@ -36,8 +40,16 @@ class RunFolder:
     def info(self):
         """run.json: scene, parameters, variables and var_values (the -var values as strings
         and as numbers: runinfo.read), pack_lo/pack_hi (the pack's bounds before the run),
-        platen travel and final speed, wall time, ranks, box."""
-        return runinfo.read(self.folder / INFO)
+        platen travel and final speed, wall time, ranks, box. A folder made by compress.in
+        alone: its record's -var values, the data file and the pack's bounds from it, no
+        parameters (script_info)."""
+        if (self.folder / INFO).exists():
+            return runinfo.read(self.folder / INFO)
+        if (self.folder / SCRIPT_VARS).exists():
+            return script_info(self.folder / SCRIPT_VARS)
+        raise AnalysisError(f"{self.folder} holds no finished compress run: neither {INFO} "
+                            f"(written by ./bondgran) nor {SCRIPT_VARS} (by inputs/compress.in "
+                            "once the run has ended)")
 
     @property
     def dt(self):
@@ -65,8 +77,13 @@ class RunFolder:
 
     @cached_property
     def radii(self):
-        """Radius of each atom, indexed by atom ID - 1."""
-        ids, _, r = spherecsv.read_spheres(self.folder / SPHERES)
+        """Radius of each atom, indexed by atom ID - 1 (from spheres.csv, or for a folder
+        without it, from the data file the run started from)."""
+        if (self.folder / SPHERES).exists():
+            ids, _, r = spherecsv.read_spheres(self.folder / SPHERES)
+        else:
+            data = datafile.read(self.data_file)
+            ids, r = data.ids, 0.5 * data.diameters
         radii = np.empty(int(ids.max()))
         radii[ids - 1] = r
         return radii
@@ -121,3 +138,14 @@ class RunFolder:
                 self.data_file, self.folder / SNAPSHOTS, frames,
                 dt=self.dt, frames=self.dump_frames, bonds=bonds)
         return self._universes[bonds]
+
+
+def script_info(path):
+    """What run.json holds that the readers take, from compress.in's own record (SCRIPT_VARS):
+    the -var values, the data file, and the pack's bounds before the run from the data file
+    (as pipeline.compress computes them); no parameters (None: the run had no scene)."""
+    variables, data_file = runinfo.read_script_record(path)
+    data = datafile.read(data_file)
+    lo, hi = geo.extent(data.positions, 0.5 * data.diameters)
+    return {"scene": variables["scene"], **runinfo.var_fields(variables),
+            "data_file": str(data_file), "pack_lo": lo, "pack_hi": hi, "parameters": None}
