@@ -148,6 +148,26 @@ def test_the_elastic_disc_means_obey_the_mean_value_property():
     assert means[3][0] < means[2][0] < means[1][0] < means[0][0]
 
 
+def test_the_flattened_discs_load_is_the_point_loads_in_the_limit_and_hondros_at_the_centre():
+    """The load spread over the loading angle 2 alpha: as alpha -> 0 the circle means are
+    Frocht's point-load ones; at the centre the closed forms of the superposition,
+    (sin 2a - a) / sin a and (sin 2a + a) / sin a (tension, compression); the mean value
+    property holds for it too (m_x - m_z is the centre's sum at every radius); the BTS factor
+    at 20 degrees is 0.965, within Wang et al.'s 0.95-0.96."""
+    for c in (0.05, 0.15, 0.3):
+        assert brazilian.elastic_centre_means(c, 1e-4) == pytest.approx(
+            brazilian.elastic_centre_means(c), rel=1e-9)
+    a = math.radians(10)
+    m_x, m_z = brazilian.elastic_centre_means(0.002, 20)
+    assert m_x == pytest.approx((math.sin(2 * a) - a) / math.sin(a), rel=1e-4)
+    assert m_z == pytest.approx((math.sin(2 * a) + a) / math.sin(a), rel=1e-4)
+    for c in (0.05, 0.15, 0.3):
+        x, z = brazilian.elastic_centre_means(c, 20)
+        assert x - z == pytest.approx(m_x - m_z, abs=2e-3)
+    assert brazilian.centre_tension_factor(20) == pytest.approx(0.9645, abs=1e-4)
+    assert brazilian.centre_tension_factor(0) == 1.0
+
+
 def disc_table(sxx_ratio=0.6, rows=300, first=200, peak_row=250):
     """A brazilian.dat table of a disc D = 2, t = 1 (2F / (pi D t) = F / pi): the load rises
     linearly, the first bond breaks at row `first`, the peak at `peak_row`, then the load falls;

@@ -161,6 +161,42 @@ def test_brazilian_on_a_small_disc(tmp_path):
     assert "BTS = 2 F_peak / (pi D t)" in proc.stdout
 
 
+@pytest.mark.slow
+def test_a_flattened_disc_has_its_flats_and_its_bts(tmp_path):
+    """pack.flat_angle = 20 cuts two flats at R cos(10 deg) from the centre (no sphere reaches
+    past them, the highest reach within a small diameter of them); the Brazilian test on it
+    takes D as its width, loads the flats and reads BTS = 0.965 x 2 F_peak / (pi D t)."""
+    disc = tmp_path / "disc"
+    sets = ["--set", "pack.dmin=0.001", "--set", "pack.dmax=0.005"]
+    bondgran("--quiet", "pack", "--set", "pack.side=0.05", "--set", "pack.thickness=0.025",
+             "--set", "pack.N=5000", "--set", "pack.flat_angle=20", *sets, "--out", disc)
+    data = datafile.read(disc / "pack.data")
+    reach = np.abs(data.positions[:, 2] - 0.025) + 0.5 * data.diameters
+    flat = 0.025 * math.cos(math.radians(10))
+    assert reach.max() <= flat and reach.max() > flat - 0.002
+    assert len(data.ids) < 5000
+    out = tmp_path / "bts"
+    bondgran("--quiet", "brazilian", "--pack", disc / "pack.data", *sets,
+             "--set", "material.tension=5e-4", "--set", "material.compression=5e-4",
+             "--set", "brazilian.rate=0.0025", "--set", "brazilian.flat_angle=20",
+             "--out", out)
+    member = json.loads((out / "brazilian.json").read_text())["members"][0]
+    _, table = brazilian.labtest.read_test(out / "test", brazilian.TABLE)
+    xc, zc, diameter, thickness, a, count = np.loadtxt(out / "test" / "disc.txt")
+    x, r = data.positions[:, 0], 0.5 * data.diameters
+    assert diameter == pytest.approx((x + r).max() - (x - r).min(), rel=1e-12)   # its width
+    assert diameter == pytest.approx(0.05, rel=1e-2)
+    gap = table["z_top"][0] - table["z_bottom"][0]
+    z = data.positions[:, 2]
+    assert gap == pytest.approx((z + r).max() - (z - r).min(), rel=1e-9)  # on the flats
+    assert gap <= 2 * flat
+    load = 0.5 * (table["F_top"] + table["F_bottom"])
+    assert member["bts_pa"] == pytest.approx(
+        brazilian.centre_tension_factor(20) * 2 * load.max() / (math.pi * diameter * thickness),
+        rel=1e-12)
+    assert 0.6 < member["centre_compression_ratio"] < 1.5
+
+
 def test_brazilian_refuses_a_pack_that_is_not_a_disc(tmp_path):
     """The small scene's cube between the Brazilian platens would be a uniaxial test read as a
     Brazilian one: refused, with the share of spheres outside the disc's circle."""

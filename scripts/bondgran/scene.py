@@ -44,6 +44,10 @@ PARAMETERS = {
         "thickness": (0.0, "0+", "length", "0: the pack fills the cube; > 0: a disc (a cylinder "
                       "with its axis along y) of diameter pack.side and this thickness [m], as "
                       "the Brazilian test packs"),
+        "flat_angle": (0.0, "0+", None, "a disc (pack.thickness > 0): two parallel flats at "
+                       "the ends of its z diameter, each spanning this loading angle 2 alpha "
+                       "[degrees] (a flattened Brazilian disc; the spheres reaching past them "
+                       "are removed); 0: round"),
         "dmin": (0.002, "+", "length", "smallest diameter [m]"),
         "dmax": (0.01, "+", "length", "largest diameter [m]"),
         "q": (3.65, "+", None, "exponent of the number distribution n(d) ~ d^-q"),
@@ -161,6 +165,11 @@ PARAMETERS = {
         "diameter": (0.1, "+", "length", "Brazilian test: the disc's diameter D [m] (its "
                      "spheres: the pack's size law at the pack's solid fraction)"),
         "thickness_ratio": (0.5, "+", None, "Brazilian test: the disc's thickness / D"),
+        "flat_angle": (0.0, "0+", None, "Brazilian test: 0: a round disc between flat "
+                       "platens (ISRM's BTS = 2F / (pi D t)); > 0: a flattened disc (Wang et "
+                       "al. 2004), its flats each spanning this loading angle 2 alpha "
+                       "[degrees], about 20 as users cut them (BTS = the centre's elastic "
+                       "tension, 0.965 x 2F / (pi D t) at 20; doc/brazilian.md)"),
         "rate": ("auto", "auto/+", "strain rate", "Brazilian test: nominal strain rate of the "
                  "diameter [1/s] (each platen moves at rate x D / 2; auto, the ramp, damping, "
                  "time step and skin as ucs.*'s)"),
@@ -365,6 +374,14 @@ def validate(p):
     if p["ucs"]["damping"] >= 1.0:
         raise SceneError(f"ucs.damping = {p['ucs']['damping']}: local damping must be below 1 "
                          "(at 1 it would reverse the force)")
+    for section in ("pack", "brazilian"):
+        if p[section]["flat_angle"] >= 60.0:
+            raise SceneError(f"{section}.flat_angle = {p[section]['flat_angle']}: a loading "
+                             "angle below 60 degrees (about 20 as users cut the flats)")
+    if pk["flat_angle"] > 0 and pk["thickness"] == 0:
+        raise SceneError("pack.flat_angle > 0 cuts the flats of a disc: it needs "
+                         "pack.thickness > 0 (the brazilian command sets both from "
+                         "brazilian.flat_angle)")
     if p["brazilian"]["thickness_ratio"] > 1.0 or p["brazilian"]["centre_fraction"] >= 0.5:
         raise SceneError("brazilian.thickness_ratio must be at most 1 and "
                          "brazilian.centre_fraction below 0.5 (a region inside the disc)")
@@ -396,6 +413,16 @@ def pack_volume(pack):
     if pack["thickness"] > 0:
         return math.pi / 4.0 * pack["side"] ** 2 * pack["thickness"]
     return pack["side"] ** 3
+
+
+def sample_volume(pack):
+    """The volume of the sample the pack becomes: pack_volume, less a flattened disc's two
+    circular segments of half-angle alpha (R^2 (alpha - sin alpha cos alpha) t each)."""
+    if pack["thickness"] > 0 and pack["flat_angle"] > 0:
+        alpha, radius = math.radians(pack["flat_angle"]) / 2, pack["side"] / 2
+        segment = radius ** 2 * (alpha - math.sin(alpha) * math.cos(alpha))
+        return pack_volume(pack) - 2 * segment * pack["thickness"]
+    return pack_volume(pack)
 
 
 def expected_porosity(pack):

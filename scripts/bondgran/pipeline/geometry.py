@@ -53,6 +53,12 @@ def extent(x, r):
     return (x - r[:, None]).min(axis=0).tolist(), (x + r[:, None]).max(axis=0).tolist()
 
 
+def inside_flats(x, r, side, flat_angle):
+    """The spheres of a disc of diameter `side` centred at z = side / 2 that stay within its
+    flats at R cos(alpha) either side of the centre (2 alpha = flat_angle, degrees)."""
+    return np.abs(x[:, 2] - 0.5 * side) + r <= 0.5 * side * math.cos(math.radians(flat_angle) / 2)
+
+
 def porosity_in_cube(x, r, side):
     """1 - (sphere volume inside [0, side]^3) / side^3; caps cut by one face are subtracted.
     The same bits on every machine: products rather than numpy's power (whose SIMD paths

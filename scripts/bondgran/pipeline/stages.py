@@ -44,11 +44,14 @@ def run_pack(runner, params, out):
     lmp, wall = runner.script("pack.in", variables, out / "pack.log")
     x, r = geo.gather_spheres(lmp)
     lmp.close()
+    if pk["thickness"] > 0 and pk["flat_angle"] > 0:
+        x, r = cut_flats(runner, out / "pack.data", x, r, pk)
     summary = {
         "spheres": len(r),
-        # a disc's spheres all lie inside it: the porosity is their volume's share
+        # a disc's spheres all lie inside it (and a flattened one's inside its flats): the
+        # porosity is their volume's share
         "porosity_in_cube": geo.porosity_in_cube(x, r, pk["side"]) if pk["thickness"] == 0
-        else 1.0 - float(np.sum(4.0 / 3.0 * np.pi * r ** 3)) / scn.pack_volume(pk),
+        else 1.0 - float(np.sum(4.0 / 3.0 * np.pi * r ** 3)) / scn.sample_volume(pk),
         "porosity_expected": scn.expected_porosity(pk),
         "diameter_min": 2 * r.min(), "diameter_max": 2 * r.max(),
         "diameter_mean": 2 * r.mean(), "mean_d3": float(np.mean((2 * r) ** 3)),
@@ -63,6 +66,25 @@ def run_pack(runner, params, out):
                f"{summary['porosity_in_cube']:.4f} (expected {summary['porosity_expected']:.4f})"
                f" in {wall:.1f} s")
     return summary
+
+
+def cut_flats(runner, data, x, r, pk):
+    """A flattened Brazilian disc (Wang et al. 2004) from the packed disc: two parallel flats at
+    the ends of its z diameter, each spanning the loading angle 2 alpha = pack.flat_angle, at
+    R cos(alpha) from its centre; the spheres that reach past them are removed, as grinding the
+    flats removes the grains it cuts. The kept spheres, numbered 1..n in their IDs' order (the
+    same on any rank count), replace the data file; returns their positions and radii."""
+    keep = geo.inside_flats(x, r, pk["side"], pk["flat_angle"])
+    x, r = x[keep], r[keep]
+    if runner.root:
+        box = datafile.read(data, sections=("Atoms",)).box
+        datafile.write(data, f"LAMMPS data file: a disc of diameter {pk['side']} m with flats "
+                       f"over {pk['flat_angle']} degrees, written by bondgran pack", box,
+                       np.arange(1, len(r) + 1), x, r, pk["density"])
+    runner.barrier()
+    runner.say(f"pack: flats over {pk['flat_angle']} degrees removed {int((~keep).sum())} "
+               f"spheres")
+    return x, r
 
 
 def run_bond(runner, params, pack_data, out):
