@@ -368,6 +368,37 @@ namespace BondgranParallelLaw {
     out.energy = 0.5 * (Kc * squeeze * squeeze + Kt * dot(xi, xi));
   }
 
+  // Rolling resistance of a contact (elastic-plastic, Iwashita & Oda 1998, Ai et al. 2011's
+  // type C without its dashpot): a rotational spring K_r of the relative rolling rotation theta
+  // of b against a (the tangential part of w_b - w_a integrated over time, turned into the
+  // contact's current plane as it goes, keeping its length; twisting is free), its moment
+  // limited by `limit` (mu_r R* F_n): -K_r theta on b, the opposite on a. It stands in for the
+  // grains' interlocking that spheres lack (Estrada et al. 2011: rolling resistance plays the
+  // part of angularity). n: the unit normal from a to b; with `increment` theta first moves by
+  // the relative rotation over dt. Returns the energy the moment's slip dissipated.
+  inline double rolling(const double *n, const double *wa, const double *wb, double Kr,
+                        double limit, double dt, bool increment, double *theta, double *ma,
+                        double *mb, double &energy)
+  {
+    double theta0[3] = {theta[0], theta[1], theta[2]};
+    if (increment) {
+      const double before = sqrt(dot(theta, theta)), tn = dot(theta, n);
+      for (int k = 0; k < 3; k++) theta0[k] = theta[k] - tn * n[k];
+      const double after = sqrt(dot(theta0, theta0));
+      const double keep = after > 0.0 ? before / after : 0.0;
+      const double dw[3] = {wb[0] - wa[0], wb[1] - wa[1], wb[2] - wa[2]};
+      const double dwn = dot(dw, n);
+      for (int k = 0; k < 3; k++) {
+        theta0[k] *= keep;
+        theta[k] = theta0[k] + (dw[k] - dwn * n[k]) * dt;
+      }
+    }
+    const double slip = coulomb(theta0, theta, Kr, limit, 1.0, mb);
+    for (int k = 0; k < 3; k++) ma[k] = -mb[k];
+    energy = 0.5 * Kr * dot(theta, theta);
+    return slip;
+  }
+
   // the overlap of two spheres of radii ra, rb at their reference positions (0 if apart)
   inline double rest_overlap(const double *ref_a, const double *ref_b, double ra, double rb)
   {

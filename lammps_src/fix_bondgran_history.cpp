@@ -177,6 +177,14 @@ void FixBondgranHistory::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  // a file of another layout (before the rolling springs: 4 values a contact) would be read
+  // shifted: refused
+  const int size = static_cast<int>(extra[nlocal][m]), count = static_cast<int>(extra[nlocal][m + 1]);
+  if (size != 2 + (1 + VALUES) * count)
+    error->one(FLERR, "fix {}: atom {} holds {} contact values for {} contacts in the restart "
+                      "file, not {} a contact: the file was written by another version of the "
+                      "bondgran styles; start again from its data file", ID,
+               atom->tag[nlocal], size - 2, count, 1 + VALUES);
   unpack_exchange(nlocal, &extra[nlocal][m + 1]);
 }
 

@@ -24,7 +24,8 @@ namespace LAMMPS_NS {
 class FixBondgranHistory : public Fix {
  public:
   static constexpr const char *ID = "bondgran_history";
-  static constexpr int VALUES = 4;    // a spring's displacement and the rest overlap
+  // a contact's tangential spring (3), its rest overlap, its rolling spring (3)
+  static constexpr int VALUES = 7;
 
   // the style that holds the springs between list builds
   class Holder {

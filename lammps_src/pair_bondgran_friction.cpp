@@ -2,11 +2,14 @@
    bondgran_law_parallel.h (contact); see doc/pair_bondgran_friction.md.
 
    pair_style bondgran/friction
-   pair_coeff I J k_c k_t mu      (normal and tangential stiffness per area, friction coefficient)
+   pair_coeff I J k_c k_t mu [rolling mu_r]   (normal and tangential stiffness per area, friction
+                                              coefficient; rolling resistance coefficient)
 
    Every overlapping pair without an intact bond gets F_n = k_c A overlap (A = pi r_min^2, as the
    simplest model's contact) and a tangential spring k_t A limited by mu F_n, which gives both
-   spheres a torque. The contact list (bondgran_contacts.h) holds every pair within r_i + r_j +
+   spheres a torque; with rolling mu_r > 0 a rolling spring k_t A R*^2 (R* = r_i r_j / (r_i +
+   r_j)) of the spheres' relative rolling rotation, its moment limited by mu_r R* F_n
+   (BondgranParallelLaw::rolling). The contact list (bondgran_contacts.h) holds every pair within r_i + r_j +
    skin, bonded ones too: a pair's special 1-2 list tells whether it is bonded as the force loop
    meets it, so a pair whose bond broke is a contact from the next evaluation on (the bond style
    gives it the normal force in the evaluation that breaks it). Each pair is held by the rank of
@@ -41,7 +44,8 @@ using namespace LAMMPS_NS;
 using BondgranParallelLaw::ContactLoads;
 
 PairBondgranFriction::PairBondgranFriction(LAMMPS *lmp) :
-    Pair(lmp), kc(nullptr), kt(nullptr), mu(nullptr), maxrad(nullptr), history(nullptr),
+    Pair(lmp), kc(nullptr), kt(nullptr), mu(nullptr), mur(nullptr), maxrad(nullptr),
+    history(nullptr),
     bonds_then(-1)
 {
   single_enable = 1;
@@ -59,6 +63,7 @@ PairBondgranFriction::~PairBondgranFriction()
     memory->destroy(kc);
     memory->destroy(kt);
     memory->destroy(mu);
+    memory->destroy(mur);
     delete[] maxrad;
   }
 }
@@ -74,6 +79,7 @@ void PairBondgranFriction::allocate()
   memory->create(kc, n + 1, n + 1, "pair:kc");
   memory->create(kt, n + 1, n + 1, "pair:kt");
   memory->create(mu, n + 1, n + 1, "pair:mu");
+  memory->create(mur, n + 1, n + 1, "pair:mur");
   maxrad = new double[n + 1];
 }
 
@@ -84,6 +90,7 @@ void PairBondgranFriction::build()
 {
   contacts.build(lmp, false, BondgranContacts::SMALLER_ID);
   xi.assign(3 * (size_t) contacts.size(), 0.0);
+  roll.assign(3 * (size_t) contacts.size(), 0.0);
   rest.assign(contacts.size(), 0.0);
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
@@ -95,7 +102,10 @@ void PairBondgranFriction::build()
       history->find(a, tag[b], value);
     else
       history->find(b, tag[a], value);
-    for (int k = 0; k < 3; k++) xi[3 * m + k] = value[k];
+    for (int k = 0; k < 3; k++) {
+      xi[3 * m + k] = value[k];
+      roll[3 * m + k] = value[4 + k];
+    }
     rest[m++] = value[3];
   });
   history->live = true;
@@ -113,10 +123,13 @@ void PairBondgranFriction::save_history()
   const int nlocal = atom->nlocal;
   int m = 0;
   contacts.for_each([&](int i, int j) {
-    const double *spring = &xi[3 * m];
-    const double value[FixBondgranHistory::VALUES] = {spring[0], spring[1], spring[2], rest[m]};
+    const double *spring = &xi[3 * m], *turn = &roll[3 * m];
+    const double value[FixBondgranHistory::VALUES] = {spring[0], spring[1], spring[2], rest[m],
+                                                      turn[0],   turn[1],   turn[2]};
     m++;
-    if (value[0] == 0.0 && value[1] == 0.0 && value[2] == 0.0 && value[3] == 0.0) return;
+    bool empty = true;
+    for (double v : value) empty = empty && v == 0.0;
+    if (empty) return;
     if (i < nlocal) history->store(i, tag[j], value);
     if (j < nlocal) history->store(j, tag[i], value);
   });
@@ -139,7 +152,7 @@ void PairBondgranFriction::find_bonded(bool broke)
     const bool now = BondgranUtil::find_tag(atom->special[o], atom->nspecial[o][0], tag[other]) >= 0;
     if (ref && bonded[m] && !now) {
       rest[m] = BondgranParallelLaw::rest_overlap(ref[i], ref[j], atom->radius[i], atom->radius[j]);
-      const double value[FixBondgranHistory::VALUES] = {0.0, 0.0, 0.0, rest[m]};
+      const double value[FixBondgranHistory::VALUES] = {0.0, 0.0, 0.0, rest[m], 0.0, 0.0, 0.0};
       if (i < nlocal) history->store(i, tag[j], value);
       if (j < nlocal) history->store(j, tag[i], value);
     }
@@ -196,10 +209,11 @@ template <int TALLY, int NEWTON_PAIR> void PairBondgranFriction::eval()
   double energy_sum = 0.0, slip = 0.0;
 
   contacts.for_each_near_with_origin([&](int i, int j, int m) {
-    double *spring = &xi[3 * m];
+    double *spring = &xi[3 * m], *turn = &roll[3 * m];
     int a, b;
     if (!touching(i, j, m, a, b)) {
-      spring[0] = spring[1] = spring[2] = 0.0;    // a contact that opens forgets its spring
+      // a contact that opens forgets its springs
+      spring[0] = spring[1] = spring[2] = turn[0] = turn[1] = turn[2] = 0.0;
       return;
     }
     const double area = BondgranLaw::area(radius[a], radius[b]);
@@ -208,6 +222,23 @@ template <int TALLY, int NEWTON_PAIR> void PairBondgranFriction::eval()
     BondgranParallelLaw::contact(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a],
                                  radius[b], rest[m], kc[ta][tb] * area, kt[ta][tb] * area,
                                  mu[ta][tb], dt, increment, spring, load);
+    if (mur[ta][tb] > 0.0) {
+      const double d[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]};
+      const double r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
+      const double fn = load.fb[0] * n[0] + load.fb[1] * n[1] + load.fb[2] * n[2];
+      const double reff = radius[a] * radius[b] / (radius[a] + radius[b]);
+      double ma[3], mb[3], energy;
+      load.slip += BondgranParallelLaw::rolling(n, omega[a], omega[b],
+                                                kt[ta][tb] * area * reff * reff,
+                                                mur[ta][tb] * reff * fn, dt, increment, turn,
+                                                ma, mb, energy);
+      load.energy += energy;
+      for (int k = 0; k < 3; k++) {
+        load.ta[k] += ma[k];
+        load.tb[k] += mb[k];
+      }
+    }
     // each slip once over the ranks (both ranks of a pair compute it with newton off)
     if (BondgranOwnership::counts(NEWTON_PAIR, a, b, nlocal, tag)) slip += load.slip;
     if (NEWTON_PAIR || a < nlocal)
@@ -236,17 +267,17 @@ void PairBondgranFriction::settings(int narg, char **arg)
 {
   if (narg != 0)
     error->all(FLERR, "pair_style bondgran/friction takes no arguments (got '{}'); set the "
-                      "contact with pair_coeff I J k_c k_t mu", arg[0]);
+                      "contact with pair_coeff I J k_c k_t mu [rolling mu_r]", arg[0]);
 }
 
-/* pair_coeff I J k_c k_t mu */
+/* pair_coeff I J k_c k_t mu [rolling mu_r] */
 
 void PairBondgranFriction::coeff(int narg, char **arg)
 {
-  if (narg != 5)
-    error->all(FLERR, "pair_coeff for bondgran/friction needs: I J k_c k_t mu (normal and "
-                      "tangential stiffness per area, friction coefficient; got {} arguments)",
-               narg);
+  if (narg != 5 && !(narg == 7 && strcmp(arg[5], "rolling") == 0))
+    error->all(FLERR, "pair_coeff for bondgran/friction needs: I J k_c k_t mu [rolling mu_r] "
+                      "(normal and tangential stiffness per area, friction coefficient, rolling "
+                      "resistance coefficient; got {} arguments)", narg);
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
@@ -254,18 +285,23 @@ void PairBondgranFriction::coeff(int narg, char **arg)
   const double kc_one = utils::numeric(FLERR, arg[2], false, lmp);
   const double kt_one = utils::numeric(FLERR, arg[3], false, lmp);
   const double mu_one = utils::numeric(FLERR, arg[4], false, lmp);
+  const double mur_one = narg == 7 ? utils::numeric(FLERR, arg[6], false, lmp) : 0.0;
   if (!(kc_one > 0.0) || !std::isfinite(kc_one) || !(kt_one >= 0.0) || !std::isfinite(kt_one))
     error->all(FLERR, "pair_coeff bondgran/friction: stiffnesses k_c = {} (> 0) and k_t = {} "
                       "(>= 0) must be finite", kc_one, kt_one);
   if (!(mu_one >= 0.0) || !std::isfinite(mu_one))
     error->all(FLERR, "pair_coeff bondgran/friction: friction coefficient mu = {} must be "
                       "finite and >= 0", mu_one);
+  if (!(mur_one >= 0.0) || !std::isfinite(mur_one))
+    error->all(FLERR, "pair_coeff bondgran/friction: rolling resistance coefficient mu_r = {} "
+                      "must be finite and >= 0", mur_one);
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
       kc[i][j] = kc_one;
       kt[i][j] = kt_one;
       mu[i][j] = mu_one;
+      mur[i][j] = mur_one;
       setflag[i][j] = 1;
       count++;
     }
@@ -317,10 +353,12 @@ double PairBondgranFriction::init_one(int i, int j)
     kc[i][j] = sqrt(kc[i][i] * kc[j][j]);
     kt[i][j] = sqrt(kt[i][i] * kt[j][j]);
     mu[i][j] = sqrt(mu[i][i] * mu[j][j]);
+    mur[i][j] = sqrt(mur[i][i] * mur[j][j]);
   }
   kc[j][i] = kc[i][j];
   kt[j][i] = kt[i][j];
   mu[j][i] = mu[i][j];
+  mur[j][i] = mur[i][j];
   return maxrad[i] + maxrad[j];
 }
 
@@ -328,11 +366,14 @@ void PairBondgranFriction::write_restart(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (!setflag[i][j]) continue;
+      // 2: with the rolling coefficient after mu (a file without it, 1, reads as mu_r = 0)
+      const int flag = setflag[i][j] && mur[i][j] > 0.0 ? 2 : setflag[i][j];
+      fwrite(&flag, sizeof(int), 1, fp);
+      if (!flag) continue;
       fwrite(&kc[i][j], sizeof(double), 1, fp);
       fwrite(&kt[i][j], sizeof(double), 1, fp);
       fwrite(&mu[i][j], sizeof(double), 1, fp);
+      if (flag == 2) fwrite(&mur[i][j], sizeof(double), 1, fp);
     }
 }
 
@@ -344,8 +385,12 @@ void PairBondgranFriction::read_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      mur[i][j] = 0.0;
       if (!setflag[i][j]) continue;
-      for (double **c : {kc, kt, mu}) {
+      const bool rolling = setflag[i][j] == 2;
+      setflag[i][j] = 1;
+      for (double **c : {kc, kt, mu, mur}) {
+        if (c == mur && !rolling) break;
         if (me == 0) utils::sfread(FLERR, &c[i][j], sizeof(double), 1, fp, nullptr, error);
         MPI_Bcast(&c[i][j], 1, MPI_DOUBLE, 0, world);
       }
@@ -355,14 +400,17 @@ void PairBondgranFriction::read_restart(FILE *fp)
 void PairBondgranFriction::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
-    fprintf(fp, "%d %.17g %.17g %.17g\n", i, kc[i][i], kt[i][i], mu[i][i]);
+    fprintf(fp, mur[i][i] > 0.0 ? "%d %.17g %.17g %.17g rolling %.17g\n" : "%d %.17g %.17g %.17g\n",
+            i, kc[i][i], kt[i][i], mu[i][i], mur[i][i]);
 }
 
 void PairBondgranFriction::write_data_all(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
-      fprintf(fp, "%d %d %.17g %.17g %.17g\n", i, j, kc[i][j], kt[i][j], mu[i][j]);
+      fprintf(fp, mur[i][j] > 0.0 ? "%d %d %.17g %.17g %.17g rolling %.17g\n"
+                                  : "%d %d %.17g %.17g %.17g\n",
+              i, j, kc[i][j], kt[i][j], mu[i][j], mur[i][j]);
 }
 
 /* the normal force (over distance) and the normal spring's energy of i and j at rsq, with the
@@ -432,8 +480,11 @@ void PairBondgranFriction::add_springs(BondgranRows &rows)
     const double area = BondgranLaw::area(radius[a], radius[b]);
     const double Kc = kc[type[a]][type[b]] * area, Kt = kt[type[a]][type[b]] * area;
     const double La = radius[a] - 0.5 * overlap, Lb = radius[b] - 0.5 * overlap;
-    const BondgranRows::Blocks blocks = {MAX(Kc, Kt), Kt * La, Kt * Lb, Kt * La * La,
-                                         Kt * Lb * Lb, Kt * La * Lb};
+    // the rolling spring turns both spheres against each other
+    const double reff = radius[a] * radius[b] / (radius[a] + radius[b]);
+    const double Kr = mur[type[a]][type[b]] > 0.0 ? Kt * reff * reff : 0.0;
+    const BondgranRows::Blocks blocks = {MAX(Kc, Kt), Kt * La, Kt * Lb, Kt * La * La + Kr,
+                                         Kt * Lb * Lb + Kr, Kt * La * Lb + Kr};
     if (newton_pair || a < nlocal)
       rows.add_pair(a, b, blocks, newton_pair || b < nlocal);
     else {
@@ -475,5 +526,5 @@ void PairBondgranFriction::add_forces(BondgranForces &forces)
 double PairBondgranFriction::memory_usage()
 {
   return Pair::memory_usage() + contacts.memory_usage() +
-         (double) (xi.capacity() + rest.capacity()) * sizeof(double) + (double) bonded.capacity();
+         (double) (xi.capacity() + roll.capacity() + rest.capacity()) * sizeof(double) + (double) bonded.capacity();
 }

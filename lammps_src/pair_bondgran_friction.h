@@ -1,6 +1,7 @@
 /* bondgran: the second model's frictional contact between rotating spheres
    (bondgran_law_parallel.h: a linear normal spring and a tangential spring limited by Coulomb
-   friction, its displacement kept per contact). See doc/pair_bondgran_friction.md. */
+   friction, and optionally a rolling spring limited by mu_r R* F_n, their displacements kept
+   per contact). See doc/pair_bondgran_friction.md. */
 
 #ifdef PAIR_CLASS
 // clang-format off
@@ -51,9 +52,11 @@ class PairBondgranFriction : public Pair,
 
  protected:
   double **kc, **kt, **mu;    // per type pair: normal and tangential stiffness per area, mu
+  double **mur;               // per type pair: the rolling resistance coefficient mu_r
   double *maxrad;             // largest radius of each atom type, sets the neighbour cut-off
   BondgranContacts contacts;  // every pair within r_i + r_j + skin, bonded ones too
   std::vector<double> xi;     // the tangential spring of each contact of the list, 3 values
+  std::vector<double> roll;   // the rolling spring's rotation of each contact, 3 values
   std::vector<double> rest;   // each contact's rest overlap: its pair's when the bonds were made,
                               // if a bond joined it (0 otherwise)
   FixBondgranHistory *history;

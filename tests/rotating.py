@@ -37,10 +37,10 @@ def rotate(q, v):
 def system(atoms, kn=1e12, ks=4e11, lam=1.0, tension=1e9, cohesion=1e9, bond_extra="",
            kc=1e12, kt=4e11, mu=0.5, pair=True, bond=True, d0=2e-4, dp=1e-4, newton="on",
            half_box=0.05, skin=1e-3, ghost=0.02, bond_settings="", extra=(), boundary="f f f",
-           integrate=True):
+           integrate=True, rolling=0.0):
     """A lammps object holding spheres atoms = [(x, y, z, r), ...] (IDs 1..n), of density RHO,
     bonded by the rule (d0, dp) with bond_style bondgran/parallel (bond_coeff 1 kn ks lam
-    tension cohesion bond_extra), pair_style bondgran/friction (kc kt mu) if pair, fix
+    tension cohesion bond_extra), pair_style bondgran/friction (kc kt mu [rolling]) if pair, fix
     nve/sphere if integrate, and one run 0 (the bonds are checked before the first run)."""
     lmp = new_lammps(screen=False)
     h = half_box
@@ -58,7 +58,8 @@ def system(atoms, kn=1e12, ks=4e11, lam=1.0, tension=1e9, cohesion=1e9, bond_ext
         lmp.command(f"set atom {n} diameter {2 * r!r} density {RHO}")
     if pair:
         lmp.command("pair_style bondgran/friction")
-        lmp.command(f"pair_coeff * * {kc!r} {kt!r} {mu!r}")
+        lmp.command(f"pair_coeff * * {kc!r} {kt!r} {mu!r}"
+                    + (f" rolling {rolling!r}" if rolling else ""))
     lmp.commands_string(f"""
         bond_style bondgran/parallel {bond_settings}
         bond_coeff 1 {kn!r} {ks!r} {lam!r} {tension!r} {cohesion!r} {bond_extra}

@@ -208,3 +208,74 @@ def test_friction_without_a_coefficient_dissipates_nothing(where):
     assert np.linalg.norm(f[-1] - np.dot(f[-1], normal) * np.asarray(normal)) < 1e-12 * FN
     assert np.abs(t).max() == 0.0
     lmp.close()
+
+
+MUR, W = 0.1, 2.0                     # the rolling coefficient and b's spin [rad/s]
+REFF = R / 2                          # R* of two equal spheres
+KR = KT * AREA * REFF ** 2            # the rolling spring
+ROLL_STICK = MUR * REFF * FN / (KR * W * DT)      # steps until the moment reaches mu_r R* F_n
+
+
+def spinning(rolling=MUR, mu=0.0, together=False):
+    """Two overlapping spheres, held in place (no integration); b spins about y at W (and a too
+    with `together`): without friction (mu = 0) only the rolling spring gives a moment."""
+    lmp = system([(0.0, 0.0, 0.0, R), (2 * R - OVERLAP, 0.0, 0.0, R)], bond=False, kc=KC, kt=KT,
+                 mu=mu, integrate=False, rolling=rolling)
+    lmp.commands_string(f"set atom 2 omega 0 {W} 0\ntimestep {DT!r}")
+    if together:
+        lmp.command(f"set atom 1 omega 0 {W} 0")
+    return lmp
+
+
+def test_the_rolling_spring_sticks_then_slips_at_mu_r_r_star_times_the_normal_force():
+    """b turning against a held a: the moment on b is -K_r W t about y (K_r = k_t A R*^2) until
+    mu_r R* F_n, then stays there; a gets the opposite moment, neither a force from it; past the
+    slip each step dissipates mu_r R* F_n W dt. Both turning together: no moment (the spring
+    sees relative rolling only); mu_r = 0: none either."""
+    lmp = spinning()
+    done = 0
+    for steps in (int(ROLL_STICK * 0.4), int(ROLL_STICK * 0.9), int(ROLL_STICK * 1.5)):
+        lmp.command(f"run {steps - done} post no")
+        done = steps
+        _, f, t = evaluate(lmp)
+        expected = min(KR * W * DT * steps, MUR * REFF * FN)
+        assert t[1][1] == pytest.approx(-expected, rel=1e-9)
+        assert t[0][1] == pytest.approx(expected, rel=1e-9)
+        assert abs(t[1][0]) + abs(t[1][2]) < 1e-12 * expected
+        np.testing.assert_allclose(f[1], [FN, 0, 0], rtol=1e-12)       # the push only
+    slip = lmp.extract_fix("bondgran_history", 0, 0)
+    slipping = done - math.ceil(ROLL_STICK)
+    assert slip == pytest.approx(MUR * REFF * FN * W * DT * slipping, rel=2e-2)
+    lmp.close()
+    for lmp in (spinning(together=True), spinning(rolling=0.0)):
+        lmp.command("run 500 post no")
+        _, _, t = evaluate(lmp)
+        assert np.abs(t).max() == 0.0
+        lmp.close()
+
+
+# b turning about its own centre at W (fix move rotate: its position held, its omega set)
+SPIN = f"fix slide b move rotate {2 * R - OVERLAP!r} 0 0 0 1 0 {2 * math.pi / W!r}"
+
+
+def test_a_restart_in_the_middle_of_a_rolling_slip_continues_bit_for_bit(tmp_path):
+    """The rolling springs go into the restart file with the contacts' other values, and the
+    coefficient with the pair's: resumed mid-slip, the torques are the uninterrupted run's."""
+    base = SLIDE_SCRIPT.format(x2=2 * R - OVERLAP, kc=KC, kt=KT, mu=MU, v=V, dt=DT).replace(
+        f"pair_coeff * * {KC} {KT} {MU}", f"pair_coeff * * {KC} {KT} {MU} rolling {MUR}").replace(
+        f"fix slide b move linear 0 {V} 0", SPIN)
+    dump = ("compute t all property/atom tqx tqy tqz\n"
+            "dump out all custom 1 {name} id fx fy fz c_t[1] c_t[2] c_t[3]\n"
+            "dump_modify out format float %.17g\n")
+    first = int(ROLL_STICK * 1.3)
+    runs_ok(tmp_path, "boundary f f f\n" + base + f"run {first}\nwrite_restart roll.restart\n" +
+            dump.format(name="through.dump") + "run 200\n")
+    runs_ok(tmp_path, "boundary f f f\ncomm_modify vel yes\nread_restart roll.restart\n"
+            "pair_style bondgran/friction\n"
+            "neighbor 1e-4 bin\nneigh_modify every 1 delay 0 check yes\n"
+            f"fix hold a setforce 0 0 0\n{SPIN}\n"
+            f"timestep {DT!r}\n" + dump.format(name="resumed.dump") + "run 200\n")
+    through = (tmp_path / "through.dump").read_text().split("ITEM: TIMESTEP")
+    resumed = (tmp_path / "resumed.dump").read_text().split("ITEM: TIMESTEP")
+    assert len(through) == len(resumed) == 202
+    assert through[2:] == resumed[2:]

@@ -66,7 +66,7 @@ def transits(params):
 # the material's keys each model takes (the rest of [material] is the other model's)
 PARALLEL_KEYS = ("stiffness_ratio", "bond_radius", "tensile_strength", "cohesion",
                  "friction_angle", "moment_factor", "compressive_strength", "scatter",
-                 "scatter_seed", "mu", "mu_wall")
+                 "scatter_seed", "mu", "mu_wall", "mu_roll")
 # the longest stretch a bond of scattered strength reaches, in its mean strength's (the C++
 # style's SCATTER_REACH)
 SCATTER_REACH = 7.0

@@ -104,6 +104,10 @@ PARAMETERS = {
         "mu": (0.5, "0+", None, "parallel: the contacts' friction coefficient"),
         "mu_wall": (0.0, "0+", None, "parallel: the platens' friction coefficient (0: "
                     "lubricated platens)"),
+        "mu_roll": (0.0, "0+", None, "parallel: the contacts' rolling resistance coefficient "
+                    "mu_r: a rolling spring k_t A R*^2 whose moment is limited by mu_r R* F_n, "
+                    "R* = r_i r_j / (r_i + r_j) (0: none); it stands in for the interlocking "
+                    "of angular grains (doc/model.md)"),
     },
     "literal": {
         "accel": (0.001, "0+", "acceleration", "platen acceleration toward the centre [m/s^2]"),
