@@ -312,8 +312,10 @@ def _loading_ensemble(problems, ucs=1.0):
     stress = np.minimum(strain, 0.01) * 100.0 * ucs
     observations = [{"curves": {"strain": strain, "stress_pa": stress, "lateral": 0.2 * strain},
                      "values": {"strain_at_peak": 0.01, "ucs_pa": ucs,
+                                "unbalanced_loading_p95": 2e-3 * (1 + k),
                                 **reading_checks(3, True, more=more)},
-                     "unbalanced": np.full_like(strain, 1e-3)} for more in problems]
+                     "unbalanced": np.full_like(strain, 1e-3)}
+                    for k, more in enumerate(problems)]
     band = {"mean": stress, "ci_lo": 0.9 * stress, "ci_hi": 1.1 * stress}
     report = {"strain": strain, "curves": {"stress_pa": band, "lateral": {
         "mean": 0.2 * strain, "ci_lo": 0.2 * strain, "ci_hi": 0.2 * strain}},
@@ -343,6 +345,13 @@ def test_a_rock_in_si_gets_its_prefix_and_one_pack_no_band(tmp_path):
                           tmp_path / "three.png")
     assert "mean, 95 % interval" in fig.axes[0].get_legend_handles_labels()[1]
     assert len(fig.axes[0].collections) == 1
+    # the quasi-static panel marks each pack's 95th percentile, the statistic the check takes
+    balance = fig.axes[2]
+    handles, labels = balance.get_legend_handles_labels()
+    assert "quasi-static: 95th percentile ≤ 0.01" in labels
+    marks = [line for line in balance.lines if line.get_marker() == "o"]
+    assert [float(m.get_ydata()[0]) for m in marks] == [2e-3, 4e-3, 6e-3]
+    assert [float(m.get_xdata()[0]) for m in marks] == [0.01] * 3
 
 
 def test_a_reading_that_is_not_valid_says_so_on_the_figure(tmp_path):

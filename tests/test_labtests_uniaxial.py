@@ -352,7 +352,9 @@ def test_a_failed_test_leaves_no_earlier_test_json(small_run, tmp_path):
 def test_the_loading_branch_statistics_by_hand():
     """The unbalanced-force ratio rising linearly over the loading branch's rows (10 % of the
     peak to the peak): its median and 95th percentile are those of that ramp by hand, the
-    largest its last row; kinetic / elastic the same, the verdict on the medians."""
+    largest its last row; kinetic / elastic the same, the verdict on the 95th percentiles: a
+    ramp to 0.02 (median 0.01, 95th percentile 0.019) is not quasi-static, one to 0.0105 (95th
+    percentile 0.009975) is, and so is not the same with kinetic / elastic over the limit."""
     table = synthetic_table()
     peak_row = int(np.argmax(table["F_top"]))
     rows = np.flatnonzero(table["F_top"][:peak_row + 1] >= 0.1 * table["F_top"][peak_row])
@@ -365,4 +367,9 @@ def test_the_loading_branch_statistics_by_hand():
     assert v["unbalanced_loading_p95"] == pytest.approx(0.02 * (0.95 * n) / n, rel=1e-12)
     assert v["unbalanced_loading_max"] == pytest.approx(0.02, rel=1e-12)
     assert v["kinetic_over_elastic_loading_p95"] == pytest.approx(0.5 * 0.019, rel=1e-12)
-    assert v["quasi_static"]       # the medians: 0.01 and 0.005
+    assert not v["quasi_static"]   # its medians, 0.01 and 0.005, met the limits
+    table["unbalanced"][rows] = ramp * (0.0105 / 0.02)
+    table["kinetic"][rows] = 0.5 * ramp * (0.0105 / 0.02)
+    assert ua.analyse(table, 1.0, 0.85, 0.7)["quasi_static"]
+    table["kinetic"][rows] = ramp * (0.0115 / 0.02)          # its 95th percentile 0.010925
+    assert not ua.analyse(table, 1.0, 0.85, 0.7)["quasi_static"]

@@ -54,7 +54,7 @@ def break_strains(material, rest_lengths):
 # ucs.transits = auto: each model's transits of its sample's wave per break strain, from the
 # rate ladders of doc/ucs.md (the central model's peak, reached through widespread breaking,
 # needs more than the parallel model's brittle one)
-TRANSITS = {"central": 600.0, "parallel": 100.0}
+TRANSITS = {"central": 1200.0, "parallel": 100.0}
 
 
 def transits(params):

@@ -133,7 +133,7 @@ def cmd_tension(args):
     at_grip = sum(not o["values"]["broke_in_gauge"] for o in observations)
     world.say("tension: " + ("every test quasi-static" if report["all_quasi_static"] else
                              "NOT every test was quasi-static (members.csv: "
-                             "unbalanced_loading_median): slow the loading (tension.rate)")
+                             "unbalanced_loading_p95): slow the loading (tension.rate)")
               + ("" if report["all_real_peaks"] else "; NOT every test reached a peak before "
                  "tension.final_strain")
               + (f"; {at_grip} of {len(observations)} broke at a grip (their strength is the "
@@ -233,7 +233,7 @@ def cmd_brazilian(args):
     labtest.say_properties(world, brazilian.TEST, report)
     world.say("brazilian: " + ("every test quasi-static" if report["all_quasi_static"] else
                                "NOT every test was quasi-static (members.csv: "
-                               "unbalanced_loading_median): slow the loading (brazilian.rate)")
+                               "unbalanced_loading_p95): slow the loading (brazilian.rate)")
               + ("" if report["all_real_peaks"] else "; NOT every test reached a peak before "
                  "brazilian.final_strain")
               + ("; every disc split from its centre" if report["all_split_from_centre"] else

@@ -85,7 +85,7 @@ def cmd_ucs(args):
     labtest.say_properties(world, uniaxial.TEST, report)
     world.say("ucs: " + ("every test quasi-static" if report["all_quasi_static"] else
                          "NOT every test was quasi-static (see members.csv: "
-                         "unbalanced_loading_median): slow the loading (ucs.rate) or damp it "
+                         "unbalanced_loading_p95): slow the loading (ucs.rate) or damp it "
                          "(ucs.damping)")
               + ("" if report["all_real_peaks"] else "; NOT every test reached a peak before "
                  "ucs.final_strain (UCS is then the last stress, not a strength)"))

@@ -244,8 +244,8 @@ def loading(observations, props, peak_name, peak_label, kind, path):
     """A uniaxial test (compression or tension) on an ensemble: stress and lateral strain
     against the sample's axial strain (each member, the mean with its 95 % band up to the
     smallest peak strain), the peaks (observable peak_name, called peak_label) marked, the
-    tangent fits at 50 % of the peak drawn; the unbalanced-force ratio of each member (the
-    quasi-static check). kind: "compressive" or "tensile", the sign the axes count positive.
+    tangent fits at 50 % of the peak drawn; the unbalanced-force ratio of each member with
+    the 95th percentile of its loading branch, which the quasi-static check compares. kind: "compressive" or "tensile", the sign the axes count positive.
     The legends sit under the panels, where they hide no data."""
     from ..labtests.loading import UNBALANCED_LIMIT
     stats = props["statistics"]
@@ -280,11 +280,15 @@ def loading(observations, props, peak_name, peak_label, kind, path):
     axes[0].set_title(f"{peak_label} {figstyle.si(peak, 'Pa')} (mean of {len(observations)} "
                       "packs)")
     axes[1].set_title("lateral against axial strain")
-    for o in observations:
-        c = o["curves"]
-        axes[2].semilogy(c["strain"], np.maximum(o["unbalanced"], 1e-12), lw=0.5)
+    for k, o in enumerate(observations):
+        c, v = o["curves"], o["values"]
+        line, = axes[2].semilogy(c["strain"], np.maximum(o["unbalanced"], 1e-12), lw=0.5)
+        axes[2].plot(v["strain_at_peak"], max(v["unbalanced_loading_p95"], 1e-12), "o",
+                     color=line.get_color(), ms=4,
+                     label="95th percentile of the loading branch (at the peak)"
+                     if k == 0 else None)
     axes[2].axhline(UNBALANCED_LIMIT, color="k", ls=":", lw=1,
-                    label=f"quasi-static limit {UNBALANCED_LIMIT}")
+                    label=f"quasi-static: 95th percentile ≤ {UNBALANCED_LIMIT}")
     axes[2].set_xlabel(f"axial strain ({kind} > 0)")
     axes[2].set_ylabel("unbalanced-force ratio")
     axes[2].set_title("quasi-static check (each pack)")

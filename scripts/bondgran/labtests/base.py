@@ -42,7 +42,7 @@ QUASI_STATIC = {
     "kinetic_over_elastic_loading_p95": "95th percentile of kinetic / elastic energy on the "
                                         "loading branch",
     "quasi_static": f"the loading branch met unbalanced <= {loading.UNBALANCED_LIMIT} and "
-                    f"kinetic/elastic <= {loading.KINETIC_LIMIT} (medians)",
+                    f"kinetic/elastic <= {loading.KINETIC_LIMIT} (95th percentiles)",
     "rotation_at_peak_deg": "the sample's turn as a whole by the peak [degrees]: the rotation "
                             "of its best-fit deformation",
     "valid": "the reading is a material's: a bond broken by the peak, a real peak, E > 0 and "

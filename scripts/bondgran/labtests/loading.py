@@ -20,9 +20,12 @@ sample reads, free of the platens' seating and contact springs); lateral strain
   initial   E and nu as tangents over the rows with stress within 2-10 % of the peak: the
             sample's small-strain response, before contacts add to its bonds (compare with the
             affine bound of its bond network, affine.py)
-  quasi-static   the loading branch (rows before the peak with stress >= 10 % of it): median
-            unbalanced-force ratio (compute bondgran/balance) <= UNBALANCED_LIMIT and median
-            kinetic / elastic energy <= KINETIC_LIMIT
+  quasi-static   the loading branch (rows before the peak with stress >= 10 % of it): the 95th
+            percentile of the unbalanced-force ratio (compute bondgran/balance) <=
+            UNBALANCED_LIMIT and that of kinetic / elastic energy <= KINETIC_LIMIT (the 95th
+            percentile, not the median or the maximum: it draws the line where the rate ladder
+            does, doc/ucs.md; the maximum is one burst at a break and exceeds the limit at
+            every rate)
   valid     the reading is one of a material (reading_checks): E > 0, nu within (-1, 0.5), a
             bond broken by the peak, a real peak, a sample that has not turned as a whole by
             more than TURN_LIMIT by the peak (the table's rotation column: the rotation of the
@@ -39,6 +42,7 @@ INITIAL = (0.02, 0.1)       # the initial tangent's rows: stress within 2-10 % o
 LOADING_FROM = 0.1          # the loading branch of the quasi-static check: stress >= 10 % of it
 UNBALANCED_LIMIT = 0.01     # YADE's usual threshold on the unbalanced-force ratio
 KINETIC_LIMIT = 0.01        # kinetic / elastic energy
+QUASI_STATIC_PERCENTILE = 95  # the statistic of the loading branch both limits apply to
 TURN_LIMIT = 5.0            # degrees: the sample's (or disc's) turn by the peak
 
 
@@ -181,17 +185,19 @@ def quasi_static_check(table, load, peak_row):
     """The quasi-static criterion of a test's loading branch (the rows up to peak_row whose load,
     a stress or a force, is >= LOADING_FROM of the peak's): the medians, 95th percentiles and
     largest values of the unbalanced-force ratio and of kinetic / elastic energy (numpy's
-    linear interpolation between the rows), and whether the medians meet
+    linear interpolation between the rows), and whether the 95th percentiles meet
     UNBALANCED_LIMIT and KINETIC_LIMIT. Every lab test reads its quasi-statics here."""
     before = np.arange(peak_row + 1)
     loading = before[load[before] >= LOADING_FROM * load[peak_row]]
     unbalanced = table["unbalanced"][loading]
     kinetic = table["kinetic"][loading] / np.maximum(table["potential"][loading], 1e-300)
+    unbalanced_p95 = float(np.percentile(unbalanced, QUASI_STATIC_PERCENTILE))
+    kinetic_p95 = float(np.percentile(kinetic, QUASI_STATIC_PERCENTILE))
     return {"unbalanced_loading_median": float(np.median(unbalanced)),
-            "unbalanced_loading_p95": float(np.percentile(unbalanced, 95)),
+            "unbalanced_loading_p95": unbalanced_p95,
             "unbalanced_loading_max": float(unbalanced.max()),
             "kinetic_over_elastic_loading_median": float(np.median(kinetic)),
-            "kinetic_over_elastic_loading_p95": float(np.percentile(kinetic, 95)),
+            "kinetic_over_elastic_loading_p95": kinetic_p95,
             "kinetic_over_elastic_loading_max": float(kinetic.max()),
-            "quasi_static": bool(np.median(unbalanced) <= UNBALANCED_LIMIT
-                                 and np.median(kinetic) <= KINETIC_LIMIT)}
+            "quasi_static": bool(unbalanced_p95 <= UNBALANCED_LIMIT
+                                 and kinetic_p95 <= KINETIC_LIMIT)}

@@ -120,7 +120,7 @@ def _describe(o):
             + f", E {v['youngs_modulus_tangent_pa']:.4g} Pa, broke at "
             f"{v['failure_plane_fraction']:.2f} of the gauge"
             + ("" if v["broke_in_gauge"] else " (AT A GRIP)")
-            + f", unbalanced {v['unbalanced_loading_median']:.2g}, {v['steps']} steps in "
+            + f", unbalanced p95 {v['unbalanced_loading_p95']:.2g}, {v['steps']} steps in "
             f"{o['wall_s']:.1f} s")
 
 

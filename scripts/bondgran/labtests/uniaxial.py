@@ -79,7 +79,7 @@ def _describe(o):
     return (f"UCS {v['ucs_pa']:.4g} Pa at strain {v['strain_at_peak']:.3g}"
             + ("" if v["peak_is_real"] else " (no peak: stopped at final_strain)")
             + f", E {v['youngs_modulus_tangent_pa']:.4g} Pa, nu {v['poisson_ratio_tangent']:.3g}, "
-            f"unbalanced {v['unbalanced_loading_median']:.2g}, {v['steps']} steps in "
+            f"unbalanced p95 {v['unbalanced_loading_p95']:.2g}, {v['steps']} steps in "
             f"{o['wall_s']:.1f} s")
 
 

@@ -75,6 +75,7 @@ def _numbers(test, observation):
     """An observation with its numeric observables only (the statistics' compare takes
     numbers), without curves: the rates compare numbers."""
     values = {name: observation["values"][name] for name in test.observables}
-    values["unbalanced_loading_median"] = observation["values"]["unbalanced_loading_median"]
+    for statistic in ("unbalanced_loading_median", "unbalanced_loading_p95"):
+        values[statistic] = observation["values"][statistic]
     return {"values": values, "curves": {"strain": np.array([0.0, 1.0])},
             "wall_s": observation["wall_s"]}
