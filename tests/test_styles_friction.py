@@ -91,28 +91,33 @@ timestep {dt!r}
 """
 
 
-def test_a_restart_in_the_middle_of_a_slip_continues_bit_for_bit(tmp_path):
-    """Slipping at the restart step: the run resumed from the file gives the same forces and
-    torques, to the last bit, as the one that went on (the file holds the spring of its step;
-    the resumed set-up recomputes that step's forces without moving the spring)."""
-    base = SLIDE_SCRIPT.format(x2=2 * R - OVERLAP, kc=KC, kt=KT, mu=MU, v=V, dt=DT)
+def restart_continues(tmp_path, base, first, resumed_setup):
+    """`base` run `first` steps, a restart file written, then 200 steps on; the same 200 steps
+    from the file with `resumed_setup` (the styles and fixes the file does not hold): the
+    frames after the first (each run's set-up, the resumed one's from the file's state) equal
+    to the last bit, forces and torques."""
     dump = ("compute t all property/atom tqx tqy tqz\n"
             "dump out all custom 1 {name} id fx fy fz c_t[1] c_t[2] c_t[3]\n"
             "dump_modify out format float %.17g\n")
-    first = int(STICK * 1.3)
-    runs_ok(tmp_path, "boundary f f f\n" + base + f"run {first}\nwrite_restart slip.restart\n" +
+    runs_ok(tmp_path, "boundary f f f\n" + base + f"run {first}\nwrite_restart mid.restart\n" +
             dump.format(name="through.dump") + "run 200\n")
-    runs_ok(tmp_path, "boundary f f f\ncomm_modify vel yes\nread_restart slip.restart\n"
-            f"pair_style bondgran/friction\npair_coeff * * {KC} {KT} {MU}\n"
-            "neighbor 1e-4 bin\nneigh_modify every 1 delay 0 check yes\n"
-            f"fix hold a setforce 0 0 0\nfix slide b move linear 0 {V} 0\n"
+    runs_ok(tmp_path, "boundary f f f\ncomm_modify vel yes\nread_restart mid.restart\n"
+            + resumed_setup + "neighbor 1e-4 bin\nneigh_modify every 1 delay 0 check yes\n"
             f"timestep {DT!r}\n" + dump.format(name="resumed.dump") + "run 200\n")
     through = (tmp_path / "through.dump").read_text().split("ITEM: TIMESTEP")
     resumed = (tmp_path / "resumed.dump").read_text().split("ITEM: TIMESTEP")
     assert len(through) == len(resumed) == 202
-    # the frames after the first (the first is each run's set-up, the resumed run's from the
-    # file's state, the other's the step it is at)
     assert through[2:] == resumed[2:]
+
+
+def test_a_restart_in_the_middle_of_a_slip_continues_bit_for_bit(tmp_path):
+    """Slipping at the restart step: the run resumed from the file gives the same forces and
+    torques, to the last bit, as the one that went on (the file holds the spring of its step;
+    the resumed set-up recomputes that step's forces without moving the spring)."""
+    restart_continues(tmp_path, SLIDE_SCRIPT.format(x2=2 * R - OVERLAP, kc=KC, kt=KT, mu=MU,
+                                                    v=V, dt=DT), int(STICK * 1.3),
+                      f"pair_style bondgran/friction\npair_coeff * * {KC} {KT} {MU}\n"
+                      f"fix hold a setforce 0 0 0\nfix slide b move linear 0 {V} 0\n")
 
 
 def test_a_broken_bond_leaves_a_frictional_contact():
@@ -260,22 +265,10 @@ SPIN = f"fix slide b move rotate {2 * R - OVERLAP!r} 0 0 0 1 0 {2 * math.pi / W!
 
 def test_a_restart_in_the_middle_of_a_rolling_slip_continues_bit_for_bit(tmp_path):
     """The rolling springs go into the restart file with the contacts' other values, and the
-    coefficient with the pair's: resumed mid-slip, the torques are the uninterrupted run's."""
+    coefficient with the pair's (no pair_coeff in the resumed run): resumed mid-slip, the
+    torques are the uninterrupted run's."""
     base = SLIDE_SCRIPT.format(x2=2 * R - OVERLAP, kc=KC, kt=KT, mu=MU, v=V, dt=DT).replace(
         f"pair_coeff * * {KC} {KT} {MU}", f"pair_coeff * * {KC} {KT} {MU} rolling {MUR}").replace(
         f"fix slide b move linear 0 {V} 0", SPIN)
-    dump = ("compute t all property/atom tqx tqy tqz\n"
-            "dump out all custom 1 {name} id fx fy fz c_t[1] c_t[2] c_t[3]\n"
-            "dump_modify out format float %.17g\n")
-    first = int(ROLL_STICK * 1.3)
-    runs_ok(tmp_path, "boundary f f f\n" + base + f"run {first}\nwrite_restart roll.restart\n" +
-            dump.format(name="through.dump") + "run 200\n")
-    runs_ok(tmp_path, "boundary f f f\ncomm_modify vel yes\nread_restart roll.restart\n"
-            "pair_style bondgran/friction\n"
-            "neighbor 1e-4 bin\nneigh_modify every 1 delay 0 check yes\n"
-            f"fix hold a setforce 0 0 0\n{SPIN}\n"
-            f"timestep {DT!r}\n" + dump.format(name="resumed.dump") + "run 200\n")
-    through = (tmp_path / "through.dump").read_text().split("ITEM: TIMESTEP")
-    resumed = (tmp_path / "resumed.dump").read_text().split("ITEM: TIMESTEP")
-    assert len(through) == len(resumed) == 202
-    assert through[2:] == resumed[2:]
+    restart_continues(tmp_path, base, int(ROLL_STICK * 1.3),
+                      f"pair_style bondgran/friction\nfix hold a setforce 0 0 0\n{SPIN}\n")
