@@ -176,6 +176,13 @@ def test_reach_then_calibrate_on_small_packs(tmp_path):
     assert "calibrate: the chosen ensemble: " in proc.stdout and "; the check run: " in proc.stdout
     e = report["verdicts"]["E"]
     assert e["ensemble_mean"] == pytest.approx(3.0, rel=1e-9)
+    # each target's line says MET or NOT MET as its verdict does, with its unit
+    for name, verdict in report["verdicts"].items():
+        said = "MET" if verdict["target_in_interval"] else "NOT MET"
+        unit = "" if name == "nu" else " Pa"
+        assert f"calibrate: {name} target {verdict['target']:.4g}{unit}: {said}," in proc.stdout
+    assert "calibrate: up to 2 ensembles of 2 packs" in proc.stdout
+    assert "--members 2" in (out / "calibrated.toml").read_text().splitlines()[0]
     for verdict in report["verdicts"].values():
         assert verdict["check_run"] > 0
     with pytest.raises(AssertionError, match="either --ucs and --tensile"):

@@ -238,6 +238,10 @@ def cmd_calibrate_tests(args):
         say_reach(world, json.loads(Path(args.reach).read_text()), args.params,
                   args.ucs / args.tensile, args.reach)
     seeds = ensemble.seeds(args.params, args.members)
+    world.say(f"calibrate: up to {args.iterations} ensembles of {args.members} packs (a uniaxial "
+              "and a tension test each), then a check on a fresh pack; each ensemble's line "
+              "reads it at the scene's stiffness, before the factor lambda that meets the E "
+              "target scales every stress at the end")
     prepared = stages.prepare_members(groups, args.params, seeds, args.out)
 
     def evaluate(mu_t, mu_c, mu_s=1.0):
@@ -289,15 +293,19 @@ def cmd_calibrate_tests(args):
         pi = [v * factor for v in s["pi"]]
         got = check[observable]["mean"]
         verdicts[name] = calibration.verdict(targets[name], mean, std, pi, got)
-        world.say(f"calibrate: {name} target {targets[name]:.4g}, ensemble {mean:.4g} +- "
-                  f"{std:.2g} (95 % for one more pack {pi[0]:.4g} .. {pi[1]:.4g}), check run on "
-                  f"seed {fresh[0]}: {got:.4g}"
+        unit = "" if name == "nu" else " Pa"
+        world.say(f"calibrate: {name} target {targets[name]:.4g}{unit}: "
+                  + ("MET" if verdicts[name]["target_in_interval"] else "NOT MET")
+                  + f", ensemble {mean:.4g} +- {std:.2g}{unit} (95 % for one more pack "
+                  f"{pi[0]:.4g} .. {pi[1]:.4g}), check run on seed {fresh[0]}: {got:.4g}{unit}"
                   + ("" if verdicts[name]["check_in_interval"] else "  OUTSIDE")
                   + ("" if name != "nu" or targets["search_nu"] else
                      " (not calibrated: the central model has no lever for nu; the parallel "
                      "model's k_s / k_n is one)"))
     header = (f"bondgran calibrate --E {args.E} --ucs {args.ucs} --tensile {args.tensile}"
-              + (f" --nu {args.nu}" if args.nu is not None else "") + "\n"
+              + (f" --nu {args.nu}" if args.nu is not None else "")
+              + (f" --config {args.config}" if args.config else "")
+              + f" --members {args.members}\n"
               f"lambda = {lam:.8g} (k, kc, kw; the tests' rates x sqrt), mu_t = {mu_t:.8g}, "
               f"mu_c = {mu_c:.8g}" + (f", mu_s = {mu_s:.8g} (k_s / k_n)" if mu_s != 1.0 else ""))
     write_text(args.out / "calibrated.toml", scn.to_toml(calibrated, header))

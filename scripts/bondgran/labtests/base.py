@@ -31,6 +31,9 @@ FLAG_KEYS = {"quasi_static": "all_quasi_static", "peak_is_real": "all_real_peaks
              "valid": "all_valid"}
 
 
+# what makes a reading a material's (loading.reading_checks)
+VALID_CHECKS = ("a bond broken by the peak, a real peak, E > 0 and nu within (-1, 0.5) where the "
+                f"test reads them, a turn by the peak of at most {loading.TURN_LIMIT:g} degrees")
 # how quasi-static a test ran and whether its reading is a material's (not material
 # properties), for every test; each adds its own peak_is_real and what else it checks
 QUASI_STATIC = {
@@ -45,9 +48,7 @@ QUASI_STATIC = {
                     f"kinetic/elastic <= {loading.KINETIC_LIMIT} (95th percentiles)",
     "rotation_at_peak_deg": "the sample's turn as a whole by the peak [degrees]: the rotation "
                             "of its best-fit deformation",
-    "valid": "the reading is a material's: a bond broken by the peak, a real peak, E > 0 and "
-             "nu within (-1, 0.5) where the test reads them, a turn by the peak of at most "
-             f"{loading.TURN_LIMIT:g} degrees (reading_problems: what failed)",
+    "valid": f"the reading is a material's: {VALID_CHECKS} (reading_problems: what failed)",
 }
 
 
@@ -179,7 +180,8 @@ def write_report(test, out, params, observations, extra, peak_strain):
 
 def say_properties(world, test, report):
     """The report's observables, one line each: mean +- std (95 % of the mean lo .. hi; no
-    interval from fewer than MIN_INTERVAL packs), then the readings that are not valid."""
+    interval from fewer than MIN_INTERVAL packs), then the readings that are not valid, or that
+    every one is."""
     for name, meaning in test.observables.items():
         s = report["statistics"][name]
         if s["mean"] is None:       # e.g. no bond broke
@@ -191,8 +193,11 @@ def say_properties(world, test, report):
             spread = (f" +- {s['std']:.2g} (95 % of the mean {s['ci'][0]:.4g} .. "
                       f"{s['ci'][1]:.4g})" if s["ci"] else "")
         world.say(f"{test.report}: {meaning}: {s['mean']:.4g}{spread}")
-    for problem in invalid_readings(report):
+    problems = invalid_readings(report)
+    for problem in problems:
         world.say(f"{test.report}: NOT valid: {problem}")
+    if not problems:
+        world.say(f"{test.report}: every reading valid ({VALID_CHECKS})")
 
 
 def invalid_readings(report):

@@ -19,7 +19,8 @@ SCRIPT = INPUTS / "ucs.in"
 
 # what a user reads off the test: name -> meaning (unit)
 OBSERVABLES = {
-    "youngs_modulus_tangent_pa": "E, tangent at 50 % of the peak (sample strain) [Pa]",
+    "youngs_modulus_tangent_pa": "E, tangent at 50 % of the peak (sample strain; the E to "
+                                 "report, ISRM's) [Pa]",
     "youngs_modulus_secant_pa": "E, secant at 50 % of the peak [Pa]",
     "poisson_ratio_tangent": "Poisson's ratio, tangent at 50 % of the peak",
     "poisson_ratio_secant": "Poisson's ratio, secant at 50 % of the peak",
