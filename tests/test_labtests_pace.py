@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from bondgran import scene
-from bondgran.model import TRANSITS
+from bondgran.model import TENSION_TRANSITS, TRANSITS
 from bondgran.analyses import affine
 from bondgran.formats.datafile import DataFile
 from bondgran.labtests import pace
@@ -85,11 +85,17 @@ def test_the_rule_caps_the_final_strain_and_keeps_what_the_scene_gives():
 
 
 def test_the_transits_are_the_models_unless_given():
+    """ucs.transits paces the uniaxial, Brazilian and triaxial tests, tension.transits the
+    direct tension test; auto is the model's for each."""
     data = fcc_sample()
-    assert set(TRANSITS) == {"central", "parallel"}
+    assert set(TRANSITS) == set(TENSION_TRANSITS) == {"central", "parallel"}
     for model, transits in TRANSITS.items():
         params = scene.load(None, [f"material.model={model}"])
-        assert pace.resolve(params, "ucs", data)["transits"] == transits
-    given = scene.load(None, ["material.model=parallel", "ucs.transits=7"])
-    assert pace.resolve(given, "tension", data)["transits"] == 7
+        for test in ("ucs", "brazilian", "triaxial"):
+            assert pace.resolve(params, test, data)["transits"] == transits
+        assert pace.resolve(params, "tension", data)["transits"] == TENSION_TRANSITS[model]
+        assert TENSION_TRANSITS[model] > transits
+    given = scene.load(None, ["material.model=parallel", "ucs.transits=7", "tension.transits=9"])
+    assert pace.resolve(given, "ucs", data)["transits"] == 7
+    assert pace.resolve(given, "tension", data)["transits"] == 9
 

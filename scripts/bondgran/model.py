@@ -55,10 +55,19 @@ def break_strains(material, rest_lengths):
 # rate ladders of doc/ucs.md (the central model's peak, reached through widespread breaking,
 # needs more than the parallel model's brittle one)
 TRANSITS = {"central": 1200.0, "parallel": 100.0}
+# tension.transits = auto: the direct tension test's, from its own ladders (doc/tension.md): its
+# peak comes at under one break strain, on a few bonds breaking in bursts, so its loading branch
+# needs more transits to be quasi-static than the uniaxial test's
+TENSION_TRANSITS = {"central": 2400.0, "parallel": 800.0}
 
 
-def transits(params):
-    """The lab tests' transits per break strain (ucs.transits, or the model's)."""
+def transits(params, test="ucs"):
+    """Lab test `test`'s transits per break strain: tension.transits for the direct tension
+    test, ucs.transits for the others (the uniaxial, Brazilian and triaxial tests), or where it
+    is auto the model's."""
+    if test == "tension":
+        given = params["tension"]["transits"]
+        return TENSION_TRANSITS[params["material"]["model"]] if given == "auto" else given
     given = params["ucs"]["transits"]
     return TRANSITS[params["material"]["model"]] if given == "auto" else given
 

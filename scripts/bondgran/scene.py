@@ -158,6 +158,11 @@ PARAMETERS = {
                  "and skin as ucs.*'s)"),
         "grip": (0.2, "+", None, "direct tension: each grip holds the spheres within this "
                  "fraction of the height from its end"),
+        "transits": ("auto", "auto/+", None, "direct tension with rate = auto: the transits "
+                     "of the sample's elastic wave in which it strains by its bonds' break "
+                     "strain (as ucs.transits for the other tests); auto: the model's for "
+                     "tension, from its rate ladder (its peak comes at under one break strain: "
+                     "doc/tension.md)"),
         "final_strain": ("auto", "auto/+", None, "direct tension: stop at this grip strain at "
                          "the latest; auto: 20 break strains, at most 0.5"),
         "stop_fraction": (0.5, "0+", None, "direct tension: stop once the stress has fallen "

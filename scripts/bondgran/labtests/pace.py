@@ -8,7 +8,8 @@ passes of its elastic wave, whatever the material's stiffness, density, strength
     t_w   = H / c                 the transit time over the sample's height (a disc's diameter)
     eps_b = median bond break strain (model.break_strains: the central model's tension limit,
             the parallel bond's sigma_t / k_n, over the rest length)
-    rate  = eps / (N t_w)         N = ucs.transits (auto: model.TRANSITS, the model's), eps
+    rate  = eps / (N t_w)         N = ucs.transits (auto: model.TRANSITS, the model's; the
+                                  direct tension test's tension.transits, model.TENSION_TRANSITS), eps
                                   = min(eps_b, the test's final strain): bonds that hardly
                                   break pace the loading by the test's end
 
@@ -75,7 +76,7 @@ def resolve(params, test, data):
     rate = params[RATE_SECTION[test]]["rate"]
     final = params[test]["final_strain"]
     wanted = "auto" in (rate, u["ramp_strain"], final)
-    pace = {"transits": model.transits(params)}
+    pace = {"transits": model.transits(params, test)}
     if wanted:
         pace.update(sample_time(params["material"], data))
     if final == "auto":
@@ -98,6 +99,6 @@ def describe(params, test):
     rule."""
     rate = params[RATE_SECTION[test]]["rate"]
     if rate == "auto":
-        return (f"strain rate auto (the break strain over {model.transits(params):g} "
+        return (f"strain rate auto (the break strain over {model.transits(params, test):g} "
                 "transits of the sample's wave)")
     return f"strain rate {rate:g} 1/s"
