@@ -29,6 +29,7 @@ def test_a_geo_pack_runs_with_its_own_bonds_or_the_gap_rule(small_run, tmp_path)
                     "--config", SMALL_SCENE, "--scenes", "literal", "--out", out)
     assert "ids 0..416 shifted to 1..417" in proc.stdout
     assert "bond: 1100 bonds from the pack file" in proc.stdout
+    assert "the scenes are dynamic" in proc.stdout and "not quasi-static tests" in proc.stdout
     bonded = datafile.read(out / "bond" / "bonded.data")
     assert {tuple(p) for p in bonded.bonds.tolist()} == {tuple(p) for p in expected.tolist()}
     np.testing.assert_array_equal(bonded.reference, bonded.positions)

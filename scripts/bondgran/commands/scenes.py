@@ -103,6 +103,10 @@ def cmd_run(args):
             runner.say(f"{name}: bonds {s['bonds_initial']} -> {s['bonds_final']}, {first}, "
                        f"F1/F2 max {s['F_top_max']:.3g} / {s['F_bottom_max']:.3g} N, "
                        f"{s['wall_time_s']:.1f} s")
+        runner.say("the scenes are dynamic (platens accelerating through the sample), not "
+                   "quasi-static tests: their E and peak move with the acceleration "
+                   "(doc/studies.md); material properties come from ucs, tension, brazilian "
+                   "and triaxial")
         runner.say(f"figures and summary.json in {out}")
 
 
