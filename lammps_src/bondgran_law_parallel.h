@@ -308,6 +308,23 @@ namespace BondgranParallelLaw {
     return slip_loss(xi0, trial, xi, Kt);
   }
 
+  // A spring's displacement s carried over an increment: turned into the contact's current plane
+  // (normal n) keeping its length (into s0, the spring before the increment), then moved by the
+  // tangential part of the rate v over dt. The tangential and the rolling springs share it.
+  inline void advance_in_plane(double *s, const double *v, const double *n, double dt,
+                               double *s0)
+  {
+    const double vn = dot(v, n);
+    const double before = sqrt(dot(s, s)), sn = dot(s, n);
+    for (int k = 0; k < 3; k++) s0[k] = s[k] - sn * n[k];
+    const double after = sqrt(dot(s0, s0));
+    const double keep = after > 0.0 ? before / after : 0.0;
+    for (int k = 0; k < 3; k++) {
+      s0[k] *= keep;
+      s[k] = s0[k] + (v[k] - vn * n[k]) * dt;
+    }
+  }
+
   // A linear spring along the centre line, F_n = K_c (overlap - rest), repulsion only, and a
   // tangential spring K_t of displacement xi at the contact point (the middle of the overlap),
   // limited by Coulomb's mu F_n (it slips beyond): xi follows the relative tangential velocity
@@ -315,6 +332,7 @@ namespace BondgranParallelLaw {
   // length).
   struct ContactLoads {
     double fb[3], ta[3], tb[3];    // force on b (-fb on a), torques on a and b
+    double n[3], fn;               // the unit normal from a to b and the normal force
     double energy;                 // the two springs' energy
     double slip;                   // the energy the slip dissipated in this increment
   };
@@ -344,18 +362,12 @@ namespace BondgranParallelLaw {
       cross(wb, cb, spin_b);
       double v[3];
       for (int k = 0; k < 3; k++) v[k] = vb[k] + spin_b[k] - va[k] - spin_a[k];
-      const double vn = dot(v, n);
-      const double before = sqrt(dot(xi, xi)), xn = dot(xi, n);
-      for (int k = 0; k < 3; k++) xi0[k] = xi[k] - xn * n[k];
-      const double after = sqrt(dot(xi0, xi0));
-      const double keep = after > 0.0 ? before / after : 0.0;
-      for (int k = 0; k < 3; k++) {
-        xi0[k] *= keep;
-        xi[k] = xi0[k] + (v[k] - vn * n[k]) * dt;
-      }
+      advance_in_plane(xi, v, n, dt, xi0);
     }
     const double squeeze = overlap - rest;
     const double fn = Kc * squeeze;
+    for (int k = 0; k < 3; k++) out.n[k] = n[k];
+    out.fn = fn;
     double ft[3];
     out.slip = coulomb(xi0, xi, Kt, mu, fn, ft);
     double fa[3];
@@ -382,16 +394,8 @@ namespace BondgranParallelLaw {
   {
     double theta0[3] = {theta[0], theta[1], theta[2]};
     if (increment) {
-      const double before = sqrt(dot(theta, theta)), tn = dot(theta, n);
-      for (int k = 0; k < 3; k++) theta0[k] = theta[k] - tn * n[k];
-      const double after = sqrt(dot(theta0, theta0));
-      const double keep = after > 0.0 ? before / after : 0.0;
       const double dw[3] = {wb[0] - wa[0], wb[1] - wa[1], wb[2] - wa[2]};
-      const double dwn = dot(dw, n);
-      for (int k = 0; k < 3; k++) {
-        theta0[k] *= keep;
-        theta[k] = theta0[k] + (dw[k] - dwn * n[k]) * dt;
-      }
+      advance_in_plane(theta, dw, n, dt, theta0);
     }
     const double slip = coulomb(theta0, theta, Kr, limit, 1.0, mb);
     for (int k = 0; k < 3; k++) ma[k] = -mb[k];

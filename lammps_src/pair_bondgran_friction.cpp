@@ -223,16 +223,12 @@ template <int TALLY, int NEWTON_PAIR> void PairBondgranFriction::eval()
                                  radius[b], rest[m], kc[ta][tb] * area, kt[ta][tb] * area,
                                  mu[ta][tb], dt, increment, spring, load);
     if (mur[ta][tb] > 0.0) {
-      const double d[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]};
-      const double r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
-      const double fn = load.fb[0] * n[0] + load.fb[1] * n[1] + load.fb[2] * n[2];
       const double reff = radius[a] * radius[b] / (radius[a] + radius[b]);
       double ma[3], mb[3], energy;
-      load.slip += BondgranParallelLaw::rolling(n, omega[a], omega[b],
+      load.slip += BondgranParallelLaw::rolling(load.n, omega[a], omega[b],
                                                 kt[ta][tb] * area * reff * reff,
-                                                mur[ta][tb] * reff * fn, dt, increment, turn,
-                                                ma, mb, energy);
+                                                mur[ta][tb] * reff * load.fn, dt, increment,
+                                                turn, ma, mb, energy);
       load.energy += energy;
       for (int k = 0; k < 3; k++) {
         load.ta[k] += ma[k];

@@ -427,7 +427,7 @@ def pack_volume(pack):
 def sample_volume(pack):
     """The volume of the sample the pack becomes: pack_volume, less a flattened disc's two
     circular segments of half-angle alpha (R^2 (alpha - sin alpha cos alpha) t each)."""
-    if pack["thickness"] > 0 and pack["flat_angle"] > 0:
+    if pack["flat_angle"] > 0:       # a disc's (validate refuses flats on a cube)
         alpha, radius = math.radians(pack["flat_angle"]) / 2, pack["side"] / 2
         segment = radius ** 2 * (alpha - math.sin(alpha) * math.cos(alpha))
         return pack_volume(pack) - 2 * segment * pack["thickness"]

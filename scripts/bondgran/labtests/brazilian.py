@@ -57,8 +57,8 @@ DIAGNOSTICS = {
 def disc_params(params):
     """The parameters with the pack a disc of diameter brazilian.diameter and thickness
     brazilian.thickness_ratio x it, holding as many spheres as keep the scene's solid
-    fraction (pack.N in pack.side^3), with the flats of brazilian.flat_angle (pack.in removes
-    the spheres past them)."""
+    fraction (pack.N in pack.side^3), with the flats of brazilian.flat_angle (the pack stage
+    removes the spheres past them: pipeline.stages.cut_flats)."""
     p = deepcopy(params)
     b, pk = p["brazilian"], p["pack"]
     diameter = b["diameter"]

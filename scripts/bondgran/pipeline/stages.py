@@ -44,7 +44,7 @@ def run_pack(runner, params, out):
     lmp, wall = runner.script("pack.in", variables, out / "pack.log")
     x, r = geo.gather_spheres(lmp)
     lmp.close()
-    if pk["thickness"] > 0 and pk["flat_angle"] > 0:
+    if pk["flat_angle"] > 0:         # a disc's (scene.validate refuses them on a cube)
         x, r = cut_flats(runner, out / "pack.data", x, r, pk)
     summary = {
         "spheres": len(r),
