@@ -114,3 +114,14 @@ def test_a_lab_test_time_step_above_the_safety_check_is_refused_up_front():
                                          "is not below ucs.dt_safety = 0.4"):
         scene.load(None, ["material.model=parallel", "ucs.dt_safety=0.4"])
     assert scene.load(None, ["ucs.dt_safety=0.4"])["ucs"]["dt_safety"] == 0.4
+
+
+def test_a_grain_strength_without_grains_is_refused():
+    """material.grain_strength multiplies the strengths of the bonds inside grains: without
+    bond.grain_size there are none, and the value would be ignored without a word."""
+    with pytest.raises(SceneError, match="material.grain_strength = 30.0 acts on the bonds "
+                                         "inside grains, and bond.grain_size = 0 makes none"):
+        scene.load(None, ["material.grain_strength=30"])
+    assert scene.load(None, ["material.grain_strength=30", "bond.grain_size=0.01"])[
+        "material"]["grain_strength"] == 30.0
+    assert scene.load(None, ["material.grain_strength=10"])["material"]["grain_strength"] == 10

@@ -269,6 +269,8 @@ def relaunch_under_mpirun(nprocs):
     command = mpirun_prefix(nprocs) + [sys.executable, "-m", "bondgran"] + argv
     env = dict(subprocess_env(), PYTHONPATH=os.pathsep.join(filter(None, [
         str(Path(__file__).resolve().parents[1]), os.environ.get("PYTHONPATH")])))
+    if sys.stdout.isatty():     # mpirun pipes rank 0's output to this terminal
+        env[ON_TERMINAL] = "1"
     os.execvpe(command[0], command, env)
 
 
@@ -276,6 +278,24 @@ def error_message(output):
     """The ERROR lines LAMMPS printed, or the output's tail if there are none."""
     lines = [line for line in output.splitlines() if "ERROR" in line]
     return "\n".join(lines) if lines else "\n".join(output.splitlines()[-15:])
+
+
+# set by relaunch_under_mpirun for ranks whose output mpirun passes on to a terminal
+ON_TERMINAL = "BONDGRAN_ON_TERMINAL"
+
+
+def on_terminal():
+    """Whether this process's output reaches a terminal (directly, or through mpirun)."""
+    return sys.stdout.isatty() or os.environ.get(ON_TERMINAL) == "1"
+
+
+def world_rank():
+    """This process's rank in MPI_COMM_WORLD (0 without mpi4py)."""
+    try:
+        from mpi4py import MPI
+    except ImportError:
+        return 0
+    return MPI.COMM_WORLD.Get_rank()
 
 
 class Runner:
@@ -296,11 +316,18 @@ class Runner:
         self.size = self.comm.Get_size() if self.comm else 1
         self.screen = screen
         self.progress = True
+        self.show_live = screen     # an ensemble's runners keep LAMMPS quiet yet show the line
         self.t0 = time.perf_counter()
 
     @property
     def root(self):
         return self.rank == 0
+
+    @property
+    def live(self):
+        """Whether this runner shows updating progress lines: not --quiet (show_live), world
+        rank 0 (an ensemble's other groups stay silent), a terminal."""
+        return self.show_live and world_rank() == 0 and on_terminal()
 
     def quiet(self):
         """This runner without progress lines: for stages run many times over, whose caller
@@ -311,7 +338,10 @@ class Runner:
 
     def say(self, message):
         if self.root and self.progress:
-            print(f"[bondgran {time.perf_counter() - self.t0:7.1f} s] {message}", flush=True)
+            # at a terminal, over a progress line (labtests.progress) another rank may be showing
+            clear = "\r\033[K" if on_terminal() else ""
+            print(f"{clear}[bondgran {time.perf_counter() - self.t0:7.1f} s] {message}",
+                  flush=True)
 
     def barrier(self):
         if self.comm:

@@ -404,6 +404,12 @@ def validate(p):
     if p["bond"]["range"] < 1.0:
         raise SceneError(f"bond.range = {p['bond']['range']}: a multiple of r_i + r_j of at "
                          "least 1")
+    if p["bond"]["grain_size"] == 0 and mat["grain_strength"] != PARAMETERS["material"][
+            "grain_strength"][0]:
+        raise SceneError(f"material.grain_strength = {mat['grain_strength']} acts on the bonds "
+                         "inside grains, and bond.grain_size = 0 makes none: set "
+                         "bond.grain_size (e.g. 0.01 m for grains of about 1 cm) or leave "
+                         "grain_strength out")
     if (mat["tension_strain"] == "off") != (mat["compression_strain"] == "off"):
         raise SceneError("material.tension_strain and material.compression_strain: give both "
                          "break limits as strains, or neither")

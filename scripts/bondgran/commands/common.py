@@ -61,7 +61,7 @@ def start_groups(args):
     """What the ensemble commands start from: --members checked, the Groups of
     --ranks-per-member ranks, the --out folder made."""
     ensemble.check_count(args.members)
-    groups = ensemble.Groups(args.ranks_per_member)
+    groups = ensemble.Groups(args.ranks_per_member, live=not args.quiet)
     if groups.world.root:
         output_folder(args.out)
     groups.world.barrier()

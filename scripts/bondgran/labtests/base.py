@@ -8,13 +8,15 @@ A test is a LabTest: its input script and table, the -var values it takes from t
 parameters, how one folder is read (observe) and described in a progress line, and the
 observables and diagnostics it reports."""
 
+import contextlib
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
-from . import loading
+from . import loading, progress
 from .. import model
 from ..analyses import statistics as st
 from ..engine import INPUTS
@@ -77,6 +79,7 @@ class LabTest:
     describe: Callable     # observation -> progress line
     observables: dict      # name -> meaning (unit): what a user reads off the test
     diagnostics: dict      # name -> meaning: how quasi-static it ran (booleans included)
+    load_is_stress: bool = True   # its progress line shows force / cross-section (else force)
 
     @property
     def path(self):
@@ -96,7 +99,9 @@ def run_test(test, runner, params, data, d0, out, extra=None):
     lo, hi = geometry["lo"], geometry["hi"]
     loading_pace = test.loading(params, data)
     variables = {**test.variables(params, data, out, d0, geometry, loading_pace), **(extra or {})}
-    lmp, wall = runner.script(test.script, variables, out / f"{Path(test.script).stem}.log")
+    with live_line(test, runner, out, loading_pace, variables, sample_size(lo, hi)):
+        lmp, wall = runner.script(test.script, variables,
+                                  out / f"{Path(test.script).stem}.log")
     dt = lmp.extract_global("dt")
     lmp.close()
     info = {"test": test.name, "parameters": params, **runinfo.var_fields(variables),
@@ -106,6 +111,18 @@ def run_test(test, runner, params, data, d0, out, extra=None):
         runinfo.write(out / TEST_INFO, info)
     runner.barrier()
     return info
+
+
+def live_line(test, runner, out, loading_pace, variables, size):
+    """The test's updating progress line (labtests.progress) where the runner shows one (the
+    terminal of world rank 0, not --quiet), else nothing."""
+    if not runner.live:
+        return contextlib.nullcontext()
+    area = size["area_m2"] if test.load_is_stress else None
+    return progress.Watch(
+        out / test.table,
+        lambda names: progress.Estimate(names, loading_pace, variables["stop_fraction"], area),
+        f"[bondgran] {test.report}: ", sys.stdout)
 
 
 def sample_size(lo, hi):

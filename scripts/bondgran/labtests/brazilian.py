@@ -269,4 +269,4 @@ TEST = labtest.LabTest(
     variables=test_variables,
     loading=lambda params, data: pace.resolve(params, "brazilian", data),
     observe=observe, describe=_describe, observables=OBSERVABLES,
-    diagnostics=DIAGNOSTICS)
+    diagnostics=DIAGNOSTICS, load_is_stress=False)

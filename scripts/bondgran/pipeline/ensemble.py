@@ -15,9 +15,10 @@ DEFAULT_MEMBERS = 8
 
 class Groups:
     """MPI.COMM_WORLD split into groups of `ranks_per_member` consecutive ranks, each with a
-    Runner on its own communicator; member i runs on group i mod (number of groups)."""
+    Runner on its own communicator; member i runs on group i mod (number of groups). live:
+    whether world rank 0 shows the tests' updating progress lines (not --quiet)."""
 
-    def __init__(self, ranks_per_member=1):
+    def __init__(self, ranks_per_member=1, live=False):
         self.world = Runner(screen=False)
         size = self.world.size
         if ranks_per_member < 1 or size % ranks_per_member:
@@ -28,6 +29,7 @@ class Groups:
         comm = self.world.comm.Split(self.index, self.world.rank) if self.world.comm else None
         self.runner = Runner(screen=False, comm=comm)
         self.runner.t0 = self.world.t0
+        self.runner.show_live = live
 
     def mine(self, members):
         return range(self.index, members, self.count)
