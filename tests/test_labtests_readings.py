@@ -304,3 +304,47 @@ def test_the_triaxial_stresses_take_the_area_the_walls_span():
     values = triaxial.analyse(table, 0.1, 0.85, 0.6)
     assert values["sigma1_peak_pa"] == pytest.approx(0.6, rel=1e-3)
     assert values["lateral_miss_max"] < 1e-12
+
+
+def two_peaks(fall):
+    """A linear rise to 0.6 Pa at strain 0.3, a fall by `fall` of it, a hardening rise to the
+    peak 1 Pa at strain 1.0, then softening to 0.6 of it (E = 2 below 0.3)."""
+    axial = np.linspace(0.0, 1.5, 1501)
+    low = 0.6 * (1 - fall)
+    stress = np.interp(axial, [0.0, 0.3, 0.4, 1.0, 1.5], [0.0, 0.6, low, 1.0, 0.6])
+    return axial, stress
+
+
+@pytest.mark.parametrize("confined", [False, True])
+def test_a_second_hardening_peak_is_not_a_brittle_strength(confined):
+    """A first maximum at 0.6 of the peak and a fall by 15 % of it before the stress hardens to
+    the peak: an unconfined test's reading is NOT valid, and says where the first peak was; a
+    fall by 5 % passes, and a confined (triaxial) test may harden."""
+    axial, stress = two_peaks(0.15)
+    table = uniaxial_table(axial, stress, 0.2 * axial)
+    values = ua.read_loading(*ua.curves(table, 1.0), table, 0.7, 10.0, confined=confined)
+    assert values["peak_pa"] == pytest.approx(1.0)
+    if confined:
+        assert values["valid"] and values["early_peak_fraction"] is None
+        return
+    assert values["early_peak_fraction"] == pytest.approx(0.6)
+    assert values["strain_at_early_peak"] == pytest.approx(0.3)
+    assert not values["valid"]
+    assert values["reading_problems"] == (
+        "the stress peaked first at 0.60 of its largest (strain 0.3), fell by more than 10% and "
+        "rose again to the peak at strain 1: the sample yielded, then hardened")
+    axial, stress = two_peaks(0.05)
+    table = uniaxial_table(axial, stress, 0.2 * axial)
+    values = ua.read_loading(*ua.curves(table, 1.0), table, 0.7, 10.0)
+    assert values["valid"] and values["early_peak_fraction"] is None
+
+
+def test_a_dip_near_a_flat_top_passes():
+    """A first maximum at 0.95 of the peak, a fall by 15 % of it, then the peak: the strength
+    differs by 5 % from the first maximum's, and the reading stays valid (the central model's
+    flat tops dip so)."""
+    axial = np.linspace(0.0, 1.5, 1501)
+    stress = np.interp(axial, [0.0, 0.3, 0.4, 1.0, 1.5], [0.0, 0.95, 0.8, 1.0, 0.6])
+    table = uniaxial_table(axial, stress, 0.2 * axial)
+    values = ua.read_loading(*ua.curves(table, 1.0), table, 0.7, 10.0)
+    assert values["valid"] and values["early_peak_fraction"] is None

@@ -35,7 +35,9 @@ FLAG_KEYS = {"quasi_static": "all_quasi_static", "peak_is_real": "all_real_peaks
 
 # what makes a reading a material's (loading.reading_checks)
 VALID_CHECKS = ("a bond broken by the peak, a real peak, E > 0 and nu within (-1, 0.5) where the "
-                f"test reads them, a turn by the peak of at most {loading.TURN_LIMIT:g} degrees")
+                f"test reads them, a turn by the peak of at most {loading.TURN_LIMIT:g} degrees, "
+                "unconfined: no earlier peak below 90 % of it the stress fell from by "
+                f"{loading.EARLY_FALL:.0%}")
 # how quasi-static a test ran and whether its reading is a material's (not material
 # properties), for every test; each adds its own peak_is_real and what else it checks
 QUASI_STATIC = {

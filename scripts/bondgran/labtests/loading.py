@@ -30,7 +30,10 @@ sample reads, free of the platens' seating and contact springs); lateral strain
             bond broken by the peak, a real peak, a sample that has not turned as a whole by
             more than TURN_LIMIT by the peak (the table's rotation column: the rotation of the
             best-fit deformation's polar decomposition, compute bondgran/strain; a tilted cube
-            is no longer loaded along its axis); reading_problems says what failed
+            is no longer loaded along its axis); unconfined tests also need a single peak
+            (no earlier maximum within EARLY_RANGE of the peak from which the stress fell by
+            EARLY_FALL before it rose to the peak: a sample that yielded and then hardened, as
+            strong grains make it, has no brittle strength); reading_problems says what failed
 """
 
 import numpy as np
@@ -44,6 +47,11 @@ UNBALANCED_LIMIT = 0.01     # YADE's usual threshold on the unbalanced-force rat
 KINETIC_LIMIT = 0.01        # kinetic / elastic energy
 QUASI_STATIC_PERCENTILE = 95  # the statistic of the loading branch both limits apply to
 TURN_LIMIT = 5.0            # degrees: the sample's (or disc's) turn by the peak
+# an earlier peak: the stress fell by this fraction of a maximum within EARLY_RANGE of the peak,
+# then rose to the peak (a sample that yielded, then hardened: not a brittle failure; a dip
+# near a flat top, within 10 % of the peak, changes the strength little and passes)
+EARLY_FALL = 0.1
+EARLY_RANGE = (0.5, 0.9)
 
 
 def curves(table, area):
@@ -78,11 +86,13 @@ def analyse(table, area, stop_fraction, final_strain):
     return values
 
 
-def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_strain):
+def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_strain,
+                 confined=False):
     """The numbers of a loading to past a peak (the module's notes; the peak as peak_pa) from
     its curves, each counted positive in the test's own sense (compression or tension), and
     the table's columns bonds, broken_tension, broken_compression, unbalanced, kinetic,
-    potential and step; tension.py and triaxial.py read theirs with it too."""
+    potential and step; tension.py and triaxial.py read theirs with it too (a confined test
+    may harden: no check for an earlier peak)."""
     if len(table) < 5:
         raise AnalysisError(f"the test's table has {len(table)} rows; it needs at least 5 (a "
                             "test cut short by ucs.max_steps gives no properties)")
@@ -104,6 +114,7 @@ def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_str
     past_peak = bool(stop_fraction > 0 and platen[-1] < final_strain * (1 - 1e-9)
                      and peak_row < len(stress) - 1)
     rotation = rotation_at(table, peak_row)
+    early = None if confined else early_peak(stress, peak_row)
     return {
         "peak_pa": peak, "peak_is_real": past_peak,
         "strain_at_peak": float(axial[peak_row]), "platen_strain_at_peak": float(platen[peak_row]),
@@ -126,9 +137,29 @@ def read_loading(stress, platen, axial, lateral, table, stop_fraction, final_str
         **quasi_static_check(table, stress, peak_row),
         "steps": int(table["step"][-1]),
         "rotation_at_peak_deg": rotation,
+        "early_peak_fraction": None if early is None else float(stress[early] / peak),
+        "strain_at_early_peak": None if early is None else float(axial[early]),
     } | reading_checks(int(broken_bonds(table)[peak_row]), past_peak,
                        _fit(axial[window], stress[window]), _fit(axial[window], lateral[window]),
-                       rotation)
+                       rotation, () if early is None else (
+                           f"the stress peaked first at {stress[early] / peak:.2f} of its "
+                           f"largest (strain {axial[early]:.3g}), fell by more than "
+                           f"{EARLY_FALL:.0%} and rose again to the peak at strain "
+                           f"{axial[peak_row]:.3g}: the sample yielded, then hardened",))
+
+
+def early_peak(stress, peak_row):
+    """The row of the first maximum before the peak within EARLY_RANGE of it from which the
+    stress fell by EARLY_FALL of that maximum before it rose to the peak; None if none."""
+    before = stress[:peak_row + 1]
+    running = np.maximum.accumulate(before)
+    lo, hi = EARLY_RANGE
+    fell = ((running >= lo * stress[peak_row]) & (running <= hi * stress[peak_row])
+            & (before <= (1 - EARLY_FALL) * running))
+    if not fell.any():
+        return None
+    first = int(np.argmax(fell))
+    return int(np.argmax(before[:first + 1]))
 
 
 def rotation_at(table, row):

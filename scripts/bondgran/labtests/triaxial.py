@@ -94,7 +94,7 @@ def analyse(table, sigma3, stop_fraction, final_strain):
     rows = loading_rows(table)
     deviator, platen, axial, lateral, volumetric, miss = curves(rows, sigma3)
     values = loading.read_loading(deviator, platen, axial, lateral, rows, stop_fraction,
-                                  final_strain)
+                                  final_strain, confined=True)
     peak = values.pop("peak_pa")
     k = int(np.argmax(deviator))
     values.update(sigma3_pa=sigma3, peak_deviator_pa=peak, sigma1_peak_pa=peak + sigma3,
