@@ -21,14 +21,22 @@
    F_damp . (v(t + dt/2) + v(t + 3dt/2)) / 2 dt, with v(t + 3dt/2) = v(t + dt/2) + dt F/m.
    Where the spheres turn (a fix nve/sphere integrates their angular velocities: the second
    model), each torque component is damped the same way, T_damp = -alpha |T| sign(omega), as
-   PFC's and YADE's local damping damp moments. */
+   PFC's and YADE's local damping damp moments.
+
+   Restart files: a run's set-up evaluates the forces of its first step again, from the
+   full-step velocities v(t) where the step itself damped them with v(t - dt/2)'s signs. At a
+   step that writes a restart file the fix records those signs per sphere (one number codes the
+   six), the file carries them, and a run resumed from it damps its set-up forces with them: it
+   continues the uninterrupted run bit for bit. */
 
 #include "fix_bondgran_damping.h"
 
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "memory.h"
 #include "modify.h"
+#include "output.h"
 #include "update.h"
 
 #include <cmath>
@@ -37,8 +45,33 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
+namespace {
+constexpr double NONE = -1.0;    // no signs recorded for this sphere
+
+double sign_of(double x)
+{
+  return (x > 0.0) - (x < 0.0);
+}
+
+// the signs of six components, each -1, 0 or 1, as one number: sum of (s_d + 1) 3^d
+double signs_code(const double *s)
+{
+  int code = 0;
+  for (int d = 5; d >= 0; d--) code = 3 * code + (int) s[d] + 1;
+  return code;
+}
+
+double sign_in(double code, int d)
+{
+  int c = (int) code;
+  for (int k = 0; k < d; k++) c /= 3;
+  return c % 3 - 1;
+}
+}    // namespace
+
 FixBondgranDamping::FixBondgranDamping(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), removed(0.0), removed_local(0.0)
+    Fix(lmp, narg, arg), removed(0.0), removed_local(0.0), signs(nullptr), signs_step(-1),
+    resumed(false)
 {
   if (narg != 4)
     error->all(FLERR, "fix bondgran/damping needs: alpha (e.g. 'fix damp all bondgran/damping "
@@ -51,7 +84,20 @@ FixBondgranDamping::FixBondgranDamping(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extscalar = 1;
   restart_global = 1;
+  restart_peratom = 1;
+  maxexchange = 1;
   dynamic_group_allow = 1;
+  grow_arrays(atom->nmax);
+  for (int i = 0; i < atom->nlocal; i++) signs[i] = NONE;
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+}
+
+FixBondgranDamping::~FixBondgranDamping()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(signs);
 }
 
 int FixBondgranDamping::setmask()
@@ -86,15 +132,31 @@ void FixBondgranDamping::init()
 
 void FixBondgranDamping::setup(int /*vflag*/)
 {
-  damp(false);
+  damp(false, resumed);
+  resumed = false;
 }
 
 void FixBondgranDamping::post_force(int /*vflag*/)
 {
-  damp(true);
+  if (output->next_restart == update->ntimestep) record_signs();
+  damp(true, false);
 }
 
-void FixBondgranDamping::damp(bool count)
+void FixBondgranDamping::record_signs()
+{
+  double **v = atom->v, **w = atom->omega;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double s[6] = {sign_of(v[i][0]), sign_of(v[i][1]), sign_of(v[i][2]), 0.0, 0.0, 0.0};
+    if (rotation)
+      for (int d = 0; d < 3; d++) s[3 + d] = sign_of(w[i][d]);
+    signs[i] = signs_code(s);
+  }
+  signs_step = update->ntimestep;
+}
+
+/* stored: the signs a restart file carried (where it has them), else the current velocities' */
+
+void FixBondgranDamping::damp(bool count, bool stored)
 {
   double **f = atom->f, **v = atom->v;
   const double *rmass = atom->rmass;
@@ -106,21 +168,21 @@ void FixBondgranDamping::damp(bool count)
     if (!(mask[i] & groupbit)) continue;
     double damp[3];
     for (int d = 0; d < 3; d++) {
-      const double sign = (v[i][d] > 0.0) - (v[i][d] < 0.0);
+      const double sign = stored && signs[i] != NONE ? sign_in(signs[i], d) : sign_of(v[i][d]);
       damp[d] = -alpha * std::fabs(f[i][d]) * sign;
       f[i][d] += damp[d];
     }
     const double kick = 0.5 * dt / rmass[i];
     for (int d = 0; d < 3; d++) work += damp[d] * (v[i][d] + kick * f[i][d]) * dt;
   }
-  if (rotation) work += damp_rotation();
+  if (rotation) work += damp_rotation(stored);
   if (count) removed_local -= work;
 }
 
 /* the same for each sphere's torque and angular velocity (solid spheres: fix nve/sphere's
    I = 0.4 m r^2); its work as damp() counts the forces' */
 
-double FixBondgranDamping::damp_rotation()
+double FixBondgranDamping::damp_rotation(bool stored)
 {
   double **t = atom->torque, **w = atom->omega;
   const double *rmass = atom->rmass, *radius = atom->radius;
@@ -131,7 +193,8 @@ double FixBondgranDamping::damp_rotation()
     if (!(mask[i] & groupbit)) continue;
     double damp[3];
     for (int d = 0; d < 3; d++) {
-      const double sign = (w[i][d] > 0.0) - (w[i][d] < 0.0);
+      const double sign =
+          stored && signs[i] != NONE ? sign_in(signs[i], 3 + d) : sign_of(w[i][d]);
       damp[d] = -alpha * std::fabs(t[i][d]) * sign;
       t[i][d] += damp[d];
     }
@@ -165,4 +228,65 @@ void FixBondgranDamping::restart(char *buf)
 {
   removed = *(const double *) buf;
   removed_local = 0.0;
+  resumed = true;
+}
+
+void FixBondgranDamping::grow_arrays(int nmax)
+{
+  memory->grow(signs, nmax, "bondgran/damping:signs");
+}
+
+void FixBondgranDamping::copy_arrays(int i, int j, int /*delflag*/)
+{
+  signs[j] = signs[i];
+}
+
+void FixBondgranDamping::set_arrays(int i)
+{
+  signs[i] = NONE;
+}
+
+int FixBondgranDamping::pack_exchange(int i, double *buf)
+{
+  buf[0] = signs[i];
+  return 1;
+}
+
+int FixBondgranDamping::unpack_exchange(int nlocal, double *buf)
+{
+  signs[nlocal] = buf[0];
+  return 1;
+}
+
+/* a file written at a step of a run carries that step's signs; one written by write_restart
+   after a run, none (a new run damps its set-up from the velocities, as before) */
+
+int FixBondgranDamping::pack_restart(int i, double *buf)
+{
+  buf[0] = 2;
+  buf[1] = signs_step == update->ntimestep && update->whichflag ? signs[i] : NONE;
+  return 2;
+}
+
+void FixBondgranDamping::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  signs[nlocal] = extra[nlocal][m + 1];
+}
+
+int FixBondgranDamping::size_restart(int /*nlocal*/)
+{
+  return 2;
+}
+
+int FixBondgranDamping::maxsize_restart()
+{
+  return 2;
+}
+
+double FixBondgranDamping::memory_usage()
+{
+  return (double) atom->nmax * sizeof(double);
 }

@@ -16,6 +16,7 @@ namespace LAMMPS_NS {
 class FixBondgranDamping : public Fix {
  public:
   FixBondgranDamping(class LAMMPS *, int, char **);
+  ~FixBondgranDamping() override;
   int setmask() override;
   void init() override;
   void setup(int) override;
@@ -23,6 +24,16 @@ class FixBondgranDamping : public Fix {
   double compute_scalar() override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
 
  protected:
   double alpha;             // damping coefficient, 0 <= alpha < 1
@@ -30,9 +41,16 @@ class FixBondgranDamping : public Fix {
   double removed_local;     // this rank's part, not yet summed
 
   bool rotation;            // damp the torques too (the spheres turn)
+  // the signs of each sphere's half-step velocity and angular velocity components where a
+  // restart file is written (coded: signs_code), so that a run resumed from it damps its first
+  // forces as the uninterrupted run did; NONE: none recorded
+  double *signs;
+  bigint signs_step;        // the step they were recorded at (-1: none)
+  bool resumed;             // read from a restart file: the set-up uses them
 
-  void damp(bool count);
-  double damp_rotation();
+  void damp(bool count, bool stored);
+  double damp_rotation(bool stored);
+  void record_signs();
 };
 
 }    // namespace LAMMPS_NS

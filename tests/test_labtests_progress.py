@@ -103,3 +103,14 @@ def test_mpirun_passes_the_terminal_on(monkeypatch):
     assert not engine.on_terminal()
     monkeypatch.setenv(engine.ON_TERMINAL, "1")
     assert engine.on_terminal()
+
+
+def test_a_resumed_table_is_timed_from_its_new_rows():
+    """A resumed test's table holds the first run's rows up to t = 50 s, read at once 1 s in;
+    a row at t = 60 s 2 s in: 0.1 s of wall per model second, so 40 s of model time left take
+    4 s (timed from the first read's last row, not from t = 0)."""
+    e = estimate()
+    for t in range(0, 51, 10):
+        e.add([10 * t, float(t), 10, 1.0, 1.0, 0.0], wall=1.0)
+    e.add([600, 60.0, 10, 2.0, 2.0, 0.0], wall=2.0)
+    assert e.line(2.0) == "step 600, stress 1 Pa (the peak so far), at most 4 s left"

@@ -171,6 +171,10 @@ PARAMETERS = {
                       "the latest (0: no limit); for timing a test's first steps (bench --parts "
                       "ucs), not for properties"),
         "skin": (2e-3, "+", "length", "uniaxial compression: neighbour skin [m]"),
+        "restart_every": (0, "int0+", None, "uniaxial compression: a restart file every this "
+                          "many steps, from which './bondgran resume TEST_FOLDER' continues an "
+                          "interrupted test to the same result (the sample then in a fixed box: "
+                          "round-off apart from a test without; 0: none)"),
     },
     "tension": {
         "rate": ("auto", "auto/+", "strain rate", "direct tension: nominal strain rate of the "

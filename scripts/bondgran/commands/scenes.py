@@ -8,11 +8,16 @@ from .. import scene as scn
 from ..engine import Runner, relaunch_under_mpirun
 from ..errors import OutputError
 from ..formats.runinfo import output_folder
+from ..labtests import checkpoints, uniaxial
 from ..pipeline import compress, stages
 from ..pipeline.runfolder import RunFolder
 from ..studies import reference
 from .common import (add_dump_every_argument, add_pack_arguments,
                      add_restart_every_argument, lammps_command, ranks_argument)
+
+
+# the lab tests whose scripts continue from a restart file, by the name test.json gives them
+RESUMABLE = {uniaxial.TEST.name: uniaxial.TEST}
 
 
 def register(commands):
@@ -57,16 +62,20 @@ def register(commands):
     add_dump_every_argument(comp)
     comp.set_defaults(func=cmd_compress)
 
-    res = commands.add_parser("resume", help="continue an interrupted compress run from its "
-                                             "last restart file",
-                              description="Cuts the run's outputs back to the newest "
-                                          "restart.<step> and continues with the run's own "
-                                          "settings (run.json), to the same result as an "
+    res = commands.add_parser("resume", help="continue an interrupted compress run or "
+                                             "uniaxial test from its last restart file",
+                              description="Cuts the outputs back to the newest restart.<step> "
+                                          "and continues with the run's own settings (a "
+                                          "compress run's run.json, a uniaxial test's "
+                                          "test_start.json: one run with --set "
+                                          "ucs.restart_every=N), to the same result as an "
                                           "uninterrupted run.")
     res.add_argument("--np", type=ranks_argument, default=None, metavar="N",
                      help="MPI ranks (default: those the run ran on, which a bit-identical "
                           "continuation needs)")
-    res.add_argument("run", type=Path, help="a compress run folder, e.g. results/reference/crush")
+    res.add_argument("run", type=Path, help="a compress run folder, e.g. "
+                                            "results/reference/crush, or a test's folder, e.g. "
+                                            "results/ucs/member_03/ucs")
     res.set_defaults(func=cmd_resume)
 
 
@@ -136,7 +145,8 @@ def cmd_resume(args):
     --np, a run begun on N > 1 ranks is re-launched under mpirun -np N; with another --np it
     resumes there and says that the result will differ in the last digits."""
     runner = Runner(screen=not args.quiet)
-    ranks = compress.recorded_ranks(args.run)
+    test = checkpoints.is_test_folder(args.run)
+    ranks = checkpoints.recorded_ranks(args.run) if test else compress.recorded_ranks(args.run)
     if args.np is None and ranks and ranks > 1 and runner.size == 1:
         runner.say(f"resume: {args.run} ran on {ranks} ranks: resuming under mpirun -np {ranks}")
         relaunch_under_mpirun(ranks)
@@ -145,4 +155,10 @@ def cmd_resume(args):
                    f"{runner.size}: the forces are summed in another order, so the result will "
                    "not be bit-identical to the uninterrupted run (resume with --np "
                    f"{ranks} for that)")
-    compress.resume_compress(runner, args.run)
+    if not test:
+        compress.resume_compress(runner, args.run)
+        return
+    info = checkpoints.resume_test(runner, args.run, RESUMABLE)
+    if runner.root:
+        test = RESUMABLE[info["test"]]
+        runner.say(f"{test.report}: {test.describe(test.observe(args.run))}")

@@ -26,6 +26,8 @@ from ..formats.files import write_json, write_rows
 from ..formats.runinfo import TEST_INFO, output_folder
 from ..pipeline import geometry as geo
 
+# what a test runs with, written before it starts and removed once test.json is written
+TEST_START = "test_start.json"
 # fewer packs give no interval (a t interval on one degree of freedom is 12.7 std wide)
 MIN_INTERVAL = 3
 # the report's key for "every member's flag held"
@@ -91,26 +93,44 @@ class LabTest:
 def run_test(test, runner, params, data, d0, out, extra=None):
     """test's input script on the bonded sample `data` (its bond stage's gap d0) into out/;
     extra: further -var values. Returns the test's info (also out/test.json, written once the
-    run has ended: a folder without it holds no finished test)."""
+    run has ended: a folder without it holds no finished test). Until then out/TEST_START
+    holds what the test runs with, from which labtests.checkpoints resumes it."""
     out = output_folder(out)
     if runner.root:     # an earlier run's would vouch for this run's tables if it fails
-        (out / TEST_INFO).unlink(missing_ok=True)
-        (out / runinfo.SCRIPT_VARS).unlink(missing_ok=True)
+        for stale in (TEST_INFO, runinfo.SCRIPT_VARS, TEST_START):
+            (out / stale).unlink(missing_ok=True)
+        for restart in out.glob("restart.*"):
+            restart.unlink()
     runner.barrier()
     geometry = geo.pack_geometry(runner, data)
     lo, hi = geometry["lo"], geometry["hi"]
     loading_pace = test.loading(params, data)
     variables = {**test.variables(params, data, out, d0, geometry, loading_pace), **(extra or {})}
-    with live_line(test, runner, out, loading_pace, variables, sample_size(lo, hi)):
-        lmp, wall = runner.script(test.script, variables,
-                                  out / f"{Path(test.script).stem}.log")
-    dt = lmp.extract_global("dt")
-    lmp.close()
     info = {"test": test.name, "parameters": params, **runinfo.var_fields(variables),
             "data_file": str(Path(data).resolve()), **sample_size(lo, hi),
-            "dt": dt, "wall_time_s": wall, "ranks": runner.size, "pace": loading_pace}
+            "ranks": runner.size, "pace": loading_pace}
     if runner.root:
+        runinfo.write(out / TEST_START, info)
+    runner.barrier()
+    return finish_test(test, runner, out, info, variables, f"{Path(test.script).stem}.log")
+
+
+def finish_test(test, runner, out, info, variables, log, tidy=None):
+    """Runs the test's script with `variables` into out/ (its progress line at a terminal),
+    then (after tidy(), on rank 0) writes test.json (`info` with the time step and the wall
+    time) and removes the checkpoints and the start record: the test is done."""
+    with live_line(test, runner, out, info["pace"], variables, info):
+        lmp, wall = runner.script(test.script, variables, out / log)
+    dt = lmp.extract_global("dt")
+    lmp.close()
+    info = {**info, "dt": dt, "wall_time_s": wall}
+    if runner.root:
+        if tidy:
+            tidy()
         runinfo.write(out / TEST_INFO, info)
+        (out / TEST_START).unlink(missing_ok=True)
+        for restart in out.glob("restart.*"):
+            restart.unlink()
     runner.barrier()
     return info
 

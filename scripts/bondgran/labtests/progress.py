@@ -7,7 +7,7 @@ Time left: before the peak the test can run at most to its final strain, at
 t_end = (final_strain + ramp_strain) / rate of model time (the scripts' step count; the ramp
 covers half its strain); past the peak it stops once the load falls below stop_fraction of the
 peak, and the recent fall, carried on, says when. The wall time per unit of model time is the
-run's own so far."""
+run's own since the rows it found at its start (a resumed test's table holds the first run's)."""
 
 import threading
 import time
@@ -50,8 +50,9 @@ class Estimate:
         self.stop_fraction = stop_fraction
         self.area = area
         self.rows = []          # (model time of the loading, load)
-        self.start = None       # the loading's first (model time, wall time): a triaxial
-        self.row = None         # test confines first
+        self.start = None       # the loading's first model time (a triaxial test confines first)
+        self.clock = None       # (model time, wall time) of the last row of the first read: the
+        self.row = None         # pace is timed from there (a resumed test's table has rows)
 
     def add(self, row, wall):
         """One table row (its numbers in column order), read `wall` seconds into the run."""
@@ -59,10 +60,12 @@ class Estimate:
             self.row = row
             return
         if self.start is None:
-            self.start = (row[self.time], wall)
+            self.start = row[self.time]
+        if self.clock is None or self.clock[1] == wall:
+            self.clock = (row[self.time] - self.start, wall)
         force = 0.5 * (abs(row[self.forces[0]]) + abs(row[self.forces[1]]))
         load = force / self.area if self.area else force
-        self.rows.append((row[self.time] - self.start[0], load))
+        self.rows.append((row[self.time] - self.start, load))
         self.row = row
 
     def line(self, wall):
@@ -77,9 +80,9 @@ class Estimate:
         peak_row = int(np.argmax(load))
         unit = "Pa" if self.area else "N"
         text = f"{head}, {'stress' if self.area else 'load'} {load[-1]:.4g} {unit}"
-        if t[-1] <= 0:
+        if t[-1] <= self.clock[0]:
             return text
-        per_model_s = (wall - self.start[1]) / t[-1]
+        per_model_s = (wall - self.clock[1]) / (t[-1] - self.clock[0])
         fallen = peak_row < len(load) - 1 and load[-1] < load[peak_row]
         if not fallen:
             left = max(self.t_end - t[-1], 0.0) * per_model_s

@@ -48,7 +48,7 @@ def test_variables(params, data, out, d0, geometry, loading_pace):
     own = params["ucs"]
     return {**labtest.loading_variables(params, data, out, d0, geometry, loading_pace),
             "stop_fraction": own["stop_fraction"], "rows": own["rows"],
-            "max_steps": own["max_steps"]}
+            "max_steps": own["max_steps"], "restart_every": own["restart_every"]}
 
 
 def read_test(folder):
