@@ -12,7 +12,7 @@ import numpy as np
 from . import base
 from ..errors import OutputError
 from ..formats import breaklog, runinfo, steptable
-from ..pipeline.compress import newest_restart
+from ..pipeline.compress import restart_to_resume
 
 BREAKS = "breaks.txt"
 
@@ -49,13 +49,8 @@ def resume_test(runner, folder, resumable):
         raise OutputError(f"{folder}: a {info['test']} test cannot be resumed (only the "
                           f"{', '.join(resumable)} test writes restart files so far): run it "
                           "again")
-    step, restart, skipped = newest_restart(folder)
-    for path in skipped:
-        runner.say(f"{test.report}: passing over {path.name}: it was not written to the end")
-    if restart is None:
-        raise OutputError(f"{folder}: no complete restart.<step> file to continue from (run "
-                          "the test with --set ucs.restart_every=N)")
-    runner.say(f"{test.report}: resuming {folder} from {restart.name}")
+    step, restart = restart_to_resume(runner, folder, test.report,
+                                      "run the test with --set ucs.restart_every=N")
     if runner.root:
         steptable.cut_back(folder / test.table, lambda s: s < step)
         if (folder / BREAKS).exists():

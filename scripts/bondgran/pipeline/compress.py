@@ -50,6 +50,19 @@ def newest_restart(out):
     return None, None, skipped
 
 
+def restart_to_resume(runner, out, label, how):
+    """(step, path) of the newest complete restart file in `out`, the ones a kill cut short
+    passed over with a word (label: whose run); OutputError (with `how` to make them) if there
+    is none."""
+    step, restart, skipped = newest_restart(out)
+    for path in skipped:
+        runner.say(f"{label}: passing over {path.name}: it was not written to the end")
+    if restart is None:
+        raise OutputError(f"{out}: no complete restart.<step> file to continue from ({how})")
+    runner.say(f"{label}: resuming from {restart.name}")
+    return step, restart
+
+
 def tidy_outputs(out, last_step):
     """Cuts the outputs of a compress run back to last_step (None: keeps every step) and drops
     what a kill or a resume left in them (cut lines and frames, repeated title lines), each
@@ -180,13 +193,7 @@ def resume_compress(runner, out):
         raise OutputError(f"{out}: no {INFO}: not a compress run folder, or "
                           "killed before it started (run it again)")
     info = runinfo.read(out / INFO)
-    step, restart, skipped = newest_restart(out)
-    for path in skipped:
-        runner.say(f"{info['scene']}: passing over {path.name}: it was not written to the end")
-    if restart is None:
-        raise OutputError(f"{out}: no complete restart.<step> file to continue from "
-                          "(run with --restart-every N)")
-    runner.say(f"{info['scene']}: resuming from {restart.name}")
+    step, restart = restart_to_resume(runner, out, info["scene"], "run with --restart-every N")
     if runner.root:
         tidy_outputs(out, step)
     runner.barrier()
