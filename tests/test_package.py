@@ -58,7 +58,9 @@ def test_every_command_explains_itself():
     assert {"run", "ucs", "ucs-rates", "ensemble", "bench", "params"} <= set(commands)
     assert parser.format_help()
     for name, sub in commands.items():
-        assert sub.format_help(), name
+        text = sub.format_help()
+        # a description is printed as written: a doubled %% there shows as two
+        assert text and "%%" not in text, name
 
 
 def test_importing_the_package_has_no_side_effects():

@@ -333,7 +333,7 @@ def _register_compare(commands):
                     "3 --set bond.grain_size=0.01 --ucs V/ucs/ucs.json --out V/tension'. One row "
                     "per folder, labelled by the parameters in which it differs from the first "
                     "folder's: UCS / T pack by pack, Poisson's ratio, E, UCS, T and the strain "
-                    "at the peak with their 95 %% intervals, and whether every test was "
+                    "at the peak with their 95 % intervals, and whether every test was "
                     "quasi-static and valid. Writes compare.csv, compare.json and compare.png "
                     "(the figure of doc/model.md's map of what sets UCS / T).")
     cmp.add_argument("folders", type=Path, nargs="+", metavar="FOLDER",
