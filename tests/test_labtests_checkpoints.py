@@ -17,10 +17,10 @@ from bondgran.labtests import base, checkpoints
 from bondgran.pipeline.compress import complete_restart
 from helpers import COMMAND, SMALL_PACK, SMALL_SCENE, bondgran
 
-# the parallel model on the small pack, slowed to 1000 transits (40 392 steps, ~13 s on 1 rank)
+# the parallel model on the small pack, slowed to 500 transits (~20 000 steps, ~7 s on 1 rank)
 # so that a kill lands part-way; a restart file every 2000 steps
 TEST = ["ucs", "--config", SMALL_SCENE, "--pack", SMALL_PACK, "--set", "material.model=parallel",
-        "--set", "ucs.restart_every=2000", "--set", "ucs.transits=1000"]
+        "--set", "ucs.restart_every=2000", "--set", "ucs.transits=500"]
 FILES = ("ucs.dat", "breaks.txt", "snap.lammpstrj", "bonds.dump")
 
 
