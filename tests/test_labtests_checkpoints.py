@@ -62,6 +62,9 @@ def test_a_killed_uniaxial_test_resumes_to_the_uninterrupted_files(tmp_path, npr
     assert (folder / runinfo.TEST_INFO).exists() and not (folder / base.TEST_START).exists()
     assert not list(folder.glob("restart.*"))
     assert not list((whole / "test").glob("restart.*"))
+    # a finished test's folder is taken for one, and refused as such
+    again = bondgran("--quiet", "resume", whole / "test", check=False)
+    assert again.returncode != 0 and "the test has finished" in again.stdout + again.stderr
 
 
 def test_what_resume_refuses(tmp_path):

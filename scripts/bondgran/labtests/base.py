@@ -97,10 +97,9 @@ def run_test(test, runner, params, data, d0, out, extra=None):
     holds what the test runs with, from which labtests.checkpoints resumes it."""
     out = output_folder(out)
     if runner.root:     # an earlier run's would vouch for this run's tables if it fails
-        for stale in (TEST_INFO, runinfo.SCRIPT_VARS, TEST_START):
+        for stale in (TEST_INFO, runinfo.SCRIPT_VARS):
             (out / stale).unlink(missing_ok=True)
-        for restart in out.glob("restart.*"):
-            restart.unlink()
+        remove_checkpoints(out)
     runner.barrier()
     geometry = geo.pack_geometry(runner, data)
     lo, hi = geometry["lo"], geometry["hi"]
@@ -128,11 +127,17 @@ def finish_test(test, runner, out, info, variables, log, tidy=None):
         if tidy:
             tidy()
         runinfo.write(out / TEST_INFO, info)
-        (out / TEST_START).unlink(missing_ok=True)
-        for restart in out.glob("restart.*"):
-            restart.unlink()
+        remove_checkpoints(out)
     runner.barrier()
     return info
+
+
+def remove_checkpoints(out):
+    """A test's start record and restart files: an earlier run's before a test, its own once it
+    has finished."""
+    (out / TEST_START).unlink(missing_ok=True)
+    for restart in out.glob("restart.*"):
+        restart.unlink()
 
 
 def live_line(test, runner, out, loading_pace, variables, size):

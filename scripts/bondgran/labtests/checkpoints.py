@@ -5,35 +5,29 @@ there, to the result an uninterrupted test with the same checkpoints gives, bit 
 rank count and processor grid it began on. The uniaxial test checkpoints (inputs/ucs.in); the
 others do not yet."""
 
-import re
-
 import numpy as np
 
 from . import base
 from ..errors import OutputError
 from ..formats import breaklog, runinfo, steptable
-from ..pipeline.compress import restart_to_resume
+from ..formats.runinfo import BREAKS
+from ..pipeline.compress import logged_grid, restart_to_resume
 
-BREAKS = "breaks.txt"
+
+def record(folder):
+    """A lab test folder's record: test.json once it has finished, its start record before."""
+    finished = folder / runinfo.TEST_INFO
+    return finished if finished.exists() else folder / base.TEST_START
 
 
 def is_test_folder(folder):
-    """Whether `folder` holds a lab test that has not finished (its start record)."""
-    return (folder / base.TEST_START).exists()
+    """Whether `folder` holds a lab test, finished or not (a record of it)."""
+    return record(folder).exists()
 
 
 def recorded_ranks(folder):
     """The rank count the test in `folder` began on."""
-    return int(runinfo.read(folder / base.TEST_START)["ranks"])
-
-
-def processor_grid(log, ranks):
-    """The processor grid of a test's first log ("P Q R"), if it ran on `ranks` ranks."""
-    found = re.search(r"(\d+) by (\d+) by (\d+) MPI processor grid", log.read_text()) \
-        if log.exists() else None
-    if found and int(np.prod([int(g) for g in found.groups()])) == ranks:
-        return " ".join(found.groups())
-    return None
+    return int(runinfo.read(record(folder))["ranks"])
 
 
 def resume_test(runner, folder, resumable):
@@ -59,9 +53,9 @@ def resume_test(runner, folder, resumable):
     variables = dict(info["variables"], out=folder, resume="yes", restart_file=restart)
     # read_restart does not restore the processor grid, and another grid sums the forces in
     # another order: the resumed run takes the first one's
-    grid = processor_grid(folder / f"{test.script.rsplit('.', 1)[0]}.log", runner.size)
-    if grid:
-        variables["procs"] = grid
+    grid = logged_grid(folder / f"{test.script.rsplit('.', 1)[0]}.log")
+    if grid and int(np.prod(grid)) == runner.size:
+        variables["procs"] = " ".join(map(str, grid))
 
     def tidy():         # the title lines the resumed run wrote again
         steptable.cut_back(folder / test.table, lambda s: True)

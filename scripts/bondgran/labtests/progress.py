@@ -42,7 +42,6 @@ class Estimate:
     `area` is given (force / area), else the force."""
 
     def __init__(self, names, pace, stop_fraction, area=None):
-        self.names = names
         self.forces = load_columns(names)
         self.step, self.time = names.index("step"), names.index("time")
         self.stage = names.index("stage") if "stage" in names else None

@@ -200,10 +200,9 @@ def resume_compress(runner, out):
     variables = dict(info["variables"], out=out, resume="yes", restart_file=restart)
     # read_restart does not restore the processor grid, and another grid sums the forces in
     # another order: the resumed run takes the original one from the first log
-    grid = re.search(r"(\d+) by (\d+) by (\d+) MPI processor grid",
-                     (out / "compress.log").read_text())
-    if grid and int(np.prod([int(g) for g in grid.groups()])) == runner.size:
-        variables["procs"] = " ".join(grid.groups())
+    grid = logged_grid(out / "compress.log")
+    if grid and int(np.prod(grid)) == runner.size:
+        variables["procs"] = " ".join(map(str, grid))
     return finish_compress(runner, out, info, variables, f"resume_{step}.log")
 
 
@@ -215,7 +214,12 @@ def recorded_ranks(out):
         ranks = json.loads(info.read_text()).get("ranks")
         if ranks:
             return int(ranks)
-    log = Path(out) / "compress.log"
-    grid = re.search(r"(\d+) by (\d+) by (\d+) MPI processor grid", log.read_text()) \
+    grid = logged_grid(Path(out) / "compress.log")
+    return int(np.prod(grid)) if grid else None
+
+
+def logged_grid(log):
+    """The MPI processor grid (P, Q, R) a LAMMPS log reports, None if it has none (or no log)."""
+    found = re.search(r"(\d+) by (\d+) by (\d+) MPI processor grid", log.read_text()) \
         if log.exists() else None
-    return int(np.prod([int(g) for g in grid.groups()])) if grid else None
+    return tuple(int(g) for g in found.groups()) if found else None
